@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(nemamorph VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
+# Debian's PETSc.pc gives neither MPI's nor HDF5's include paths.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+find_package(MPI REQUIRED COMPONENTS C)
+
+option(NM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+set(NM_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+if(NM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The pointwise physics and the closed forms: pure C, no PETSc.
+add_library(nemamorph_model STATIC src/model/density.c src/analytic/analytic.c)
+target_include_directories(nemamorph_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(nemamorph_model PRIVATE ${NM_WARNINGS} -Wpedantic)
+target_compile_definitions(nemamorph_model PRIVATE _DEFAULT_SOURCE)
+set_target_properties(nemamorph_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(nemamorph_model PUBLIC m)
+
+add_library(nemamorph
+  src/problem/params.c src/problem/problem.c src/problem/energy.c src/problem/profile.c
+  src/solve/starts.c src/solve/label.c src/solve/multistart.c
+  src/io/json.c src/io/summary.c src/io/hdf5.c)
+target_include_directories(nemamorph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(nemamorph PRIVATE ${NM_WARNINGS})
+target_compile_definitions(nemamorph PUBLIC _POSIX_C_SOURCE=200809L)
+target_link_libraries(nemamorph PUBLIC nemamorph_model PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C m)
+
+add_executable(nemamorph_exe src/cli/main.c src/cli/solve.c)
+set_target_properties(nemamorph_exe PROPERTIES OUTPUT_NAME nemamorph)
+target_compile_options(nemamorph_exe PRIVATE ${NM_WARNINGS})
+target_link_libraries(nemamorph_exe PRIVATE nemamorph)
+
+install(TARGETS nemamorph nemamorph_model nemamorph_exe)
+install(DIRECTORY include/ DESTINATION include)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

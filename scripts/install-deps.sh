@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Install, only when missing, the Debian packages nemamorph needs to build, test and plot.
+# Idempotent: a second run installs nothing and exits 0.
+set -euo pipefail
+
+packages=(petsc-dev slepc-dev libhdf5-openmpi-dev pkg-config cmake make gcc
+  python3-h5py python3-matplotlib python3-numpy)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

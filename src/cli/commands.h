@@ -1,0 +1,9 @@
+/* The commands of the nemamorph executable. */
+#ifndef NEMAMORPH_CLI_COMMANDS_H
+#define NEMAMORPH_CLI_COMMANDS_H
+
+#include "nemamorph/private/io.h"
+
+PetscErrorCode NMCommandSolve(MPI_Comm);
+
+#endif

@@ -1,0 +1,82 @@
+/* nemamorph: command dispatch, one-line messages for user errors. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+
+static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid membrane with a +1 defect\n"
+                           "  (Pearce, Thibault, Chaboche, Blanch-Mercader, \"Passive defect driven morphogenesis in nematic membranes\").\n\n"
+                           "Usage: nemamorph [command] [options]\n"
+                           "  solve      minimize from a set of starts, report the distinct minima (the default command)\n"
+                           "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
+
+/* The user errors reported as one line "nemamorph: error: <message>"; every other
+   error gets PETSc's traceback. */
+static PetscBool user_error_reported = PETSC_FALSE;
+
+static PetscBool is_user_error(PetscErrorCode code)
+{
+  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_ARG_INCOMP);
+}
+
+static PetscErrorCode error_handler(MPI_Comm comm, int line, const char *func, const char *file, PetscErrorCode code, PetscErrorType type, const char *message, void *ctx)
+{
+  PetscMPIInt rank = 0;
+
+  if (user_error_reported) return code;
+  if (type == PETSC_ERROR_INITIAL && is_user_error(code)) {
+    if (comm != MPI_COMM_NULL) MPI_Comm_rank(comm, &rank);
+    if (rank == 0) fprintf(stderr, "nemamorph: error: %s\n", message);
+    user_error_reported = PETSC_TRUE;
+    return code;
+  }
+  return PetscTraceBackErrorHandler(comm, line, func, file, code, type, message, ctx);
+}
+
+/* PETSc reads -options_file inside PetscInitialize, before a handler can be pushed:
+   check that every named options file is readable first, for a one-line message. */
+static int check_options_files(int argc, char **argv)
+{
+  for (int i = 1; i + 1 < argc; i++) {
+    if (strcmp(argv[i], "-options_file") != 0) continue;
+    FILE *fp = fopen(argv[i + 1], "r");
+    if (!fp) {
+      fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s\n", argv[i + 1]);
+      return 1;
+    }
+    fclose(fp);
+  }
+  return 0;
+}
+
+/* The command is the first argument when it is not an option. */
+static const char *command_name(int argc, char **argv)
+{
+  return (argc > 1 && argv[1][0] != '-') ? argv[1] : "solve";
+}
+
+static PetscErrorCode run(int argc, char **argv)
+{
+  const char *name = command_name(argc, argv);
+  PetscBool   is_solve;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMRegisterLogEvents());
+  PetscCall(PetscStrcmp(name, "solve", &is_solve));
+  PetscCheck(is_solve, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve", name);
+  PetscCall(NMCommandSolve(PETSC_COMM_WORLD));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscErrorCode code;
+
+  if (check_options_files(argc, argv)) return 1;
+  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscPushErrorHandler(error_handler, NULL));
+  code = run(argc, argv);
+  PetscCall(PetscPopErrorHandler());
+  PetscCall(PetscFinalize());
+  return code ? 1 : 0;
+}

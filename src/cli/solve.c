@@ -1,0 +1,50 @@
+/* nemamorph solve: one scene, minimized from every start; summary and HDF5 output. */
+#include "commands.h"
+
+typedef struct {
+  NMSummaryFormat format;
+  char            output[PETSC_MAX_PATH_LEN];
+  PetscBool       write_output;
+} NMSolveOptions;
+
+static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
+{
+  PetscFunctionBeginUser;
+  opt->format = NM_SUMMARY_HUMAN;
+  PetscOptionsBegin(comm, NULL, "nemamorph solve output", "");
+  PetscCall(PetscOptionsEnum("-summary_format", "Summary on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscCall(PetscOptionsString("-output", "Write the fields and every minimum to this HDF5 file", "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
+  PetscOptionsEnd();
+  PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMCommandSolve - read the scene, minimize from every start, print the summary and
+  optionally write HDF5. With -help it lists the options and solves nothing.
+*/
+PetscErrorCode NMCommandSolve(MPI_Comm comm)
+{
+  NMParams       params;
+  NMSolveOptions opt;
+  NMProblem      prob;
+  NMSolveResult  res;
+  PetscBool      help;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&params));
+  PetscCall(NMParamsSetFromOptions(comm, &params));
+  PetscCall(solve_options(comm, &opt));
+  if (opt.write_output) PetscCall(NMOutputCheckWritable(comm, "-output", opt.output));
+  PetscCall(NMProblemCreate(comm, &params, &prob));
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) PetscCall(NMSolveOptionsView(prob));
+  else {
+    PetscCall(NMSolveMultiStart(prob, &res));
+    PetscCall(NMSolveSummaryView(prob, &res, opt.format));
+    if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
+    PetscCall(NMSolveResultDestroy(&res));
+  }
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

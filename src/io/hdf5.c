@@ -1,0 +1,204 @@
+/* HDF5 output of a solve through PetscViewerHDF5: the answer's fields, every minimum,
+   and the parameters and options as attributes (layout: docs/output.md). Rank 0
+   writes a temporary file and renames it, so a crash never leaves a truncated file. */
+#include <errno.h>
+#include <petscviewerhdf5.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "nemamorph/private/io.h"
+
+static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOutputCheckWritable - fail early, before any solve, when `path` cannot be written.
+*/
+PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const char *path)
+{
+  PetscMPIInt rank;
+  char        tmp[PETSC_MAX_PATH_LEN];
+  int         err = 0;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    FILE *fp;
+    PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+    fp = fopen(tmp, "w");
+    if (!fp) err = errno;
+    else {
+      fclose(fp);
+      remove(tmp);
+    }
+  }
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_USER_INPUT, "Option %s: cannot write %s (%s)", option, path, strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_array(PetscViewer viewer, const char *name, const PetscReal *values, PetscInt count)
+{
+  Vec v;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, count, values, &v));
+  PetscCall(PetscObjectSetName((PetscObject)v, name));
+  PetscCall(VecView(v, viewer));
+  PetscCall(VecDestroy(&v));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The cell fields: one array per NMDensityTerms member. */
+static PetscErrorCode write_cell_terms(PetscViewer viewer, const NMProfile *prof)
+{
+  const PetscInt n = prof->n;
+  PetscReal     *buf;
+  const struct {
+    const char *name;
+    size_t      offset;
+  } fields[] = {
+    {"H",              offsetof(NMDensityTerms, mean_curvature)    },
+    {"K",              offsetof(NMDensityTerms, gaussian_curvature)},
+    {"bending",        offsetof(NMDensityTerms, bending)           },
+    {"tension",        offsetof(NMDensityTerms, tension)           },
+    {"splay",          offsetof(NMDensityTerms, splay)             },
+    {"twist",          offsetof(NMDensityTerms, twist)             },
+    {"bend",           offsetof(NMDensityTerms, bend)              },
+    {"energy_density", offsetof(NMDensityTerms, total)             },
+  };
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(n, &buf));
+  for (size_t f = 0; f < sizeof(fields) / sizeof(fields[0]); f++) {
+    for (PetscInt i = 0; i < n; i++) buf[i] = *(const double *)((const char *)&prof->terms[i] + fields[f].offset);
+    PetscCall(write_array(viewer, fields[f].name, buf, n));
+  }
+  PetscCall(PetscFree(buf));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_real_attr(PetscViewer viewer, const char *group, const char *name, PetscReal value)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_REAL, &value));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_state(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
+{
+  const PetscInt n   = prof->n;
+  PetscInt       its = m->iterations;
+  PetscInt       conv = m->converged, gauge = m->gauge_limited;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5PushGroup(viewer, group));
+  PetscCall(write_array(viewer, "r", prof->r, n + 1));
+  PetscCall(write_array(viewer, "zeta", prof->zeta, n + 1));
+  PetscCall(write_array(viewer, "phi", prof->phi, n + 1));
+  PetscCall(write_array(viewer, "psi", prof->psi, n + 1));
+  PetscCall(write_array(viewer, "r_mid", prof->r_mid, n));
+  PetscCall(write_cell_terms(viewer, prof));
+  PetscCall(PetscViewerHDF5PopGroup(viewer));
+  PetscCall(write_real_attr(viewer, group, "energy", m->energy));
+  PetscCall(write_real_attr(viewer, group, "apex_height", m->apex_height));
+  PetscCall(write_real_attr(viewer, group, "psi_center", m->psi_center));
+  PetscCall(write_real_attr(viewer, group, "psi_edge", m->psi_edge));
+  PetscCall(write_real_attr(viewer, group, "phi_core", m->phi_core));
+  PetscCall(write_real_attr(viewer, group, "max_abs_phi", m->max_abs_phi));
+  PetscCall(write_real_attr(viewer, group, "core_energy", prof->core_energy));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "state", PETSC_STRING, m->state));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "start", PETSC_STRING, m->start));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "tao_reason", PETSC_STRING, TaoConvergedReasons[m->reason]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "converged", PETSC_INT, &conv));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "gauge_limited", PETSC_INT, &gauge));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "iterations", PETSC_INT, &its));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, const char *tao_type)
+{
+  const char *g = "/parameters";
+  PetscInt    n = p->n;
+  char       *options;
+
+  PetscFunctionBeginUser;
+  PetscCall(write_real_attr(viewer, g, "kB", p->moduli.kB));
+  PetscCall(write_real_attr(viewer, g, "sigma", p->moduli.sigma));
+  PetscCall(write_real_attr(viewer, g, "k1", p->moduli.k1));
+  PetscCall(write_real_attr(viewer, g, "k2", p->moduli.k2));
+  PetscCall(write_real_attr(viewer, g, "k3", p->moduli.k3));
+  PetscCall(write_real_attr(viewer, g, "core_radius", p->core_radius));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "n", PETSC_INT, &n));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "grid", PETSC_STRING, NMGridTypes[p->grid]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_slope", PETSC_STRING, NMSlopeBCs[p->bc_slope]));
+  PetscCall(write_real_attr(viewer, g, "slope", p->slope));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_phase", PETSC_STRING, NMPhaseBCs[p->bc_phase]));
+  PetscCall(write_real_attr(viewer, g, "phase_edge", p->phase_edge));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
+  PetscCall(write_real_attr(viewer, g, "phase", p->phase));
+  PetscCall(write_real_attr(viewer, g, "gauge_margin", p->gauge_margin));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "tao_type", PETSC_STRING, tao_type));
+  PetscCall(PetscOptionsGetAll(NULL, &options));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
+  PetscCall(PetscFree(options));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* One profile per written state; computed collectively, written by rank 0. */
+static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, PetscViewer viewer, PetscMPIInt rank)
+{
+  const NMMinimum *best = NMSolveResultAnswer(res);
+  char             group[64];
+
+  PetscFunctionBeginUser;
+  for (PetscInt k = -1; k < res->nminima; k++) {
+    const NMMinimum *m = k < 0 ? best : &res->minima[k];
+    NMProfile        prof;
+
+    if (!m) continue;
+    PetscCall(NMProfileCompute(prob, m->X, &prof));
+    if (k < 0) PetscCall(PetscStrncpy(group, "/state", sizeof(group)));
+    else PetscCall(PetscSNPrintf(group, sizeof(group), "/minima/%" PetscInt_FMT, k));
+    if (rank == 0) PetscCall(write_state(viewer, group, &prof, m));
+    PetscCall(NMProfileDestroy(&prof));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolveWriteHDF5 - write the result of a solve to `path` (atomically, by rank 0).
+
+  Collective.
+*/
+PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const char *path)
+{
+  PetscViewer viewer = NULL;
+  PetscMPIInt rank;
+  char        tmp[PETSC_MAX_PATH_LEN];
+  int         err = 0;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+  if (rank == 0) {
+    PetscInt nminima = res->nminima;
+    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
+    PetscCall(write_parameters(viewer, &prob->params, res->tao_type));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
+  }
+  PetscCall(write_states(prob, res, viewer, rank));
+  if (rank == 0) {
+    PetscCall(PetscViewerDestroy(&viewer));
+    if (rename(tmp, path)) err = errno;
+  }
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, prob->comm));
+  PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,145 @@
+/* The summary of a solve: a short human table by default, one JSON object with
+   -summary_format json. Printed by rank 0. */
+#include "nemamorph/private/io.h"
+
+const char *const NMSummaryFormats[] = {"human", "json", "NMSummaryFormat", "NM_SUMMARY_", NULL};
+
+/*
+  NMSolveResultAnswer - the lowest converged minimum, or when no start converged the
+  lowest failed one (whose converged flag is false); NULL when there was no start.
+*/
+const NMMinimum *NMSolveResultAnswer(const NMSolveResult *res)
+{
+  if (res->nminima > 0) return &res->minima[0];
+  if (res->nfailed > 0) return &res->failed[0];
+  return NULL;
+}
+
+PetscErrorCode NMParamsJson(const NMParams *p, NMJson *js)
+{
+  PetscFunctionBeginUser;
+  nm_json_open(js, "parameters", '{');
+  nm_json_real(js, "kB", p->moduli.kB);
+  nm_json_real(js, "sigma", p->moduli.sigma);
+  nm_json_real(js, "k1", p->moduli.k1);
+  nm_json_real(js, "k2", p->moduli.k2);
+  nm_json_real(js, "k3", p->moduli.k3);
+  nm_json_string(js, "bc_slope", NMSlopeBCs[p->bc_slope]);
+  if (p->bc_slope == NM_SLOPE_CLAMPED) nm_json_real(js, "slope", p->slope);
+  nm_json_string(js, "bc_phase", NMPhaseBCs[p->bc_phase]);
+  if (p->bc_phase == NM_EDGE_PHASE_FIXED) nm_json_real(js, "phase_edge", p->phase_edge);
+  nm_json_string(js, "phase_mode", NMPhaseModes[p->phase_mode]);
+  if (p->phase_mode == NM_PHASE_PRESCRIBED) nm_json_real(js, "phase", p->phase);
+  nm_json_real(js, "gauge_margin", p->gauge_margin);
+  nm_json_close(js, '}');
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static void minimum_json(NMJson *js, const NMMinimum *m)
+{
+  nm_json_open(js, NULL, '{');
+  nm_json_real(js, "energy", m->energy);
+  nm_json_real(js, "apex_height", m->apex_height);
+  nm_json_real(js, "psi_center", m->psi_center);
+  nm_json_real(js, "psi_edge", m->psi_edge);
+  nm_json_real(js, "phi_core", m->phi_core);
+  nm_json_real(js, "max_abs_phi", m->max_abs_phi);
+  nm_json_string(js, "state", m->state);
+  nm_json_bool(js, "converged", m->converged);
+  nm_json_bool(js, "gauge_limited", m->gauge_limited);
+  nm_json_string(js, "tao_reason", TaoConvergedReasons[m->reason]);
+  nm_json_bool(js, "polished", m->polished);
+  if (m->polished) nm_json_string(js, "primary_reason", TaoConvergedReasons[m->primary_reason]);
+  nm_json_real(js, "gradient_norm", m->gnorm);
+  nm_json_int(js, "iterations", (long)m->iterations);
+  nm_json_string(js, "start", m->start);
+  nm_json_real(js, "solve_time", m->solve_time);
+  nm_json_close(js, '}');
+}
+
+static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
+{
+  const NMParams  *p = &prob->params;
+  const NMMinimum *best = NMSolveResultAnswer(res);
+  NMJson           js;
+
+  PetscFunctionBeginUser;
+  nm_json_begin(&js, PETSC_STDOUT);
+  nm_json_string(&js, "command", "solve");
+  nm_json_bool(&js, "converged", best && best->converged);
+  nm_json_real(&js, "energy", best ? best->energy : NAN);
+  nm_json_real(&js, "apex_height", best ? best->apex_height : NAN);
+  nm_json_real(&js, "psi_center", best ? best->psi_center : NAN);
+  nm_json_real(&js, "psi_edge", best ? best->psi_edge : NAN);
+  nm_json_real(&js, "phi_core", best ? best->phi_core : NAN);
+  nm_json_real(&js, "max_abs_phi", best ? best->max_abs_phi : NAN);
+  nm_json_bool(&js, "gauge_limited", best && best->gauge_limited);
+  nm_json_string(&js, "state", best ? best->state : "none");
+  nm_json_int(&js, "n", (long)p->n);
+  nm_json_string(&js, "grid", NMGridTypes[p->grid]);
+  nm_json_real(&js, "core_radius", p->core_radius);
+  nm_json_string(&js, "tao_type", res->tao_type);
+  nm_json_int(&js, "iterations", best ? (long)best->iterations : 0);
+  nm_json_int(&js, "starts", (long)res->nstarts);
+  nm_json_real(&js, "solve_time", res->solve_time);
+  PetscCall(NMParamsJson(p, &js));
+  nm_json_open(&js, "minima", '[');
+  for (PetscInt k = 0; k < res->nminima; k++) minimum_json(&js, &res->minima[k]);
+  nm_json_close(&js, ']');
+  nm_json_open(&js, "failed_starts", '[');
+  for (PetscInt k = 0; k < res->nfailed; k++) minimum_json(&js, &res->failed[k]);
+  nm_json_close(&js, ']');
+  nm_json_end(&js);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode minimum_row(MPI_Comm comm, PetscInt k, const NMMinimum *m)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(comm, "  %2" PetscInt_FMT "  %16.10f  %11.6f  %10.6f  %10.6f  %-28s %-5s %5" PetscInt_FMT "  %s%s\n", k, (double)m->energy, (double)m->apex_height, (double)m->psi_center, (double)m->psi_edge, m->state, m->converged ? "yes" : "NO",
+                        m->iterations, m->start, m->gauge_limited ? "  [gauge-limited]" : ""));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
+{
+  const NMParams  *p    = &prob->params;
+  const NMMinimum *best = NMSolveResultAnswer(res);
+  const MPI_Comm   comm = prob->comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(comm, "nemamorph solve: kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g\n", (double)p->moduli.kB, (double)p->moduli.sigma, (double)p->moduli.k1, (double)p->moduli.k2, (double)p->moduli.k3, (double)p->core_radius));
+  PetscCall(PetscPrintf(comm, "  grid %s, n %" PetscInt_FMT "; slope %s", NMGridTypes[p->grid], p->n, NMSlopeBCs[p->bc_slope]));
+  if (p->bc_slope == NM_SLOPE_CLAMPED) PetscCall(PetscPrintf(comm, " %g", (double)p->slope));
+  if (p->phase_mode == NM_PHASE_PRESCRIBED) PetscCall(PetscPrintf(comm, "; phase prescribed %g\n", (double)p->phase));
+  else if (p->bc_phase == NM_EDGE_PHASE_FIXED) PetscCall(PetscPrintf(comm, "; phase field, edge fixed %g\n", (double)p->phase_edge));
+  else PetscCall(PetscPrintf(comm, "; phase field, edge free\n"));
+  PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima, res->nfailed));
+  PetscCall(PetscPrintf(comm, "   #            energy  apex_height  psi_center    psi_edge  state                        conv.  iter  start\n"));
+  for (PetscInt k = 0; k < res->nminima; k++) PetscCall(minimum_row(comm, k, &res->minima[k]));
+  if (res->nfailed) {
+    PetscCall(PetscPrintf(comm, "  failed starts (not minima):\n"));
+    for (PetscInt k = 0; k < res->nfailed; k++) {
+      PetscCall(minimum_row(comm, k, &res->failed[k]));
+      PetscCall(PetscPrintf(comm, "      reason: %s\n", TaoConvergedReasons[res->failed[k].reason]));
+    }
+  }
+  if (!best) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
+  if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolveSummaryView - print what a multi-start solve found, on rank 0.
+*/
+PetscErrorCode NMSolveSummaryView(NMProblem prob, const NMSolveResult *res, NMSummaryFormat format)
+{
+  PetscMPIInt rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  if (format == NM_SUMMARY_HUMAN) PetscCall(summary_human(prob, res));
+  else if (rank == 0) PetscCall(summary_json(prob, res));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,244 @@
+/* The discrete energy of the P1/midpoint scheme, its gradient and its Hessian, all
+   from the pointwise density nm_density(). On cell i (nodes i, i+1) the density is
+   evaluated once, at the midpoint, with the averages of the nodal values and their
+   difference quotients; the core cap is added at node 0. */
+#include "nemamorph.h"
+
+static PetscLogEvent NM_EVENT_ENERGY, NM_EVENT_HESSIAN;
+
+PetscErrorCode NMRegisterLogEvents(void)
+{
+  static PetscBool registered = PETSC_FALSE;
+  PetscClassId     classid;
+
+  PetscFunctionBeginUser;
+  if (registered) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscClassIdRegister("nemamorph", &classid));
+  PetscCall(PetscLogEventRegister("NMEnergyGrad", classid, &NM_EVENT_ENERGY));
+  PetscCall(PetscLogEventRegister("NMHessian", classid, &NM_EVENT_HESSIAN));
+  registered = PETSC_TRUE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Number of element unknowns: (phi_i, psi_i, phi_{i+1}, psi_{i+1}). */
+#define NM_ELEM 4
+
+typedef struct {
+  PetscReal width;  /* cell width in the grid coordinate */
+  NMMetric  metric; /* radius and dr/dx at the midpoint */
+} NMCell;
+
+static NMCell cell_geometry(const NMProblem prob, PetscInt i)
+{
+  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
+  NMCell          cell;
+
+  cell.width         = prob->x[i + 1] - prob->x[i];
+  cell.metric.r      = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
+  cell.metric.drdx   = prob->params.grid == NM_GRID_LOG ? cell.metric.r : 1.0;
+  return cell;
+}
+
+/* The linear map from the element unknowns to the density arguments:
+   args = A elem, with rows (phi, dphi/dx, psi, dpsi/dx). */
+static void cell_map(PetscReal width, PetscReal A[NM_NARG][NM_ELEM])
+{
+  const PetscReal inv = 1.0 / width;
+
+  PetscMemzero(A, sizeof(PetscReal) * NM_NARG * NM_ELEM);
+  A[NM_ARG_PHI][0] = A[NM_ARG_PHI][2] = 0.5;
+  A[NM_ARG_DPHI][0]                   = -inv;
+  A[NM_ARG_DPHI][2]                   = inv;
+  A[NM_ARG_PSI][1] = A[NM_ARG_PSI][3] = 0.5;
+  A[NM_ARG_DPSI][1]                   = -inv;
+  A[NM_ARG_DPSI][3]                   = inv;
+}
+
+/* Energy of one cell, 2 pi width g(midpoint); with order >= 1 its gradient and with
+   order >= 2 its Hessian in the element unknowns. */
+static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNode *left, const NMNode *right, int order, PetscReal elem_grad[NM_ELEM], PetscReal elem_hess[NM_ELEM * NM_ELEM])
+{
+  const PetscReal weight = 2.0 * PETSC_PI * cell->width;
+  PetscReal       A[NM_NARG][NM_ELEM], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
+  PetscReal       g;
+
+  u[NM_ARG_PHI]  = 0.5 * (left->phi + right->phi);
+  u[NM_ARG_DPHI] = (right->phi - left->phi) / cell->width;
+  u[NM_ARG_PSI]  = 0.5 * (left->psi + right->psi);
+  u[NM_ARG_DPSI] = (right->psi - left->psi) / cell->width;
+  g              = nm_density(mod, cell->metric, u, order, grad, hess, NULL);
+  if (order < 1) return weight * g;
+  cell_map(cell->width, A);
+  for (int a = 0; a < NM_ELEM; a++) {
+    elem_grad[a] = 0.0;
+    for (int k = 0; k < NM_NARG; k++) elem_grad[a] += weight * A[k][a] * grad[k];
+  }
+  if (order < 2) return weight * g;
+  for (int a = 0; a < NM_ELEM; a++)
+    for (int b = 0; b < NM_ELEM; b++) {
+      PetscReal s = 0.0;
+      for (int k = 0; k < NM_NARG; k++)
+        for (int l = 0; l < NM_NARG; l++) s += A[k][a] * hess[k * NM_NARG + l] * A[l][b];
+      elem_hess[a * NM_ELEM + b] = weight * s;
+    }
+  return weight * g;
+}
+
+/* Cells this rank evaluates: those whose left node it owns. */
+static PetscErrorCode local_cells(NMProblem prob, PetscInt *first, PetscInt *end)
+{
+  PetscInt xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  *first = xs;
+  *end   = PetscMin(xs + xm, prob->params.n);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscBool owns_core_node(NMProblem prob)
+{
+  PetscInt xs;
+
+  DMDAGetCorners(prob->da, &xs, NULL, NULL, NULL, NULL, NULL);
+  return (PetscBool)(xs == 0);
+}
+
+/*
+  NMProblemEnergy - the discrete energy F(X) and, when G is not NULL, its gradient.
+
+  Collective. Returns PETSC_INFINITY when a tangent angle leaves the Monge gauge
+  (|phi| >= pi/2), so that line searches back off.
+*/
+PetscErrorCode NMProblemEnergy(NMProblem prob, Vec X, PetscReal *energy, Vec G)
+{
+  const NMModuli *mod   = &prob->params.moduli;
+  const int       order = G ? 1 : 0;
+  const NMNode   *x;
+  NMNode         *g = NULL;
+  PetscInt        first = 0, end = 0;
+  PetscReal       local = 0.0, elem_grad[NM_ELEM];
+  PetscBool       in_domain = PETSC_TRUE;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(NM_EVENT_ENERGY, X, G, 0, 0));
+  PetscCall(DMGlobalToLocal(prob->da, X, INSERT_VALUES, prob->local_x));
+  PetscCall(DMDAVecGetArrayRead(prob->da, prob->local_x, &x));
+  if (G) {
+    PetscCall(VecSet(prob->local_g, 0.0));
+    PetscCall(DMDAVecGetArray(prob->da, prob->local_g, &g));
+  }
+  PetscCall(local_cells(prob, &first, &end));
+  for (PetscInt i = first; i < end && in_domain; i++) {
+    const NMCell cell = cell_geometry(prob, i);
+    if (PetscAbsReal(x[i].phi) >= PETSC_PI / 2 || PetscAbsReal(x[i + 1].phi) >= PETSC_PI / 2) {
+      in_domain = PETSC_FALSE;
+      break;
+    }
+    local += cell_energy(mod, &cell, &x[i], &x[i + 1], order, elem_grad, NULL);
+    if (G) {
+      g[i].phi += elem_grad[0];
+      g[i].psi += elem_grad[1];
+      g[i + 1].phi += elem_grad[2];
+      g[i + 1].psi += elem_grad[3];
+    }
+  }
+  if (in_domain && owns_core_node(prob)) {
+    PetscReal d1;
+    local += nm_core_energy(mod, prob->params.core_radius, x[0].phi, &d1, NULL);
+    if (G) g[0].phi += d1;
+  }
+  if (!in_domain) local = PETSC_INFINITY;
+  PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
+  if (G) {
+    PetscCall(DMDAVecRestoreArray(prob->da, prob->local_g, &g));
+    PetscCall(VecSet(G, 0.0));
+    PetscCall(DMLocalToGlobal(prob->da, prob->local_g, ADD_VALUES, G));
+  }
+  PetscCall(MPIU_Allreduce(&local, energy, 1, MPIU_REAL, MPIU_SUM, prob->comm));
+  PetscCall(PetscLogEventEnd(NM_EVENT_ENERGY, X, G, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemHessian - assemble the exact Hessian of the discrete energy at X into H
+  (block tridiagonal, 2x2 blocks, from DMCreateMatrix).
+*/
+PetscErrorCode NMProblemHessian(NMProblem prob, Vec X, Mat H)
+{
+  const NMModuli *mod = &prob->params.moduli;
+  const NMNode   *x;
+  PetscInt        first = 0, end = 0;
+  PetscReal       elem_grad[NM_ELEM], elem_hess[NM_ELEM * NM_ELEM];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(NM_EVENT_HESSIAN, X, H, 0, 0));
+  PetscCall(MatZeroEntries(H));
+  PetscCall(DMGlobalToLocal(prob->da, X, INSERT_VALUES, prob->local_x));
+  PetscCall(DMDAVecGetArrayRead(prob->da, prob->local_x, &x));
+  PetscCall(local_cells(prob, &first, &end));
+  for (PetscInt i = first; i < end; i++) {
+    const NMCell cell = cell_geometry(prob, i);
+    MatStencil   nodes[2];
+
+    cell_energy(mod, &cell, &x[i], &x[i + 1], 2, elem_grad, elem_hess);
+    nodes[0].i = i;
+    nodes[1].i = i + 1;
+    PetscCall(MatSetValuesBlockedStencil(H, 2, nodes, 2, nodes, elem_hess, ADD_VALUES));
+  }
+  if (owns_core_node(prob)) {
+    PetscReal  d2;
+    MatStencil core = {0};
+
+    nm_core_energy(mod, prob->params.core_radius, x[0].phi, NULL, &d2);
+    core.i = 0;
+    core.c = 0;
+    PetscCall(MatSetValuesStencil(H, 1, &core, 1, &core, &d2, ADD_VALUES));
+  }
+  PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
+  PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  PetscCall(PetscLogEventEnd(NM_EVENT_HESSIAN, X, H, 0, 0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode tao_objective_gradient(Tao tao, Vec X, PetscReal *f, Vec G, void *ctx)
+{
+  PetscFunctionBeginUser;
+  (void)tao;
+  PetscCall(NMProblemEnergy((NMProblem)ctx, X, f, G));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode tao_objective(Tao tao, Vec X, PetscReal *f, void *ctx)
+{
+  PetscFunctionBeginUser;
+  (void)tao;
+  PetscCall(NMProblemEnergy((NMProblem)ctx, X, f, NULL));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode tao_hessian(Tao tao, Vec X, Mat H, Mat P, void *ctx)
+{
+  PetscFunctionBeginUser;
+  (void)tao;
+  PetscCall(NMProblemHessian((NMProblem)ctx, X, P));
+  if (H != P) {
+    PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemSetTaoCallbacks - objective, gradient, Hessian and bounds of the problem on a Tao.
+*/
+PetscErrorCode NMProblemSetTaoCallbacks(NMProblem prob, Tao tao)
+{
+  PetscFunctionBeginUser;
+  PetscCall(TaoSetObjective(tao, tao_objective, prob));
+  PetscCall(TaoSetObjectiveAndGradient(tao, NULL, tao_objective_gradient, prob));
+  PetscCall(TaoSetHessian(tao, prob->hessian, prob->hessian, tao_hessian, prob));
+  PetscCall(TaoSetVariableBounds(tao, prob->lower, prob->upper));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

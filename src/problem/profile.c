@@ -1,0 +1,85 @@
+/* NMProfile: a state gathered on every rank with its derived fields: the height by
+   quadrature of tan(phi), the apex with the core cap, curvatures and energy terms. */
+#include "nemamorph.h"
+
+static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
+{
+  VecScatter         scatter;
+  Vec                all;
+  const PetscScalar *a;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecScatterCreateToAll(X, &scatter, &all));
+  PetscCall(VecScatterBegin(scatter, X, all, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(scatter, X, all, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecGetArrayRead(all, &a));
+  for (PetscInt i = 0; i <= prof->n; i++) {
+    prof->phi[i] = PetscRealPart(a[2 * i]);
+    prof->psi[i] = PetscRealPart(a[2 * i + 1]);
+  }
+  PetscCall(VecRestoreArrayRead(all, &a));
+  PetscCall(VecScatterDestroy(&scatter));
+  PetscCall(VecDestroy(&all));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Midpoint radius and dr/dx of cell i, as the energy uses them. */
+static NMMetric cell_metric(NMProblem prob, PetscInt i, PetscReal *width)
+{
+  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
+  NMMetric        met;
+
+  *width   = prob->x[i + 1] - prob->x[i];
+  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
+  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
+  return met;
+}
+
+/*
+  NMProfileCompute - gather X and compute the derived fields on every rank.
+
+  Collective. Free with NMProfileDestroy().
+*/
+PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
+{
+  const PetscInt  n   = prob->params.n;
+  const NMModuli *mod = &prob->params.moduli;
+
+  PetscFunctionBeginUser;
+  prof->n = n;
+  PetscCall(PetscMalloc4(n + 1, &prof->r, n + 1, &prof->phi, n + 1, &prof->psi, n + 1, &prof->zeta));
+  PetscCall(PetscMalloc2(n, &prof->r_mid, n, &prof->terms));
+  PetscCall(PetscArraycpy(prof->r, prob->r, n + 1));
+  PetscCall(gather_fields(prob, X, prof));
+  prof->zeta[n]     = 0.0;
+  prof->max_abs_phi = PetscAbsReal(prof->phi[n]);
+  for (PetscInt i = n - 1; i >= 0; i--) {
+    PetscReal      width;
+    const NMMetric met = cell_metric(prob, i, &width);
+    PetscReal      u[NM_NARG];
+
+    u[NM_ARG_PHI]  = 0.5 * (prof->phi[i] + prof->phi[i + 1]);
+    u[NM_ARG_DPHI] = (prof->phi[i + 1] - prof->phi[i]) / width;
+    u[NM_ARG_PSI]  = 0.5 * (prof->psi[i] + prof->psi[i + 1]);
+    u[NM_ARG_DPSI] = (prof->psi[i + 1] - prof->psi[i]) / width;
+    (void)nm_density(mod, met, u, 0, NULL, NULL, &prof->terms[i]);
+    prof->r_mid[i]    = met.r;
+    /* zeta(r) = -integral_r^1 tan(phi) dr, midpoint rule in the grid coordinate */
+    prof->zeta[i]     = prof->zeta[i + 1] - width * met.drdx * PetscTanReal(u[NM_ARG_PHI]);
+    prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(prof->phi[i]));
+  }
+  prof->phi_core    = prof->phi[0];
+  prof->psi_center  = prof->psi[0];
+  prof->psi_edge    = prof->psi[n];
+  prof->apex_height = prof->zeta[0] - nm_cap_height(prob->params.core_radius, prof->phi[0]);
+  prof->core_energy = nm_core_energy(mod, prob->params.core_radius, prof->phi[0], NULL, NULL);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode NMProfileDestroy(NMProfile *prof)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree4(prof->r, prof->phi, prof->psi, prof->zeta));
+  PetscCall(PetscFree2(prof->r_mid, prof->terms));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,111 @@
+/* The documented set of starting states of a multi-start solve: tangent-angle
+   profiles (flat, cone, dome, pointy, inverted) crossed with uniform phases. */
+#include "nemamorph/private/solve.h"
+
+/* Tangent angle (radians) at the core of the perturbed flat start. */
+#define NM_FLAT_START_PERTURBATION 1e-3
+
+const char *const NMStartShapes[] = {"flat", "cone", "dome", "pointy", "inverted", "NMStartShape", "NM_START_", NULL};
+
+/* Tangent angle of a start at s = (r - Delta)/(1 - Delta) in [0, 1], for an amplitude a > 0
+   and a sign: negative phi makes the apex point up (zeta(0) > 0). */
+static PetscReal start_phi(NMStartShape shape, PetscReal s, PetscReal a)
+{
+  switch (shape) {
+  case NM_START_FLAT:
+    /* a small pointy perturbation, so that an unstable flat state is left */
+    return NM_FLAT_START_PERTURBATION * (1.0 - s);
+  case NM_START_CONE:
+    return a;
+  case NM_START_DOME:
+    return a * s;
+  case NM_START_POINTY:
+    return a * (1.0 - s);
+  case NM_START_INVERTED:
+    return a * PetscCosReal(PETSC_PI * s);
+  }
+  return 0.0;
+}
+
+/*
+  NMStartFill - the start (shape, sign, phase) as a state in X, projected into the bounds.
+*/
+PetscErrorCode NMStartFill(NMProblem prob, const NMStart *start, Vec X)
+{
+  const NMParams *p = &prob->params;
+  NMNode         *x;
+  PetscInt        xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    const PetscReal s = (prob->r[i] - p->core_radius) / (1.0 - p->core_radius);
+    x[i].phi          = -start->sign * start_phi(start->shape, s, start->amplitude);
+    x[i].psi          = start->phase;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemProject(prob, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* "cone+/0.8" and the like. */
+PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(name, len, "%s%s/psi=%.3g", NMStartShapes[start->shape], start->shape == NM_START_FLAT ? "" : (start->sign > 0 ? "+" : "-"), (double)start->phase));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMStartListFromOptions - the starts of a multi-start solve from -starts, -start_phases
+  and -start_amplitude. With the reflection symmetry only apex-up starts are made.
+*/
+PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt *nstarts)
+{
+  const NMParams *p = &prob->params;
+  NMStartShape    shapes[16];
+  PetscReal       phases[16], amplitude = 1.0;
+  PetscInt        nshapes = 16, nphases = 16, count = 0;
+  PetscBool       set_shapes, set_phases;
+
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(prob->comm, NULL, "nemamorph multi-start", "");
+  PetscCall(PetscOptionsEnumArray("-starts", "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted", "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
+  PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
+  PetscCall(PetscOptionsReal("-start_amplitude", "Tangent-angle amplitude of the non-flat starts (radians)", "", amplitude, &amplitude, NULL));
+  PetscOptionsEnd();
+  if (!set_shapes) {
+    nshapes = 5;
+    for (PetscInt k = 0; k < nshapes; k++) shapes[k] = (NMStartShape)k;
+  }
+  if (!set_phases) {
+    nphases   = 3;
+    phases[0] = 0.0;
+    phases[1] = 0.8;
+    phases[2] = 1.5;
+  }
+  PetscCheck(nshapes > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
+  PetscCheck(nphases > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
+  PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);
+  for (PetscInt k = 0; k < nphases; k++)
+    PetscCheck(!PetscIsInfOrNanReal(phases[k]) && phases[k] >= 0.0 && phases[k] <= PETSC_PI / 2, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_phases: each phase must lie in [0, pi/2] (got %g)", (double)phases[k]);
+  /* a prescribed phase makes every phase of a start the same */
+  if (p->phase_mode == NM_PHASE_PRESCRIBED) {
+    nphases   = 1;
+    phases[0] = p->phase;
+  }
+  PetscCall(PetscMalloc1(2 * nshapes * nphases, starts));
+  for (PetscInt a = 0; a < nshapes; a++)
+    for (PetscInt b = 0; b < nphases; b++)
+      for (PetscInt sign = 1; sign >= -1; sign -= 2) {
+        if (sign < 0 && (shapes[a] == NM_START_FLAT || NMParamsReflectionSymmetric(p))) continue;
+        (*starts)[count].shape     = shapes[a];
+        (*starts)[count].sign      = (PetscReal)sign;
+        (*starts)[count].phase     = phases[b];
+        (*starts)[count].amplitude = amplitude;
+        count++;
+      }
+  *nstarts = count;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
