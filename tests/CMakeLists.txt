@@ -1,1 +1,19 @@
-# tests
+find_program(NM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(NM_MPIEXEC mpiexec REQUIRED)
+set(NM_EXE $<TARGET_FILE:nemamorph_exe>)
+
+add_executable(test_density test_density.c)
+target_include_directories(test_density PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_density PRIVATE nemamorph_model)
+add_test(NAME density COMMAND test_density)
+
+add_executable(test_analytic test_analytic.c)
+target_link_libraries(test_analytic PRIVATE nemamorph_model)
+add_test(NAME analytic COMMAND test_analytic)
+
+add_executable(test_discrete test_discrete.c)
+target_include_directories(test_discrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_discrete PRIVATE nemamorph)
+add_test(NAME discrete COMMAND test_discrete)
+
+set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 120)

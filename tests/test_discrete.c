@@ -1,0 +1,164 @@
+/* The discrete energy: Taylor tests of the assembled gradient and Hessian at random,
+   non-symmetric fields on both grids, and flat-disc and exact-cone energies against
+   the closed forms of model.md with errors that shrink like n^-2. */
+#include "nemamorph.h"
+#include "nemamorph/analytic.h"
+#include "nm_test.h"
+
+static PetscErrorCode make_problem(NMGridType grid, PetscInt n, NMProblem *prob)
+{
+  NMParams p;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&p));
+  p.moduli = (NMModuli){0.1, 0.1, 0.5, 0.1, 0.4};
+  p.grid   = grid;
+  p.n      = n;
+  PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* observed orders of the first- and second-order Taylor remainders of F at X along D */
+static PetscErrorCode taylor_orders(NMProblem prob, Vec X, Vec D, PetscReal eps, PetscReal order[2])
+{
+  Vec       G, Y, HD;
+  PetscReal F0, F1, dg, dHd, rem[2][2];
+
+  PetscFunctionBeginUser;
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(VecDuplicate(X, &Y));
+  PetscCall(VecDuplicate(X, &HD));
+  PetscCall(NMProblemEnergy(prob, X, &F0, G));
+  PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  PetscCall(VecDot(G, D, &dg));
+  PetscCall(MatMult(prob->hessian, D, HD));
+  PetscCall(VecDot(HD, D, &dHd));
+  for (int k = 0; k < 2; k++) {
+    const PetscReal e = eps / (1 << k);
+    PetscCall(VecWAXPY(Y, e, D, X));
+    PetscCall(NMProblemEnergy(prob, Y, &F1, NULL));
+    rem[0][k] = PetscAbsReal(F1 - F0 - e * dg);
+    rem[1][k] = PetscAbsReal(F1 - F0 - e * dg - 0.5 * e * e * dHd);
+  }
+  order[0] = PetscLog2Real(rem[0][0] / rem[0][1]);
+  order[1] = PetscLog2Real(rem[1][0] / rem[1][1]);
+  PetscCall(VecDestroy(&G));
+  PetscCall(VecDestroy(&Y));
+  PetscCall(VecDestroy(&HD));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode taylor_tests(void)
+{
+  PetscRandom rnd;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
+  PetscCall(PetscRandomSetSeed(rnd, 20261212));
+  PetscCall(PetscRandomSeed(rnd));
+  for (int grid = 0; grid < 2; grid++) {
+    NMProblem prob;
+    Vec       X, D;
+    NMNode   *x;
+    PetscInt  xs, xm;
+    PetscReal order[2];
+    char      what[96];
+
+    PetscCall(make_problem((NMGridType)grid, 60, &prob));
+    PetscCall(DMCreateGlobalVector(prob->da, &X));
+    PetscCall(VecDuplicate(X, &D));
+    PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+    PetscCall(DMDAVecGetArray(prob->da, X, &x));
+    for (PetscInt i = xs; i < xs + xm; i++) {
+      PetscReal a, b;
+      PetscCall(PetscRandomGetValueReal(rnd, &a));
+      PetscCall(PetscRandomGetValueReal(rnd, &b));
+      x[i].phi = 0.3 - 1.2 * a * prob->r[i]; /* no reflection symmetry, phi of both signs */
+      x[i].psi = 0.1 + 1.3 * b;
+    }
+    PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+    PetscCall(VecSetRandom(D, rnd));
+    PetscCall(VecShift(D, -0.5));
+    PetscCall(taylor_orders(prob, X, D, 1e-3, order));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid: gradient Taylor remainder order", NMGridTypes[grid]));
+    nm_check_range(what, order[0], 1.9, 2.1);
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid: Hessian Taylor remainder order", NMGridTypes[grid]));
+    nm_check_range(what, order[1], 2.9, 3.1);
+    PetscCall(VecDestroy(&X));
+    PetscCall(VecDestroy(&D));
+    PetscCall(NMProblemDestroy(&prob));
+  }
+  PetscCall(PetscRandomDestroy(&rnd));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* F of uniform fields phi, psi on an n-cell grid */
+static PetscErrorCode uniform_energy(NMGridType grid, PetscInt n, PetscReal phi, PetscReal psi, PetscReal *F)
+{
+  NMProblem prob;
+  Vec       X;
+  NMNode   *x;
+  PetscInt  xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(make_problem(grid, n, &prob));
+  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    x[i].phi = phi;
+    x[i].psi = psi;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemEnergy(prob, X, F, NULL));
+  PetscCall(VecDestroy(&X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* errors at n, 2n, 4n against `exact`: the finest error is small and the observed
+   order between the two finest grids is 2 */
+static PetscErrorCode closed_form_study(const char *name, NMGridType grid, PetscInt n0, PetscReal phi, PetscReal psi, PetscReal exact)
+{
+  PetscReal err[3];
+  char      what[128];
+
+  PetscFunctionBeginUser;
+  for (int k = 0; k < 3; k++) {
+    PetscReal F;
+    PetscCall(uniform_energy(grid, n0 << k, phi, psi, &F));
+    err[k] = PetscAbsReal(F - exact) / exact;
+  }
+  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid: relative error at n = %d", name, NMGridTypes[grid], (int)(n0 << 2)));
+  nm_check_range(what, err[2], 0.0, 1e-4);
+  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid: observed order n = %d..%d", name, NMGridTypes[grid], (int)(n0 << 1), (int)(n0 << 2)));
+  nm_check_range(what, PetscLog2Real(err[1] / err[2]), 1.8, 2.2);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode closed_form_tests(void)
+{
+  const NMAnModuli mod   = {0.1, 0.1, 0.5, 0.1, 0.4};
+  const PetscReal  delta = 0.01, slope = 1.7, spiral = 0.6;
+  const PetscInt   n0[2] = {100, 400}; /* the uniform grid must resolve the core, h << Delta */
+
+  PetscFunctionBeginUser;
+  for (int grid = 0; grid < 2; grid++) {
+    PetscCall(closed_form_study("flat aster", (NMGridType)grid, n0[grid], 0.0, 0.0, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, 0.0)));
+    PetscCall(closed_form_study("flat vortex", (NMGridType)grid, n0[grid], 0.0, PETSC_PI / 2, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, PETSC_PI / 2)));
+    PetscCall(closed_form_study("flat spiral psi = 0.6", (NMGridType)grid, n0[grid], 0.0, spiral, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, spiral)));
+    /* apex up: phi = -atan(slope) */
+    PetscCall(closed_form_study("exact cone m = 1.7, psi = 0.6", (NMGridType)grid, n0[grid], -PetscAtanReal(slope), spiral, nm_an_cone_total_energy(&mod, delta, spiral, slope)));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(NMRegisterLogEvents());
+  PetscCall(taylor_tests());
+  PetscCall(closed_form_tests());
+  PetscCall(PetscFinalize());
+  return nm_test_finish();
+}
