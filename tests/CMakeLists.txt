@@ -17,3 +17,10 @@ target_link_libraries(test_discrete PRIVATE nemamorph)
 add_test(NAME discrete COMMAND test_discrete)
 
 set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 120)
+
+add_test(NAME reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_reference.py ${NM_EXE})
+set_tests_properties(reference PROPERTIES LABELS "reference" TIMEOUT 300)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
