@@ -10,6 +10,7 @@ typedef struct {
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
 {
   PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(opt, sizeof(*opt)));
   opt->format = NM_SUMMARY_HUMAN;
   PetscOptionsBegin(comm, NULL, "nemamorph solve output", "");
   PetscCall(PetscOptionsEnum("-summary_format", "Summary on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));

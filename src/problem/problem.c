@@ -77,6 +77,11 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &p->da));
   PetscCall(DMSetFromOptions(p->da));
   PetscCall(DMSetUp(p->da));
+  {
+    PetscInt nodes;
+    PetscCall(DMDAGetInfo(p->da, NULL, &nodes, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+    PetscCheck(nodes == params->n + 1, comm, PETSC_ERR_USER_INPUT, "Option -da_grid_x (or -da_refine) changed the number of nodes to %" PetscInt_FMT "; set the grid with -n instead", nodes);
+  }
   PetscCall(DMDASetFieldName(p->da, 0, "phi"));
   PetscCall(DMDASetFieldName(p->da, 1, "psi"));
   PetscCall(DMCreateMatrix(p->da, &p->hessian));

@@ -158,6 +158,16 @@ static PetscErrorCode keep_distinct(NMSolveResult *res, NMMinimum *m)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscErrorCode polish_from_options(NMProblem prob, PetscBool *polish)
+{
+  PetscFunctionBeginUser;
+  *polish = PETSC_TRUE;
+  PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
+  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", *polish, polish, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMSolveOptionsView - read (and so, with -help, list) the multi-start and TAO options
   without solving.
@@ -170,8 +180,11 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   Vec      X;
 
   PetscFunctionBeginUser;
+  PetscBool polish;
+
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
+  PetscCall(polish_from_options(prob, &polish));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &tao));
   PetscCall(TaoDestroy(&tao));
@@ -205,10 +218,7 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   PetscCall(TaoGetType(probe, &type));
   PetscCall(PetscStrncpy(res->tao_type, type, sizeof(res->tao_type)));
   PetscCall(TaoDestroy(&probe));
-  res->polish = PETSC_TRUE;
-  PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
-  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", res->polish, &res->polish, NULL));
-  PetscOptionsEnd();
+  PetscCall(polish_from_options(prob, &res->polish));
   PetscCall(VecDestroy(&X));
   PetscCall(PetscTime(&t0));
   for (PetscInt s = 0; s < res->nstarts; s++) {

@@ -64,8 +64,8 @@ PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
 PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt *nstarts)
 {
   const NMParams *p = &prob->params;
-  NMStartShape    shapes[16];
-  PetscReal       phases[16], amplitude = 1.0;
+  NMStartShape    shapes[16] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
+  PetscReal       phases[16] = {0.0, 0.8, 1.5}, amplitude = 1.0;
   PetscInt        nshapes = 16, nphases = 16, count = 0;
   PetscBool       set_shapes, set_phases;
 
@@ -75,16 +75,8 @@ PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt
   PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
   PetscCall(PetscOptionsReal("-start_amplitude", "Tangent-angle amplitude of the non-flat starts (radians)", "", amplitude, &amplitude, NULL));
   PetscOptionsEnd();
-  if (!set_shapes) {
-    nshapes = 5;
-    for (PetscInt k = 0; k < nshapes; k++) shapes[k] = (NMStartShape)k;
-  }
-  if (!set_phases) {
-    nphases   = 3;
-    phases[0] = 0.0;
-    phases[1] = 0.8;
-    phases[2] = 1.5;
-  }
+  if (!set_shapes) nshapes = 5;
+  if (!set_phases) nphases = 3;
   PetscCheck(nshapes > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
   PetscCheck(nphases > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
   PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);
