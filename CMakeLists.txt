@@ -30,16 +30,17 @@ target_compile_definitions(nemamorph_model PRIVATE _DEFAULT_SOURCE)
 set_target_properties(nemamorph_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(nemamorph_model PUBLIC m)
 
-add_library(nemamorph
-  src/problem/params.c src/problem/problem.c src/problem/energy.c src/problem/profile.c
-  src/solve/starts.c src/solve/label.c src/solve/multistart.c
-  src/io/json.c src/io/summary.c src/io/hdf5.c)
+# Every C file of these directories belongs to the library (new files are picked up).
+file(GLOB NM_LIBRARY_SOURCES CONFIGURE_DEPENDS
+  src/problem/*.c src/solve/*.c src/stability/*.c src/sweep/*.c src/io/*.c)
+add_library(nemamorph ${NM_LIBRARY_SOURCES})
 target_include_directories(nemamorph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(nemamorph PRIVATE ${NM_WARNINGS})
 target_compile_definitions(nemamorph PUBLIC _POSIX_C_SOURCE=200809L)
 target_link_libraries(nemamorph PUBLIC nemamorph_model PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C m)
 
-add_executable(nemamorph_exe src/cli/main.c src/cli/solve.c)
+file(GLOB NM_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
+add_executable(nemamorph_exe ${NM_CLI_SOURCES})
 set_target_properties(nemamorph_exe PROPERTIES OUTPUT_NAME nemamorph)
 target_compile_options(nemamorph_exe PRIVATE ${NM_WARNINGS})
 target_link_libraries(nemamorph_exe PRIVATE nemamorph)
