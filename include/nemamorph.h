@@ -50,6 +50,7 @@ typedef struct {
 
 PETSC_EXTERN PetscErrorCode NMParamsSetDefaults(NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsSetFromOptions(MPI_Comm, NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm, PetscBool, NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsValidate(const NMParams *);
 PETSC_EXTERN PetscBool      NMParamsReflectionSymmetric(const NMParams *);
 PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);

@@ -5,5 +5,6 @@
 #include "nemamorph/private/io.h"
 
 PetscErrorCode NMCommandSolve(MPI_Comm);
+PetscErrorCode NMCommandStability(MPI_Comm);
 
 #endif

@@ -2,12 +2,15 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <slepcsys.h>
+
 #include "commands.h"
 
 static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid membrane with a +1 defect\n"
                            "  (Pearce, Thibault, Chaboche, Blanch-Mercader, \"Passive defect driven morphogenesis in nematic membranes\").\n\n"
                            "Usage: nemamorph [command] [options]\n"
                            "  solve      minimize from a set of starts, report the distinct minima (the default command)\n"
+                           "  stability  Hessian spectrum of the flat state (or of a solved one) and its verdict\n"
                            "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
 
 /* The user errors reported as one line "nemamorph: error: <message>"; every other
@@ -55,17 +58,30 @@ static const char *command_name(int argc, char **argv)
   return (argc > 1 && argv[1][0] != '-') ? argv[1] : "solve";
 }
 
+static const struct {
+  const char *name;
+  PetscErrorCode (*run)(MPI_Comm);
+} commands[] = {
+  {"solve",     NMCommandSolve    },
+  {"stability", NMCommandStability},
+};
+
 static PetscErrorCode run(int argc, char **argv)
 {
   const char *name = command_name(argc, argv);
-  PetscBool   is_solve;
+  PetscBool   match;
 
   PetscFunctionBeginUser;
   PetscCall(NMRegisterLogEvents());
-  PetscCall(PetscStrcmp(name, "solve", &is_solve));
-  PetscCheck(is_solve, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve", name);
-  PetscCall(NMCommandSolve(PETSC_COMM_WORLD));
-  PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMStabilityInitialize());
+  for (size_t k = 0; k < sizeof(commands) / sizeof(commands[0]); k++) {
+    PetscCall(PetscStrcmp(name, commands[k].name, &match));
+    if (match) {
+      PetscCall(commands[k].run(PETSC_COMM_WORLD));
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  }
+  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability", name);
 }
 
 int main(int argc, char **argv)
@@ -73,10 +89,10 @@ int main(int argc, char **argv)
   PetscErrorCode code;
 
   if (check_options_files(argc, argv)) return 1;
-  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(error_handler, NULL));
   code = run(argc, argv);
   PetscCall(PetscPopErrorHandler());
-  PetscCall(PetscFinalize());
+  PetscCall(SlepcFinalize());
   return code ? 1 : 0;
 }

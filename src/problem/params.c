@@ -123,6 +123,18 @@ static PetscErrorCode read_moduli(NMParams *p, PetscOptionItems *PetscOptionsObj
 */
 PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
 {
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_FALSE, p));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsSetFromOptionsFor - as NMParamsSetFromOptions(); with flat_phase, -phase is
+  also accepted with -phase_mode field, where it names the uniform phase of the flat
+  state whose stability is asked for.
+*/
+PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NMParams *p)
+{
   PetscBool set_slope, set_phase_edge, set_phase;
 
   PetscFunctionBeginUser;
@@ -136,12 +148,12 @@ PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
   PetscCall(PetscOptionsEnum("-bc_phase", "Director phase at r = 1: free (natural) or fixed to -phase_edge", "", NMPhaseBCs, (PetscEnum)p->bc_phase, (PetscEnum *)&p->bc_phase, NULL));
   PetscCall(PetscOptionsReal("-phase_edge", "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", "", p->phase_edge, &p->phase_edge, &set_phase_edge));
   PetscCall(PetscOptionsEnum("-phase_mode", "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", "", NMPhaseModes, (PetscEnum)p->phase_mode, (PetscEnum *)&p->phase_mode, NULL));
-  PetscCall(PetscOptionsReal("-phase", "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed)", "", p->phase, &p->phase, &set_phase));
+  PetscCall(PetscOptionsReal("-phase", "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", "", p->phase, &p->phase, &set_phase));
   PetscCall(PetscOptionsReal("-gauge_margin", "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", "", p->gauge_margin, &p->gauge_margin, NULL));
   PetscOptionsEnd();
   PetscCall(check_requires(comm, "-slope", set_slope, p->bc_slope == NM_SLOPE_CLAMPED, "-bc_slope clamped"));
   PetscCall(check_requires(comm, "-phase_edge", set_phase_edge, p->bc_phase == NM_EDGE_PHASE_FIXED, "-bc_phase fixed"));
-  PetscCall(check_requires(comm, "-phase", set_phase, p->phase_mode == NM_PHASE_PRESCRIBED, "-phase_mode prescribed"));
+  PetscCall(check_requires(comm, "-phase", set_phase, flat_phase || p->phase_mode == NM_PHASE_PRESCRIBED, "-phase_mode prescribed"));
   PetscCall(NMParamsValidate(p));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "nemamorph.h"
+#include "nemamorph/stability.h"
 
 typedef enum { NM_SUMMARY_HUMAN, NM_SUMMARY_JSON } NMSummaryFormat;
 PETSC_EXTERN const char *const NMSummaryFormats[];
@@ -28,6 +29,9 @@ PETSC_EXTERN void nm_json_end(NMJson *);
 PETSC_EXTERN PetscErrorCode NMParamsJson(const NMParams *, NMJson *);
 PETSC_EXTERN PetscErrorCode NMSolveSummaryView(NMProblem, const NMSolveResult *, NMSummaryFormat);
 PETSC_EXTERN const NMMinimum *NMSolveResultAnswer(const NMSolveResult *);
+
+PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
+PETSC_EXTERN PetscErrorCode NMSpectrumView(MPI_Comm, const NMSpectrum *);
 
 PETSC_EXTERN PetscErrorCode NMOutputCheckWritable(MPI_Comm, const char *option, const char *path);
 PETSC_EXTERN PetscErrorCode NMSolveWriteHDF5(NMProblem, const NMSolveResult *, const char *path);

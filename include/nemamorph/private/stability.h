@@ -1,0 +1,9 @@
+/* Private declarations of the stability module. */
+#ifndef NEMAMORPH_PRIVATE_STABILITY_H
+#define NEMAMORPH_PRIVATE_STABILITY_H
+
+#include "nemamorph/stability.h"
+
+PETSC_EXTERN PetscErrorCode NMPencilCountBelow(Mat, Mat, PetscReal, PetscInt *);
+
+#endif

@@ -1,0 +1,43 @@
+/* Linear stability: the spectrum of the Hessian of the discrete energy, restricted
+   to the free unknowns, as a generalized problem H v = lambda M v with the lumped
+   area mass matrix M (docs/stability.md). */
+#ifndef NEMAMORPH_STABILITY_H
+#define NEMAMORPH_STABILITY_H
+
+#include "nemamorph.h"
+
+typedef enum { NM_BLOCK_SHAPE, NM_BLOCK_DIRECTOR, NM_BLOCK_MIXED } NMBlock;
+PETSC_EXTERN const char *const NMBlocks[];
+
+typedef enum { NM_STABLE, NM_MARGINAL, NM_UNSTABLE } NMVerdict;
+PETSC_EXTERN const char *const NMVerdicts[];
+
+/* The lowest eigenpairs of a state. Eigenvalues ascending; modes live on the full
+   DMDA layout (zero at fixed unknowns). */
+typedef struct {
+  PetscInt   nconv;
+  PetscReal *eigenvalues, *residuals;
+  NMBlock   *blocks;
+  Vec       *modes;
+  PetscReal  lambda_min, lambda_min_shape, lambda_min_director; /* NaN when the block is absent */
+  PetscReal  coupling_norm;   /* Frobenius norm of the shape-director block of H */
+  PetscBool  decoupled;       /* the two blocks were solved separately */
+  PetscInt   below_count;     /* eigenvalues below the lowest one found (Sylvester count): 0 when none was missed */
+  PetscReal  marginal_tol;
+  NMVerdict  verdict;
+} NMSpectrum;
+
+/* Settings of a spectrum computation, from -stability_* options. */
+typedef struct {
+  PetscInt  nev;
+  PetscReal marginal_tol;
+  PetscReal decouple_tol;
+} NMStabilityOptions;
+
+PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
+PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
+PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);
+PETSC_EXTERN PetscErrorCode NMFlatState(NMProblem, PetscReal, Vec);
+PETSC_EXTERN PetscErrorCode NMStabilityInitialize(void);
+
+#endif

@@ -1,0 +1,83 @@
+/* nemamorph stability: the Hessian spectrum of the flat state (or of a state solved
+   in the same run), its blocks and the verdict. */
+#include "commands.h"
+
+typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
+static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
+
+static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state)
+{
+  PetscMPIInt rank;
+  NMJson      js;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+  nm_json_begin(&js, PETSC_STDOUT);
+  nm_json_string(&js, "command", "stability");
+  nm_json_string(&js, "stability_state", NMStabilityStates[which]);
+  nm_json_string(&js, "state", state);
+  nm_json_int(&js, "n", (long)prob->params.n);
+  nm_json_string(&js, "grid", NMGridTypes[prob->params.grid]);
+  nm_json_real(&js, "core_radius", prob->params.core_radius);
+  PetscCall(NMSpectrumJson(spec, &js));
+  PetscCall(NMParamsJson(&prob->params, &js));
+  nm_json_end(&js);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMCommandStability - the spectrum of the flat state with uniform phase -phase, or
+  (-stability_state solved) of the answer of a multi-start solve.
+*/
+PetscErrorCode NMCommandStability(MPI_Comm comm)
+{
+  NMParams           params;
+  NMStabilityOptions sopt;
+  NMSummaryFormat    format = NM_SUMMARY_HUMAN;
+  NMStabilityState   which  = NM_STABILITY_FLAT;
+  NMProblem          prob;
+  NMSpectrum         spec;
+  NMSolveResult      res;
+  Vec                X;
+  char               state[64] = "flat";
+  PetscBool          help, solved = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&params));
+  PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
+  PetscCall(NMStabilityOptionsFromOptions(comm, &sopt));
+  PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
+  PetscCall(PetscOptionsEnum("-stability_state", "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)", "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
+  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
+  PetscOptionsEnd();
+  PetscCall(NMProblemCreate(comm, &params, &prob));
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) {
+    PetscCall(NMSolveOptionsView(prob));
+    PetscCall(NMProblemDestroy(&prob));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  if (which == NM_STABILITY_FLAT) PetscCall(NMFlatState(prob, params.phase, X));
+  else {
+    PetscCall(NMSolveMultiStart(prob, &res));
+    PetscCheck(NMSolveResultAnswer(&res), comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
+    PetscCall(VecCopy(NMSolveResultAnswer(&res)->X, X));
+    PetscCall(PetscStrncpy(state, NMSolveResultAnswer(&res)->state, sizeof(state)));
+    solved = PETSC_TRUE;
+  }
+  PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
+  if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state));
+  else {
+    PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma, (double)params.moduli.k1,
+                          (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
+    if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
+    PetscCall(NMSpectrumView(comm, &spec));
+  }
+  PetscCall(NMSpectrumDestroy(&spec));
+  if (solved) PetscCall(NMSolveResultDestroy(&res));
+  PetscCall(VecDestroy(&X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

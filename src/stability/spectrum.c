@@ -1,0 +1,367 @@
+/* The lowest eigenpairs of the Hessian of the discrete energy at a state, restricted
+   to the free unknowns, H v = lambda M v with the lumped area mass matrix, by SLEPc;
+   a Sylvester count checks that no eigenvalue below the lowest one found was missed. */
+#include <slepceps.h>
+
+#include "nemamorph/private/stability.h"
+
+const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
+const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "NMVerdict", "NM_", NULL};
+
+static PetscLogEvent NM_EVENT_EIGEN;
+
+/*
+  NMStabilityInitialize - register the log event of the eigensolves (SLEPc must be initialized).
+*/
+PetscErrorCode NMStabilityInitialize(void)
+{
+  static PetscBool registered = PETSC_FALSE;
+  PetscClassId     classid;
+
+  PetscFunctionBeginUser;
+  if (registered) PetscFunctionReturn(PETSC_SUCCESS);
+  registered = PETSC_TRUE;
+  PetscCall(PetscClassIdRegister("nemamorph stability", &classid));
+  PetscCall(PetscLogEventRegister("NMEigenSolve", classid, &NM_EVENT_EIGEN));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
+{
+  PetscFunctionBeginUser;
+  opt->nev          = 6;
+  opt->marginal_tol = 1e-8;
+  opt->decouple_tol = 1e-12;
+  PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
+  PetscCall(PetscOptionsInt("-stability_nev", "Number of lowest eigenvalues to compute", "", opt->nev, &opt->nev, NULL));
+  PetscCall(PetscOptionsReal("-stability_marginal_tol", "Eigenvalues with |lambda| below this are marginal", "", opt->marginal_tol, &opt->marginal_tol, NULL));
+  PetscOptionsEnd();
+  PetscCheck(opt->nev >= 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_nev must be >= 1 (got %" PetscInt_FMT ")", opt->nev);
+  PetscCheck(!PetscIsInfOrNanReal(opt->marginal_tol) && opt->marginal_tol >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option -stability_marginal_tol must be a finite number >= 0 (got %g)", (double)opt->marginal_tol);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMFlatState - the flat state phi = 0 with the uniform phase psi (projected into the
+  bounds, which sets any fixed value).
+*/
+PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
+{
+  NMNode  *x;
+  PetscInt xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    x[i].phi = 0.0;
+    x[i].psi = psi;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemProject(prob, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The free unknowns (lower < upper) of one field (0 phi, 1 psi) or of both (-1). */
+static PetscErrorCode free_unknowns(NMProblem prob, PetscInt field, IS *is)
+{
+  const PetscScalar *lo, *hi;
+  PetscInt           start, end, count = 0, *idx;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetOwnershipRange(prob->lower, &start, &end));
+  PetscCall(VecGetArrayRead(prob->lower, &lo));
+  PetscCall(VecGetArrayRead(prob->upper, &hi));
+  PetscCall(PetscMalloc1(end - start, &idx));
+  for (PetscInt k = start; k < end; k++)
+    if ((field < 0 || k % 2 == field) && PetscRealPart(lo[k - start]) < PetscRealPart(hi[k - start])) idx[count++] = k;
+  PetscCall(VecRestoreArrayRead(prob->lower, &lo));
+  PetscCall(VecRestoreArrayRead(prob->upper, &hi));
+  PetscCall(ISCreateGeneral(prob->comm, count, idx, PETSC_OWN_POINTER, is));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Lumped area mass: 2 pi times half the area of each cell next to a node, for both fields. */
+static PetscErrorCode mass_vector(NMProblem prob, Vec m)
+{
+  NMNode  *w;
+  PetscInt xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, m, &w));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    PetscReal area = 0.0;
+    for (PetscInt c = i - 1; c <= i; c++) {
+      if (c < 0 || c >= prob->params.n) continue;
+      const PetscReal x_mid = 0.5 * (prob->x[c] + prob->x[c + 1]);
+      const PetscReal r_mid = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
+      const PetscReal drdx  = prob->params.grid == NM_GRID_LOG ? r_mid : 1.0;
+      area += 0.5 * (prob->x[c + 1] - prob->x[c]) * drdx * r_mid;
+    }
+    w[i].phi = w[i].psi = 2.0 * PETSC_PI * area;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, m, &w));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The restricted pencil (A, B) on the unknowns `is`: B diagonal with A's pattern. */
+static PetscErrorCode restricted_pencil(Mat H, Vec m, IS is, Mat *A, Mat *B)
+{
+  Vec msub;
+
+  PetscFunctionBeginUser;
+  PetscCall(MatCreateSubMatrix(H, is, is, MAT_INITIAL_MATRIX, A));
+  PetscCall(MatDuplicate(*A, MAT_DO_NOT_COPY_VALUES, B));
+  PetscCall(MatZeroEntries(*B));
+  PetscCall(VecGetSubVector(m, is, &msub));
+  PetscCall(MatDiagonalSet(*B, msub, INSERT_VALUES));
+  PetscCall(VecRestoreSubVector(m, is, &msub));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Eigenpairs of one pencil from SLEPc, nearest `target` (shift-and-invert). */
+typedef struct {
+  PetscInt   nconv;
+  PetscReal *values, *residuals;
+  Vec       *vectors; /* in the restricted space */
+} NMPairs;
+
+static PetscErrorCode pairs_destroy(NMPairs *p)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < p->nconv; k++) PetscCall(VecDestroy(&p->vectors[k]));
+  PetscCall(PetscFree3(p->values, p->residuals, p->vectors));
+  p->nconv = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NMPairs *pairs)
+{
+  MPI_Comm    comm = PetscObjectComm((PetscObject)A);
+  PetscMPIInt size;
+  PetscInt    N, nconv;
+  EPS         eps;
+  ST          st;
+  KSP         ksp;
+  PC          pc;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(MatGetSize(A, &N, NULL));
+  PetscCall(EPSCreate(comm, &eps));
+  PetscCall(EPSSetOperators(eps, A, B));
+  PetscCall(EPSSetProblemType(eps, EPS_GHEP));
+  PetscCall(EPSSetDimensions(eps, PetscMin(nev, N), PETSC_DEFAULT, PETSC_DEFAULT));
+  PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
+  PetscCall(EPSSetTolerances(eps, 1e-12, 1000));
+  PetscCall(EPSGetST(eps, &st));
+  PetscCall(STSetType(st, STSINVERT));
+  PetscCall(STSetMatStructure(st, SUBSET_NONZERO_PATTERN));
+  PetscCall(STGetKSP(st, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  if (size > 1) PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscCall(EPSSetFromOptions(eps));
+  PetscCall(EPSSetTarget(eps, target)); /* -eps_target gives the first target, lowest_pairs() may move it */
+  PetscCall(PetscLogEventBegin(NM_EVENT_EIGEN, A, B, 0, 0));
+  PetscCall(EPSSolve(eps));
+  PetscCall(PetscLogEventEnd(NM_EVENT_EIGEN, A, B, 0, 0));
+  PetscCall(EPSGetConverged(eps, &nconv));
+  nconv = PetscMin(nconv, PetscMin(nev, N));
+  PetscCall(PetscMalloc3(nconv, &pairs->values, nconv, &pairs->residuals, nconv, &pairs->vectors));
+  for (PetscInt k = 0; k < nconv; k++) {
+    PetscScalar lambda;
+    PetscCall(MatCreateVecs(A, &pairs->vectors[k], NULL));
+    PetscCall(EPSGetEigenpair(eps, k, &lambda, NULL, pairs->vectors[k], NULL));
+    PetscCall(EPSComputeError(eps, k, EPS_ERROR_RELATIVE, &pairs->residuals[k]));
+    pairs->values[k] = PetscRealPart(lambda);
+  }
+  pairs->nconv = nconv;
+  PetscCall(PetscObjectViewFromOptions((PetscObject)eps, NULL, "-eps_view_post"));
+  PetscCall(EPSDestroy(&eps));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscReal pairs_min(const NMPairs *p)
+{
+  PetscReal m = PETSC_MAX_REAL;
+  for (PetscInt k = 0; k < p->nconv; k++) m = PetscMin(m, p->values[k]);
+  return m;
+}
+
+/* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
+   Sylvester count that nothing lies below the lowest found; if something does, move
+   the target down and solve again. */
+static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
+{
+  PetscReal target = 0.0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
+  for (PetscInt attempt = 0; attempt < 8; attempt++) {
+    PetscCall(eps_solve(A, B, nev, target, pairs));
+    PetscCheck(pairs->nconv > 0, PetscObjectComm((PetscObject)A), PETSC_ERR_CONV_FAILED, "SLEPc found no converged eigenpair (target %g); try -eps_ncv or -eps_max_it", (double)target);
+    const PetscReal lowest = pairs_min(pairs);
+    PetscCall(NMPencilCountBelow(A, B, lowest - 1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), below));
+    if (*below == 0) PetscFunctionReturn(PETSC_SUCCESS);
+    target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
+    PetscCall(pairs_destroy(pairs));
+  }
+  PetscCall(eps_solve(A, B, nev, target, pairs));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Mass-weighted fraction of a mode (full layout) in the shape unknowns. */
+static PetscErrorCode shape_fraction(Vec v, Vec m, PetscReal *fraction)
+{
+  const PetscScalar *a, *w;
+  PetscInt           start, end;
+  PetscReal          local[2] = {0, 0}, sum[2];
+
+  PetscFunctionBeginUser;
+  PetscCall(VecGetOwnershipRange(v, &start, &end));
+  PetscCall(VecGetArrayRead(v, &a));
+  PetscCall(VecGetArrayRead(m, &w));
+  for (PetscInt k = start; k < end; k++) local[k % 2] += PetscRealPart(w[k - start] * a[k - start] * a[k - start]);
+  PetscCall(VecRestoreArrayRead(v, &a));
+  PetscCall(VecRestoreArrayRead(m, &w));
+  PetscCall(MPIU_Allreduce(local, sum, 2, MPIU_REAL, MPIU_SUM, PetscObjectComm((PetscObject)v)));
+  *fraction = sum[0] / (sum[0] + sum[1]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Append the pairs of one pencil on the unknowns `is` to the spectrum, as full-layout modes. */
+static PetscErrorCode append_pairs(NMProblem prob, IS is, Vec m, const NMPairs *pairs, PetscInt block, NMSpectrum *spec)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < pairs->nconv; k++) {
+    const PetscInt j = spec->nconv++;
+    PetscCall(DMCreateGlobalVector(prob->da, &spec->modes[j]));
+    PetscCall(VecSet(spec->modes[j], 0.0));
+    PetscCall(VecISCopy(spec->modes[j], is, SCATTER_FORWARD, pairs->vectors[k]));
+    spec->eigenvalues[j] = pairs->values[k];
+    spec->residuals[j]   = pairs->residuals[k];
+    if (block >= 0) spec->blocks[j] = (NMBlock)block;
+    else {
+      PetscReal f = 0.0;
+      PetscCall(shape_fraction(spec->modes[j], m, &f));
+      spec->blocks[j] = f > 0.9 ? NM_BLOCK_SHAPE : (f < 0.1 ? NM_BLOCK_DIRECTOR : NM_BLOCK_MIXED);
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The pencil on the unknowns `is` (skipped when empty), appended to the spectrum. */
+static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, PetscInt nev, PetscInt block, NMSpectrum *spec)
+{
+  PetscInt size, below;
+  Mat      A, B;
+  NMPairs  pairs;
+
+  PetscFunctionBeginUser;
+  PetscCall(ISGetSize(is, &size));
+  if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(restricted_pencil(prob->hessian, m, is, &A, &B));
+  PetscCall(lowest_pairs(A, B, nev, &pairs, &below));
+  spec->below_count += below;
+  PetscCall(append_pairs(prob, is, m, &pairs, block, spec));
+  PetscCall(pairs_destroy(&pairs));
+  PetscCall(MatDestroy(&A));
+  PetscCall(MatDestroy(&B));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode coupling_norm(Mat H, IS isphi, IS ispsi, PetscReal *coupling, PetscReal *total)
+{
+  PetscInt nphi, npsi;
+  Mat      C;
+
+  PetscFunctionBeginUser;
+  PetscCall(MatNorm(H, NORM_FROBENIUS, total));
+  PetscCall(ISGetSize(isphi, &nphi));
+  PetscCall(ISGetSize(ispsi, &npsi));
+  *coupling = 0.0;
+  if (nphi == 0 || npsi == 0) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(MatCreateSubMatrix(H, isphi, ispsi, MAT_INITIAL_MATRIX, &C));
+  PetscCall(MatNorm(C, NORM_FROBENIUS, coupling));
+  PetscCall(MatDestroy(&C));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Sort the eigenpairs ascending, derive the block minima and the verdict, keep the nev lowest. */
+static PetscErrorCode finish_spectrum(NMSpectrum *spec, PetscInt nev)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt a = 1; a < spec->nconv; a++)
+    for (PetscInt b = a; b > 0 && spec->eigenvalues[b] < spec->eigenvalues[b - 1]; b--) {
+      PetscReal t;
+      NMBlock   bl;
+      Vec       v;
+      t = spec->eigenvalues[b], spec->eigenvalues[b] = spec->eigenvalues[b - 1], spec->eigenvalues[b - 1] = t;
+      t = spec->residuals[b], spec->residuals[b] = spec->residuals[b - 1], spec->residuals[b - 1] = t;
+      bl = spec->blocks[b], spec->blocks[b] = spec->blocks[b - 1], spec->blocks[b - 1] = bl;
+      v = spec->modes[b], spec->modes[b] = spec->modes[b - 1], spec->modes[b - 1] = v;
+    }
+  spec->lambda_min = spec->lambda_min_shape = spec->lambda_min_director = NAN;
+  for (PetscInt k = spec->nconv - 1; k >= 0; k--) {
+    spec->lambda_min = spec->eigenvalues[k];
+    if (spec->blocks[k] == NM_BLOCK_SHAPE) spec->lambda_min_shape = spec->eigenvalues[k];
+    if (spec->blocks[k] == NM_BLOCK_DIRECTOR) spec->lambda_min_director = spec->eigenvalues[k];
+  }
+  if (spec->lambda_min > spec->marginal_tol) spec->verdict = NM_STABLE;
+  else if (spec->lambda_min < -spec->marginal_tol) spec->verdict = NM_UNSTABLE;
+  else spec->verdict = NM_MARGINAL;
+  for (PetscInt k = nev; k < spec->nconv; k++) PetscCall(VecDestroy(&spec->modes[k]));
+  spec->nconv = PetscMin(spec->nconv, nev);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSpectrumCompute - the lowest eigenvalues of the Hessian at X on the free unknowns.
+
+  When the shape-director coupling block vanishes (a flat state, by the reflection
+  symmetry) the two blocks are solved separately, so that the lowest eigenvalue of
+  each is found; otherwise the whole pencil is solved and each mode is attributed
+  to the block holding more than 90% of its mass-weighted norm (else "mixed").
+
+  Collective. Free with NMSpectrumDestroy().
+*/
+PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMSpectrum *spec)
+{
+  IS        isall, isphi, ispsi;
+  Vec       m;
+  PetscReal total;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(spec, sizeof(*spec)));
+  spec->marginal_tol = opt->marginal_tol;
+  PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  PetscCall(DMCreateGlobalVector(prob->da, &m));
+  PetscCall(mass_vector(prob, m));
+  PetscCall(free_unknowns(prob, -1, &isall));
+  PetscCall(free_unknowns(prob, 0, &isphi));
+  PetscCall(free_unknowns(prob, 1, &ispsi));
+  PetscCall(coupling_norm(prob->hessian, isphi, ispsi, &spec->coupling_norm, &total));
+  spec->decoupled = (PetscBool)(spec->coupling_norm <= opt->decouple_tol * total);
+  PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
+  if (spec->decoupled) {
+    PetscCall(solve_block(prob, isphi, m, opt->nev, NM_BLOCK_SHAPE, spec));
+    PetscCall(solve_block(prob, ispsi, m, opt->nev, NM_BLOCK_DIRECTOR, spec));
+  } else PetscCall(solve_block(prob, isall, m, opt->nev, -1, spec));
+  PetscCall(finish_spectrum(spec, opt->nev));
+  PetscCall(ISDestroy(&isall));
+  PetscCall(ISDestroy(&isphi));
+  PetscCall(ISDestroy(&ispsi));
+  PetscCall(VecDestroy(&m));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode NMSpectrumDestroy(NMSpectrum *spec)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < spec->nconv; k++) PetscCall(VecDestroy(&spec->modes[k]));
+  PetscCall(PetscFree4(spec->eigenvalues, spec->residuals, spec->blocks, spec->modes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,24 @@
+# Tests of the nemamorph command line: errors, -help, JSON summary, HDF5 output,
+# MPI consistency and PETSc's derivative checks. The parent defines NM_EXE (the
+# executable, possibly a generator expression), NM_PYTHON (a python3 with h5py and
+# numpy) and NM_MPIEXEC (mpiexec, may be empty).
+
+set(_cli ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_test(NAME cli_bad_input COMMAND ${NM_PYTHON} ${_cli}/bad_input.py ${NM_EXE} "${NM_MPIEXEC}")
+add_test(NAME cli_hdf5_readback COMMAND ${NM_PYTHON} ${_cli}/hdf5_readback.py ${NM_EXE})
+add_test(NAME cli_tao_test_derivatives COMMAND ${NM_PYTHON} ${_cli}/tao_test_derivatives.py ${NM_EXE})
+add_test(NAME cli_help COMMAND sh ${_cli}/help.sh ${NM_EXE})
+add_test(NAME cli_json COMMAND ${NM_PYTHON} ${_cli}/json_summary.py ${NM_EXE})
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json)
+
+if(NM_MPIEXEC)
+  add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})
+  list(APPEND _cli_tests cli_mpi_consistency)
+  # runs 3 ranks on 2 cores: keep other tests off the machine meanwhile
+  set_tests_properties(cli_mpi_consistency PROPERTIES RUN_SERIAL TRUE)
+else()
+  message(STATUS "nemamorph: no mpiexec, cli_mpi_consistency not registered")
+endif()
+
+set_tests_properties(${_cli_tests} PROPERTIES LABELS "cli" TIMEOUT 120)
