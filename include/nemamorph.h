@@ -101,13 +101,15 @@ typedef struct {
   PetscReal          gnorm;
   PetscInt           iterations;
   PetscReal          solve_time;
+  PetscReal          lambda_min; /* lowest Hessian eigenvalue on the free unknowns (NaN: not computed) */
+  PetscBool          stable;     /* lambda_min >= -marginal tolerance: a minimum, not a saddle */
   Vec                X;
 } NMMinimum;
 
 /* What `solve` found: distinct converged minima sorted by energy, and failed starts. */
 typedef struct {
-  PetscInt   nstarts, nminima, nfailed;
-  NMMinimum *minima, *failed;
+  PetscInt   nstarts, nminima, nfailed, nsaddles;
+  NMMinimum *minima, *failed, *saddles; /* saddles: converged stationary states with a negative Hessian eigenvalue */
   char       tao_type[64];
   PetscBool  polish;
   PetscReal  solve_time;

@@ -32,7 +32,17 @@ typedef struct {
   PetscInt  nev;
   PetscReal marginal_tol;
   PetscReal decouple_tol;
+  PetscBool shape_only; /* when decoupled, solve only the shape block */
 } NMStabilityOptions;
+
+/* The parameters a threshold search or scan can vary. */
+typedef enum { NM_PARAM_K1, NM_PARAM_K2, NM_PARAM_K3, NM_PARAM_KB, NM_PARAM_SIGMA, NM_PARAM_PHASE, NM_PARAM_CORE_RADIUS } NMParamName;
+PETSC_EXTERN const char *const NMParamNames[];
+
+PETSC_EXTERN PetscErrorCode NMParamsSetValue(NMParams *, NMParamName, PetscReal);
+PETSC_EXTERN PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm, const NMParams *, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMThresholdFind(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscReal *critical, PetscBool *found);
+PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, const PetscReal range[2]);
 
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);

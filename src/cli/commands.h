@@ -6,5 +6,6 @@
 
 PetscErrorCode NMCommandSolve(MPI_Comm);
 PetscErrorCode NMCommandStability(MPI_Comm);
+PetscErrorCode NMCommandThreshold(MPI_Comm);
 
 #endif

@@ -11,6 +11,7 @@ static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid mem
                            "Usage: nemamorph [command] [options]\n"
                            "  solve      minimize from a set of starts, report the distinct minima (the default command)\n"
                            "  stability  Hessian spectrum of the flat state (or of a solved one) and its verdict\n"
+                           "  threshold  where the flat state's lowest shape eigenvalue crosses zero, beside SI eq:43\n"
                            "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
 
 /* The user errors reported as one line "nemamorph: error: <message>"; every other
@@ -64,6 +65,7 @@ static const struct {
 } commands[] = {
   {"solve",     NMCommandSolve    },
   {"stability", NMCommandStability},
+  {"threshold", NMCommandThreshold},
 };
 
 static PetscErrorCode run(int argc, char **argv)
@@ -81,7 +83,7 @@ static PetscErrorCode run(int argc, char **argv)
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
-  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability", name);
+  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold", name);
 }
 
 int main(int argc, char **argv)

@@ -51,6 +51,8 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_bool(js, "polished", m->polished);
   if (m->polished) nm_json_string(js, "primary_reason", TaoConvergedReasons[m->primary_reason]);
   nm_json_real(js, "gradient_norm", m->gnorm);
+  nm_json_real(js, "lambda_min", m->lambda_min);
+  nm_json_bool(js, "stable", m->stable);
   nm_json_int(js, "iterations", (long)m->iterations);
   nm_json_string(js, "start", m->start);
   nm_json_real(js, "solve_time", m->solve_time);
@@ -86,6 +88,9 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_open(&js, "minima", '[');
   for (PetscInt k = 0; k < res->nminima; k++) minimum_json(&js, &res->minima[k]);
   nm_json_close(&js, ']');
+  nm_json_open(&js, "saddles", '[');
+  for (PetscInt k = 0; k < res->nsaddles; k++) minimum_json(&js, &res->saddles[k]);
+  nm_json_close(&js, ']');
   nm_json_open(&js, "failed_starts", '[');
   for (PetscInt k = 0; k < res->nfailed; k++) minimum_json(&js, &res->failed[k]);
   nm_json_close(&js, ']');
@@ -114,9 +119,16 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   if (p->phase_mode == NM_PHASE_PRESCRIBED) PetscCall(PetscPrintf(comm, "; phase prescribed %g\n", (double)p->phase));
   else if (p->bc_phase == NM_EDGE_PHASE_FIXED) PetscCall(PetscPrintf(comm, "; phase field, edge fixed %g\n", (double)p->phase_edge));
   else PetscCall(PetscPrintf(comm, "; phase field, edge free\n"));
-  PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima, res->nfailed));
+  PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima, res->nsaddles, res->nfailed));
   PetscCall(PetscPrintf(comm, "   #            energy  apex_height  psi_center    psi_edge  state                        conv.  iter  start\n"));
   for (PetscInt k = 0; k < res->nminima; k++) PetscCall(minimum_row(comm, k, &res->minima[k]));
+  if (res->nsaddles) {
+    PetscCall(PetscPrintf(comm, "  saddles (stationary, with a negative Hessian eigenvalue; not minima):\n"));
+    for (PetscInt k = 0; k < res->nsaddles; k++) {
+      PetscCall(minimum_row(comm, k, &res->saddles[k]));
+      PetscCall(PetscPrintf(comm, "      lambda_min %+.3e\n", (double)res->saddles[k].lambda_min));
+    }
+  }
   if (res->nfailed) {
     PetscCall(PetscPrintf(comm, "  failed starts (not minima):\n"));
     for (PetscInt k = 0; k < res->nfailed; k++) {

@@ -1,6 +1,7 @@
 /* Multi-start minimization: one TAO solve per documented start, then the distinct
    converged minima sorted by energy. */
 #include "nemamorph/private/solve.h"
+#include "nemamorph/stability.h"
 
 /* Two converged states are the same minimum when their energies agree to this
    relative tolerance and their nodal fields to this absolute one (radians). */
@@ -95,6 +96,8 @@ static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool 
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(m, sizeof(*m)));
+  m->lambda_min = NAN;
+  m->stable     = PETSC_TRUE;
   PetscCall(NMStartName(start, m->start, sizeof(m->start)));
   PetscCall(DMCreateGlobalVector(prob->da, &m->X));
   PetscCall(NMStartFill(prob, start, m->X));
@@ -158,13 +161,42 @@ static PetscErrorCode keep_distinct(NMSolveResult *res, NMMinimum *m)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode polish_from_options(NMProblem prob, PetscBool *polish)
+static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check)
 {
   PetscFunctionBeginUser;
   *polish = PETSC_TRUE;
+  *check  = PETSC_TRUE;
   PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
   PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", *polish, polish, NULL));
+  PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", *check, check, NULL));
   PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The lowest Hessian eigenvalue of every distinct converged state; those with a
+   negative one are saddles and leave the list of minima. */
+static PetscErrorCode separate_saddles(NMProblem prob, NMSolveResult *res)
+{
+  NMStabilityOptions opt;
+  PetscInt           kept = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMStabilityOptionsFromOptions(prob->comm, &opt));
+  opt.nev = 1;
+  for (PetscInt k = 0; k < res->nminima; k++) {
+    NMMinimum *m = &res->minima[k];
+    NMSpectrum spec;
+    PetscCall(NMSpectrumCompute(prob, m->X, &opt, &spec));
+    m->lambda_min = spec.lambda_min;
+    m->stable     = (PetscBool)(spec.verdict != NM_UNSTABLE);
+    PetscCall(NMSpectrumDestroy(&spec));
+    if (m->stable) res->minima[kept++] = *m;
+    else {
+      PetscCall(PetscStrlcat(m->state, " (saddle)", sizeof(m->state)));
+      res->saddles[res->nsaddles++] = *m;
+    }
+  }
+  res->nminima = kept;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -180,11 +212,13 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   Vec      X;
 
   PetscFunctionBeginUser;
-  PetscBool polish;
+  PetscBool polish, check;
+  NMStabilityOptions sopt;
 
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
-  PetscCall(polish_from_options(prob, &polish));
+  PetscCall(solve_options(prob, &polish, &check));
+  PetscCall(NMStabilityOptionsFromOptions(prob->comm, &sopt));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &tao));
   PetscCall(TaoDestroy(&tao));
@@ -207,18 +241,19 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   Tao       probe;
   Vec       X;
   TaoType   type;
+  PetscBool check;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(res, sizeof(*res)));
   PetscCall(NMStartListFromOptions(prob, &starts, &res->nstarts));
-  PetscCall(PetscMalloc2(res->nstarts, &res->minima, res->nstarts, &res->failed));
+  PetscCall(PetscMalloc3(res->nstarts, &res->minima, res->nstarts, &res->failed, res->nstarts, &res->saddles));
   /* the TAO type the options select, for the summary */
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &probe));
   PetscCall(TaoGetType(probe, &type));
   PetscCall(PetscStrncpy(res->tao_type, type, sizeof(res->tao_type)));
   PetscCall(TaoDestroy(&probe));
-  PetscCall(polish_from_options(prob, &res->polish));
+  PetscCall(solve_options(prob, &res->polish, &check));
   PetscCall(VecDestroy(&X));
   PetscCall(PetscTime(&t0));
   for (PetscInt s = 0; s < res->nstarts; s++) {
@@ -230,6 +265,7 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
+  if (check) PetscCall(separate_saddles(prob, res));
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);
   PetscCall(PetscFree(starts));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -240,6 +276,7 @@ PetscErrorCode NMSolveResultDestroy(NMSolveResult *res)
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < res->nminima; k++) PetscCall(VecDestroy(&res->minima[k].X));
   for (PetscInt k = 0; k < res->nfailed; k++) PetscCall(VecDestroy(&res->failed[k].X));
-  PetscCall(PetscFree2(res->minima, res->failed));
+  for (PetscInt k = 0; k < res->nsaddles; k++) PetscCall(VecDestroy(&res->saddles[k].X));
+  PetscCall(PetscFree3(res->minima, res->failed, res->saddles));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -32,6 +32,7 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   opt->nev          = 6;
   opt->marginal_tol = 1e-8;
   opt->decouple_tol = 1e-12;
+  opt->shape_only   = PETSC_FALSE;
   PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
   PetscCall(PetscOptionsInt("-stability_nev", "Number of lowest eigenvalues to compute", "", opt->nev, &opt->nev, NULL));
   PetscCall(PetscOptionsReal("-stability_marginal_tol", "Eigenvalues with |lambda| below this are marginal", "", opt->marginal_tol, &opt->marginal_tol, NULL));
@@ -81,7 +82,11 @@ static PetscErrorCode free_unknowns(NMProblem prob, PetscInt field, IS *is)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Lumped area mass: 2 pi times half the area of each cell next to a node, for both fields. */
+/* Lumped mass of the measure 2 pi dr/r = 2 pi dt: half of each cell next to a node, for
+   both fields. The defect's energy is scale invariant (per unit t it is O(1) from the
+   core to the edge), so this is the measure in which the Hessian is a well-conditioned
+   Sturm-Liouville operator for any core radius; the area measure r dr would span
+   2 log10(1/Delta) decades (docs/stability.md). */
 static PetscErrorCode mass_vector(NMProblem prob, Vec m)
 {
   NMNode  *w;
@@ -91,15 +96,15 @@ static PetscErrorCode mass_vector(NMProblem prob, Vec m)
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
   PetscCall(DMDAVecGetArray(prob->da, m, &w));
   for (PetscInt i = xs; i < xs + xm; i++) {
-    PetscReal area = 0.0;
+    PetscReal weight = 0.0;
     for (PetscInt c = i - 1; c <= i; c++) {
       if (c < 0 || c >= prob->params.n) continue;
       const PetscReal x_mid = 0.5 * (prob->x[c] + prob->x[c + 1]);
       const PetscReal r_mid = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
       const PetscReal drdx  = prob->params.grid == NM_GRID_LOG ? r_mid : 1.0;
-      area += 0.5 * (prob->x[c + 1] - prob->x[c]) * drdx * r_mid;
+      weight += 0.5 * (prob->x[c + 1] - prob->x[c]) * drdx / r_mid;
     }
-    w[i].phi = w[i].psi = 2.0 * PETSC_PI * area;
+    w[i].phi = w[i].psi = 2.0 * PETSC_PI * weight;
   }
   PetscCall(DMDAVecRestoreArray(prob->da, m, &w));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -194,9 +199,13 @@ static PetscReal pairs_min(const NMPairs *p)
 /* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
    Sylvester count that nothing lies below the lowest found; if something does, move
    the target down and solve again. */
+/* The default first target: below zero, so that a pencil that is singular (at a
+   threshold) is never factored at its zero eigenvalue. */
+#define NM_DEFAULT_TARGET -1.0
+
 static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
 {
-  PetscReal target = 0.0;
+  PetscReal target = NM_DEFAULT_TARGET;
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
@@ -348,7 +357,7 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
   if (spec->decoupled) {
     PetscCall(solve_block(prob, isphi, m, opt->nev, NM_BLOCK_SHAPE, spec));
-    PetscCall(solve_block(prob, ispsi, m, opt->nev, NM_BLOCK_DIRECTOR, spec));
+    if (!opt->shape_only) PetscCall(solve_block(prob, ispsi, m, opt->nev, NM_BLOCK_DIRECTOR, spec));
   } else PetscCall(solve_block(prob, isall, m, opt->nev, -1, spec));
   PetscCall(finish_spectrum(spec, opt->nev));
   PetscCall(ISDestroy(&isall));

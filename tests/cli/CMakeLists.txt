@@ -5,7 +5,13 @@
 
 set(_cli ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_test(NAME cli_bad_input COMMAND ${NM_PYTHON} ${_cli}/bad_input.py ${NM_EXE} "${NM_MPIEXEC}")
+# (a find_program miss is "NM_MPIEXEC-NOTFOUND", which is false in if())
+set(_cli_mpiexec "")
+if(NM_MPIEXEC)
+  set(_cli_mpiexec "${NM_MPIEXEC}")
+endif()
+
+add_test(NAME cli_bad_input COMMAND ${NM_PYTHON} ${_cli}/bad_input.py ${NM_EXE} "${_cli_mpiexec}")
 add_test(NAME cli_hdf5_readback COMMAND ${NM_PYTHON} ${_cli}/hdf5_readback.py ${NM_EXE})
 add_test(NAME cli_tao_test_derivatives COMMAND ${NM_PYTHON} ${_cli}/tao_test_derivatives.py ${NM_EXE})
 add_test(NAME cli_help COMMAND sh ${_cli}/help.sh ${NM_EXE})
@@ -21,4 +27,4 @@ else()
   message(STATUS "nemamorph: no mpiexec, cli_mpi_consistency not registered")
 endif()
 
-set_tests_properties(${_cli_tests} PROPERTIES LABELS "cli" TIMEOUT 120)
+set_tests_properties(${_cli_tests} PROPERTIES LABELS "cli" TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

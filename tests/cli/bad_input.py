@@ -12,7 +12,9 @@ banner, so only the lines of the program (nemamorph/PETSc) are counted.
 import os
 import re
 import sys
+from concurrent.futures import ThreadPoolExecutor
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from cli_common import Checker, TempDir, mpi_argv, run
 
 EXE = sys.argv[1]
@@ -36,7 +38,7 @@ def files_in(d):
     return sorted(out)
 
 
-def one_case(chk, label, before, after, needles, output=None, prepare=None, launcher=None):
+def run_case(chk, label, before, after, needles, output=None, prepare=None, launcher=None):
     """before: arguments before BASE (a command name); after: the bad options, last so
     that they override BASE; needles: tokens the one stderr line must name."""
     with TempDir("nm_bad_") as d:
@@ -72,6 +74,11 @@ def one_case(chk, label, before, after, needles, output=None, prepare=None, laun
 
 def main():
     chk = Checker("cli_bad_input")
+    jobs = []
+
+    def one_case(*args, **kwargs):
+        jobs.append((args, kwargs))
+
     with TempDir("nm_opts_") as od:
         bad_opts = os.path.join(od, "bad.opts")
         with open(bad_opts, "w") as fp:
@@ -146,6 +153,12 @@ def main():
             one_case(chk, "2 ranks: kB negative", [], ["-kB", "-1"], ["-kB"], launcher=launcher)
             one_case(chk, "2 ranks: core_radius 0", [], ["-summary_format", "json", "-core_radius", "0"], ["-core_radius"], launcher=launcher)
             one_case(chk, "2 ranks: output in a missing directory", [], [], ["-output"], output=lambda d: os.path.join(d, "missing", "out.h5"), launcher=launcher)
+
+        # each case has its own directory: run three at a time (most of a run is
+        # MPI and PETSc start-up latency, not CPU)
+        with ThreadPoolExecutor(max_workers=3) as pool:
+            for fut in [pool.submit(run_case, *a, **k) for a, k in jobs]:
+                fut.result()
     chk.finish()
 
 

@@ -7,6 +7,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 
 # Wall-clock limit of one nemamorph run; ctest's TIMEOUT (120 s) bounds the whole test.
 RUN_TIMEOUT = 90
@@ -19,12 +20,14 @@ class Checker:
         self.name = name
         self.failures = []
         self.nchecks = 0
+        self.lock = threading.Lock()  # cases may run in threads
 
     def check(self, ok, what):
-        self.nchecks += 1
-        if not ok:
-            self.failures.append(what)
-            print("FAIL: " + what, flush=True)
+        with self.lock:
+            self.nchecks += 1
+            if not ok:
+                self.failures.append(what)
+                print("FAIL: " + what, flush=True)
         return ok
 
     def finish(self):

@@ -20,6 +20,7 @@ import sys
 import h5py
 import numpy as np
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from cli_common import Checker, TempDir, rel_diff, run
 
 EXE = sys.argv[1]

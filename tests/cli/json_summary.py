@@ -6,6 +6,9 @@ Scene: Fig. 2d of docs/model.md (k1 0.65, k2 0.1, k3 0.25), n = 100, starts flat
 cone with psi 0, 0.8, 1.5: it has several minima (model.md: the flat vortex and the
 spiral cone), so the sort order is tested on more than one entry.
 
+A second run where no start converges must still print one object, with
+"converged": false, no minima and the failed start as the answer.
+
 Besides the layout, two numbers are checked against model.md:
  - the flat vortex, when found: psi = pi/2 and phi = 0 everywhere are exact nodal
    values, so its discrete energy is known in closed form for the documented scheme
@@ -19,6 +22,7 @@ import json
 import math
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from cli_common import Checker, rel_diff, run
 
 EXE = sys.argv[1]
@@ -109,6 +113,25 @@ def main():
     # model.md reference: the spiral cone of Fig. 2d, F = 8.62385586 (1e-4 relative at n = 100)
     spiral = [m for m in minima if rel_diff(m["energy"], 8.62385586) < 1e-4 and 0 < m["psi_edge"] < math.pi / 2 - 1e-3]
     chk.check(len(spiral) == 1, "the spiral cone (F = 8.62385586, 0 < psi_edge < pi/2) is among the minima: %s" % [(m["state"], m["energy"], m["psi_edge"]) for m in minima])
+
+    # no start converges (one iteration, no polish): still one object, saying so
+    # (docs/output.md: the answer is then the lowest failed start, "converged": false)
+    rc, so, se = run([EXE, "-n", str(N), "-starts", "cone", "-start_phases", "0", "-tao_max_it", "1", "-solve_polish", "false", "-summary_format", "json"])
+    try:
+        js = json.loads(so)
+    except ValueError as e:
+        chk.check(False, "unconverged run: stdout must be exactly one JSON object (%s): %r" % (e, so[:800]))
+        chk.finish()
+    for k in TOP + ["failed_starts"]:
+        chk.check(k in js, "unconverged run: key %s present" % k)
+    if chk.failures:
+        chk.finish()
+    chk.check(js["converged"] is False, "unconverged run: converged is false")
+    chk.check(js["minima"] == [], "unconverged run: no minima: %r" % js["minima"])
+    fs = js["failed_starts"]
+    if chk.check(len(fs) == 1, "unconverged run: one failed start"):
+        chk.check(fs[0]["converged"] is False, "unconverged run: the failed start is not converged")
+        chk.check(js["energy"] == fs[0]["energy"] and js["state"] == fs[0]["state"], "unconverged run: the answer is the failed start")
     chk.finish()
 
 

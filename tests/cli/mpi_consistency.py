@@ -15,6 +15,7 @@ import sys
 import h5py
 import numpy as np
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from cli_common import Checker, TempDir, mpi_argv, rel_diff, run
 
 EXE, MPIEXEC = sys.argv[1], sys.argv[2]

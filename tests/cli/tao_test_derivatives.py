@@ -21,6 +21,7 @@ is not itself of finite-difference size.
 import re
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 from cli_common import Checker, run
 
 EXE = sys.argv[1]

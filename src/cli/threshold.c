@@ -1,0 +1,204 @@
+/* nemamorph threshold: where the flat state's lowest shape eigenvalue crosses zero as
+   one parameter varies, for one or several core radii, beside SI eq:43; or a scan of
+   that eigenvalue along a parameter line. */
+#include <string.h>
+
+#include "commands.h"
+
+#define NM_MAX_RADII 32
+
+typedef struct {
+  NMParamName     param;
+  PetscReal       range[2], tol;
+  PetscReal       radii[NM_MAX_RADII];
+  PetscInt        nradii;
+  char            scan[256];
+  PetscBool       do_scan;
+  NMSummaryFormat format;
+} NMThresholdOptions;
+
+static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, NMThresholdOptions *opt)
+{
+  PetscInt  nrange = 2;
+  PetscBool set_range;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(opt, sizeof(*opt)));
+  opt->param    = NM_PARAM_K1;
+  opt->range[0] = 0.0;
+  opt->range[1] = 1.0;
+  opt->tol      = 1e-8;
+  opt->nradii   = NM_MAX_RADII;
+  opt->radii[0] = params->core_radius;
+  PetscOptionsBegin(comm, NULL, "nemamorph threshold", "");
+  PetscCall(PetscOptionsEnum("-threshold_param", "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius", "", NMParamNames, (PetscEnum)opt->param, (PetscEnum *)&opt->param, NULL));
+  PetscCall(PetscOptionsRealArray("-threshold_range", "Bracket a,b of the parameter", "", opt->range, &nrange, &set_range));
+  PetscCall(PetscOptionsReal("-threshold_tol", "Absolute tolerance on the critical value", "", opt->tol, &opt->tol, NULL));
+  PetscCall(PetscOptionsRealArray("-threshold_core_radii", "Core radii to repeat the search for, comma separated (default: -core_radius)", "", opt->radii, &opt->nradii, NULL));
+  PetscCall(PetscOptionsString("-threshold_scan", "Scan instead: name:from:to:count, e.g. k1:0:1:41, prints lambda_min along the line", "", opt->scan, opt->scan, sizeof(opt->scan), &opt->do_scan));
+  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscOptionsEnd();
+  PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
+  PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0], (double)opt->range[1]);
+  PetscCheck(!PetscIsInfOrNanReal(opt->tol) && opt->tol > 0.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_tol must be > 0 (got %g)", (double)opt->tol);
+  if (opt->nradii == 0) opt->nradii = 1;
+  for (PetscInt k = 0; k < opt->nradii; k++)
+    PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %g)", (double)opt->radii[k]);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Least-squares fit of q(Delta) = a + b / ln(1/Delta)^2; returns a (the Delta -> 0 limit). */
+static PetscReal extrapolate(const PetscReal *radii, const PetscReal *values, PetscInt count)
+{
+  PetscReal sx = 0, sy = 0, sxx = 0, sxy = 0;
+  PetscInt  m = 0;
+
+  for (PetscInt k = 0; k < count; k++) {
+    if (PetscIsInfOrNanReal(values[k])) continue;
+    const PetscReal x = 1.0 / PetscSqr(PetscLogReal(1.0 / radii[k]));
+    sx += x, sy += values[k], sxx += x * x, sxy += x * values[k], m++;
+  }
+  if (m < 2) return NAN;
+  const PetscReal slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+  return (sy - slope * sx) / m;
+}
+
+static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
+{
+  PetscReal critical[NM_MAX_RADII], extrapolated;
+  const PetscReal analytic = NMThresholdAnalytic(params, opt->param, opt->range);
+  PetscMPIInt     rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  for (PetscInt k = 0; k < opt->nradii; k++) {
+    NMParams  p = *params;
+    PetscBool found;
+    p.core_radius = opt->radii[k];
+    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &found));
+    if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
+  }
+  extrapolated = extrapolate(opt->radii, critical, opt->nradii);
+  if (opt->format == NM_SUMMARY_JSON) {
+    NMJson js;
+    if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+    nm_json_begin(&js, PETSC_STDOUT);
+    nm_json_string(&js, "command", "threshold");
+    nm_json_string(&js, "parameter", NMParamNames[opt->param]);
+    nm_json_real(&js, "critical_value", critical[0]);
+    nm_json_real(&js, "analytic_value", analytic);
+    nm_json_int(&js, "n", (long)params->n);
+    nm_json_string(&js, "grid", NMGridTypes[params->grid]);
+    nm_json_real(&js, "core_radius", opt->radii[0]);
+    nm_json_real(&js, "phase", params->phase);
+    nm_json_open(&js, "range", '[');
+    nm_json_real(&js, NULL, opt->range[0]);
+    nm_json_real(&js, NULL, opt->range[1]);
+    nm_json_close(&js, ']');
+    if (opt->nradii > 1) {
+      nm_json_open(&js, "by_core_radius", '[');
+      for (PetscInt k = 0; k < opt->nradii; k++) {
+        nm_json_open(&js, NULL, '{');
+        nm_json_real(&js, "core_radius", opt->radii[k]);
+        nm_json_real(&js, "critical_value", critical[k]);
+        nm_json_close(&js, '}');
+      }
+      nm_json_close(&js, ']');
+      nm_json_real(&js, "extrapolated_value", extrapolated);
+    }
+    PetscCall(NMParamsJson(params, &js));
+    nm_json_end(&js);
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase, NMGridTypes[params->grid], params->n));
+  PetscCall(PetscPrintf(comm, "  core_radius   critical %-12s\n", NMParamNames[opt->param]));
+  for (PetscInt k = 0; k < opt->nradii; k++) {
+    if (PetscIsInfOrNanReal(critical[k])) PetscCall(PetscPrintf(comm, "  %-12.3g  never unstable in this range\n", (double)opt->radii[k]));
+    else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f\n", (double)opt->radii[k], (double)critical[k]));
+  }
+  if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
+  if (PetscIsInfOrNanReal(analytic)) PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): no crossing in this range\n"));
+  else PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): %.10f\n", (double)analytic));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* "k1:0:1:41" */
+static PetscErrorCode parse_scan(MPI_Comm comm, const char *spec, NMParamName *param, PetscReal *from, PetscReal *to, PetscInt *count)
+{
+  char      name[64];
+  double    a, b;
+  int       m, consumed = 0;
+  PetscBool match = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  const int got = sscanf(spec, "%63[^:]:%lf:%lf:%d%n", name, &a, &b, &m, &consumed);
+  PetscCheck(got == 4 && spec[consumed] == '\0', comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
+  for (PetscInt k = 0; k <= NM_PARAM_CORE_RADIUS && !match; k++) {
+    PetscCall(PetscStrcmp(name, NMParamNames[k], &match));
+    if (match) *param = (NMParamName)k;
+  }
+  PetscCheck(match, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: unknown parameter \"%s\" (k1, k2, k3, kB, sigma, phase, core_radius)", name);
+  PetscCheck(m >= 2 && m <= 100000 && isfinite(a) && isfinite(b), comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: need finite ends and 2 <= count <= 100000 (got \"%s\")", spec);
+  *from = a, *to = b, *count = m;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
+{
+  NMParamName param = NM_PARAM_K1;
+  PetscReal   from = 0, to = 0, *lambda;
+  PetscInt    count = 0;
+  PetscMPIInt rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(parse_scan(comm, opt->scan, &param, &from, &to, &count));
+  PetscCall(PetscMalloc1(count, &lambda));
+  for (PetscInt k = 0; k < count; k++) {
+    NMParams p = *params;
+    PetscCall(NMParamsSetValue(&p, param, from + (to - from) * k / (count - 1)));
+    PetscCall(NMParamsValidate(&p));
+    PetscCall(NMFlatShapeEigenvalue(comm, &p, &lambda[k]));
+  }
+  if (opt->format == NM_SUMMARY_JSON && rank == 0) {
+    NMJson js;
+    nm_json_begin(&js, PETSC_STDOUT);
+    nm_json_string(&js, "command", "threshold");
+    nm_json_string(&js, "scan", NMParamNames[param]);
+    nm_json_open(&js, "values", '[');
+    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, from + (to - from) * k / (count - 1));
+    nm_json_close(&js, ']');
+    nm_json_open(&js, "lambda_min_shape", '[');
+    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, lambda[k]);
+    nm_json_close(&js, ']');
+    nm_json_int(&js, "n", (long)params->n);
+    nm_json_real(&js, "core_radius", params->core_radius);
+    PetscCall(NMParamsJson(params, &js));
+    nm_json_end(&js);
+  } else if (opt->format == NM_SUMMARY_HUMAN) {
+    PetscCall(PetscPrintf(comm, "# %-14s lambda_min_shape (flat state, psi = %g)\n", NMParamNames[param], (double)params->phase));
+    for (PetscInt k = 0; k < count; k++) PetscCall(PetscPrintf(comm, "  %-14.8g %+.10e\n", (double)(from + (to - from) * k / (count - 1)), (double)lambda[k]));
+  }
+  PetscCall(PetscFree(lambda));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMCommandThreshold - the threshold search (or scan) of the flat state's shape stability.
+*/
+PetscErrorCode NMCommandThreshold(MPI_Comm comm)
+{
+  NMParams           params;
+  NMThresholdOptions opt;
+  PetscBool          help;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&params));
+  PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
+  PetscCall(threshold_options(comm, &params, &opt));
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) PetscFunctionReturn(PETSC_SUCCESS);
+  if (opt.do_scan) PetscCall(run_scan(comm, &params, &opt));
+  else PetscCall(run_threshold(comm, &params, &opt));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,140 @@
+/* Where the flat state's lowest shape eigenvalue crosses zero as one parameter
+   varies: a bracketing root finder (Brent) on lambda_shape(p), and the SI eq:43
+   prediction beside it. */
+#include "nemamorph/analytic.h"
+#include "nemamorph/private/stability.h"
+
+const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "core_radius", "NMParamName", "NM_PARAM_", NULL};
+
+/*
+  NMParamsSetValue - set one parameter of a scene (then NMParamsValidate() it).
+*/
+PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
+{
+  PetscFunctionBeginUser;
+  switch (which) {
+  case NM_PARAM_K1:
+    p->moduli.k1 = value;
+    break;
+  case NM_PARAM_K2:
+    p->moduli.k2 = value;
+    break;
+  case NM_PARAM_K3:
+    p->moduli.k3 = value;
+    break;
+  case NM_PARAM_KB:
+    p->moduli.kB = value;
+    break;
+  case NM_PARAM_SIGMA:
+    p->moduli.sigma = value;
+    break;
+  case NM_PARAM_PHASE:
+    p->phase = value;
+    break;
+  case NM_PARAM_CORE_RADIUS:
+    p->core_radius = value;
+    break;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMFlatShapeEigenvalue - the lowest eigenvalue of the shape block of the Hessian at the
+  flat state phi = 0, psi = p->phase. Collective.
+*/
+PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal *lambda)
+{
+  NMStabilityOptions opt = {1, 0.0, 1e-12, PETSC_TRUE};
+  NMProblem          prob;
+  NMSpectrum         spec;
+  Vec                X;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemCreate(comm, p, &prob));
+  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(NMFlatState(prob, p->phase, X));
+  PetscCall(NMSpectrumCompute(prob, X, &opt, &spec));
+  PetscCheck(spec.decoupled, comm, PETSC_ERR_PLIB, "The flat state's Hessian couples shape and director (norm %g): the reflection symmetry is broken", (double)spec.coupling_norm);
+  *lambda = spec.lambda_min_shape;
+  PetscCall(NMSpectrumDestroy(&spec));
+  PetscCall(VecDestroy(&X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, NMParamName which, PetscReal value, PetscReal *lambda)
+{
+  NMParams p = *base;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetValue(&p, which, value));
+  PetscCall(NMParamsValidate(&p));
+  PetscCall(NMFlatShapeEigenvalue(comm, &p, lambda));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMThresholdFind - the value of parameter `which` in [range[0], range[1]] where the
+  flat state's lowest shape eigenvalue is zero, to `tol` (Brent's method). `found` is
+  false when the eigenvalue has the same sign at both ends. Collective.
+*/
+PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscReal *critical, PetscBool *found)
+{
+  PetscReal a = range[0], b = range[1], fa, fb, c, fc, d, e;
+
+  PetscFunctionBeginUser;
+  PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));
+  PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+  *found    = (PetscBool)(fa * fb <= 0.0);
+  *critical = NAN;
+  if (!*found) PetscFunctionReturn(PETSC_SUCCESS);
+  c = a, fc = fa, d = e = b - a;
+  for (PetscInt it = 0; it < 200; it++) {
+    if (fb * fc > 0.0) c = a, fc = fa, d = e = b - a;
+    if (PetscAbsReal(fc) < PetscAbsReal(fb)) a = b, b = c, c = a, fa = fb, fb = fc, fc = fa;
+    const PetscReal m = 0.5 * (c - b), t = 2.0 * PETSC_MACHINE_EPSILON * PetscAbsReal(b) + 0.5 * tol;
+    if (PetscAbsReal(m) <= t || fb == 0.0) break;
+    if (PetscAbsReal(e) >= t && PetscAbsReal(fa) > PetscAbsReal(fb)) {
+      PetscReal p, q, r, s = fb / fa;
+      if (a == c) p = 2.0 * m * s, q = 1.0 - s;
+      else q = fa / fc, r = fb / fc, p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0)), q = (q - 1.0) * (r - 1.0) * (s - 1.0);
+      if (p > 0.0) q = -q;
+      else p = -p;
+      if (2.0 * p < PetscMin(3.0 * m * q - PetscAbsReal(t * q), PetscAbsReal(e * q))) e = d, d = p / q; /* interpolation */
+      else d = m, e = m;                                                                                   /* bisection */
+    } else d = m, e = m;
+    a = b, fa = fb;
+    b += PetscAbsReal(d) > t ? d : (m > 0 ? t : -t);
+    PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+  }
+  *critical = b;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static double analytic_margin(const NMParams *base, NMParamName which, double value)
+{
+  NMParams   p = *base;
+  NMAnModuli m;
+
+  NMParamsSetValue(&p, which, value);
+  m = (NMAnModuli){p.moduli.kB, p.moduli.sigma, p.moduli.k1, p.moduli.k2, p.moduli.k3};
+  return nm_an_stability_margin(&m, p.phase);
+}
+
+/*
+  NMThresholdAnalytic - the Delta -> 0 prediction of SI eq:43 for the same search: the
+  root of its margin in the range (bisection), NaN when it does not change sign there
+  (as for sigma and core_radius, which eq:43 does not contain).
+*/
+PetscReal NMThresholdAnalytic(const NMParams *base, NMParamName which, const PetscReal range[2])
+{
+  double a = range[0], b = range[1], fa = analytic_margin(base, which, a), fb = analytic_margin(base, which, b);
+
+  if (fa * fb > 0.0 || (fa == 0.0 && fb == 0.0)) return NAN;
+  for (int it = 0; it < 200 && b - a > 1e-15 * PetscMax(1.0, PetscAbsReal(a)); it++) {
+    const double mid = 0.5 * (a + b), fm = analytic_margin(base, which, mid);
+    if ((fm > 0.0) == (fa > 0.0)) a = mid, fa = fm;
+    else b = mid;
+  }
+  return 0.5 * (a + b);
+}
