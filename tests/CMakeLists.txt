@@ -24,3 +24,12 @@ set_tests_properties(reference PROPERTIES LABELS "reference" TIMEOUT 300)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+add_executable(test_stability test_stability.c)
+target_include_directories(test_stability PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_stability PRIVATE nemamorph lapack)
+add_test(NAME stability COMMAND test_stability)
+set_tests_properties(stability PROPERTIES LABELS "unit" TIMEOUT 120)
+
+add_test(NAME threshold COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold.py ${NM_EXE})
+set_tests_properties(threshold PROPERTIES LABELS "stability" TIMEOUT 300)

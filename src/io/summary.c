@@ -136,7 +136,10 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
       PetscCall(PetscPrintf(comm, "      reason: %s\n", TaoConvergedReasons[res->failed[k].reason]));
     }
   }
-  if (!best) PetscFunctionReturn(PETSC_SUCCESS);
+  if (!best) {
+    PetscCall(PetscPrintf(comm, "answer: none: %s\n", res->nsaddles ? "every converged state is a saddle (try more -starts)" : "no start"));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
   if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
   PetscFunctionReturn(PETSC_SUCCESS);
