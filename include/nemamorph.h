@@ -53,6 +53,7 @@ PETSC_EXTERN PetscErrorCode NMParamsSetFromOptions(MPI_Comm, NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm, PetscBool, NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsValidate(const NMParams *);
 PETSC_EXTERN PetscBool      NMParamsReflectionSymmetric(const NMParams *);
+PETSC_EXTERN PetscErrorCode NMOptionsCheckNumbers(MPI_Comm, const char *const[], PetscBool);
 PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
 
 /* The discretized problem: grid, DMDA, bounds, Hessian matrix. */

@@ -1,6 +1,8 @@
 /* nemamorph: command dispatch, one-line messages for user errors. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <slepcsys.h>
 
@@ -20,7 +22,7 @@ static PetscBool user_error_reported = PETSC_FALSE;
 
 static PetscBool is_user_error(PetscErrorCode code)
 {
-  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_ARG_INCOMP);
+  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
 }
 
 static PetscErrorCode error_handler(MPI_Comm comm, int line, const char *func, const char *file, PetscErrorCode code, PetscErrorType type, const char *message, void *ctx)
@@ -43,9 +45,11 @@ static int check_options_files(int argc, char **argv)
 {
   for (int i = 1; i + 1 < argc; i++) {
     if (strcmp(argv[i], "-options_file") != 0) continue;
-    FILE *fp = fopen(argv[i + 1], "r");
-    if (!fp) {
-      fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s\n", argv[i + 1]);
+    struct stat st;
+    FILE       *fp = fopen(argv[i + 1], "r");
+    if (!fp || stat(argv[i + 1], &st) || !S_ISREG(st.st_mode)) {
+      fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s (%s)\n", argv[i + 1], fp ? "not a regular file" : strerror(errno));
+      if (fp) fclose(fp);
       return 1;
     }
     fclose(fp);

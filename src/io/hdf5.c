@@ -5,6 +5,7 @@
 #include <petscviewerhdf5.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "nemamorph/private/io.h"
@@ -28,10 +29,11 @@ PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const ch
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank == 0) {
-    FILE *fp;
+    struct stat st;
+    FILE       *fp;
     PetscCall(temporary_name(path, tmp, sizeof(tmp)));
-    fp = fopen(tmp, "w");
-    if (!fp) err = errno;
+    if (!stat(path, &st) && S_ISDIR(st.st_mode)) err = EISDIR;
+    else if (!(fp = fopen(tmp, "w"))) err = errno;
     else {
       fclose(fp);
       remove(tmp);
@@ -196,7 +198,10 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscCall(write_states(prob, res, viewer, rank));
   if (rank == 0) {
     PetscCall(PetscViewerDestroy(&viewer));
-    if (rename(tmp, path)) err = errno;
+    if (rename(tmp, path)) {
+      err = errno;
+      remove(tmp);
+    }
   }
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, prob->comm));
   PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));

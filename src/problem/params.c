@@ -1,10 +1,16 @@
 /* NMParams: the scene read once from the options database and validated. */
+#include <stdlib.h>
+
 #include "nemamorph.h"
 
 const char *const NMGridTypes[]  = {"log", "uniform", "NMGridType", "NM_GRID_", NULL};
 const char *const NMSlopeBCs[]   = {"free", "clamped", "NMSlopeBC", "NM_SLOPE_", NULL};
 const char *const NMPhaseBCs[]   = {"free", "fixed", "NMPhaseBC", "NM_EDGE_PHASE_", NULL};
 const char *const NMPhaseModes[] = {"field", "prescribed", "NMPhaseMode", "NM_PHASE_", NULL};
+
+/* The numeric options of a scene. */
+static const char *const real_options[]    = {"-kB", "-sigma", "-k", "-k1", "-k2", "-k3", "-core_radius", "-slope", "-phase_edge", "-phase", "-gauge_margin", NULL};
+static const char *const integer_options[] = {"-n", NULL};
 
 /* The smallest and largest number of cells accepted. */
 #define NM_MIN_CELLS 4
@@ -138,6 +144,8 @@ PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NM
   PetscBool set_slope, set_phase_edge, set_phase;
 
   PetscFunctionBeginUser;
+  PetscCall(NMOptionsCheckNumbers(comm, real_options, PETSC_FALSE));
+  PetscCall(NMOptionsCheckNumbers(comm, integer_options, PETSC_TRUE));
   PetscOptionsBegin(comm, NULL, "nemamorph scene: moduli, core, grid and boundary conditions", "");
   PetscCall(read_moduli(p, PetscOptionsObject));
   PetscCall(PetscOptionsReal("-core_radius", "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", "", p->core_radius, &p->core_radius, NULL));
@@ -155,6 +163,27 @@ PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NM
   PetscCall(check_requires(comm, "-phase_edge", set_phase_edge, p->bc_phase == NM_EDGE_PHASE_FIXED, "-bc_phase fixed"));
   PetscCall(check_requires(comm, "-phase", set_phase, flat_phase || p->phase_mode == NM_PHASE_PRESCRIBED, "-phase_mode prescribed"));
   PetscCall(NMParamsValidate(p));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOptionsCheckNumbers - every option of `names` that is given must carry a number
+  (an integer when `integer`): PETSc's own message for "-n abc" does not name the
+  option, and a missing value ("-kB -sigma 1") would silently keep the default.
+*/
+PetscErrorCode NMOptionsCheckNumbers(MPI_Comm comm, const char *const names[], PetscBool integer)
+{
+  PetscFunctionBeginUser;
+  for (const char *const *name = names; *name; name++) {
+    char      value[256] = "", *end;
+    PetscBool set;
+    PetscCall(PetscOptionsGetString(NULL, NULL, *name, value, sizeof(value), &set));
+    if (!set) continue;
+    PetscCheck(value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", *name);
+    if (integer) (void)strtol(value, &end, 10);
+    else (void)strtod(value, &end);
+    PetscCheck(end != value && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option %s needs %s (got \"%s\")", *name, integer ? "an integer" : "a number", value);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

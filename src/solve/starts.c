@@ -69,7 +69,10 @@ PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt
   PetscInt        nshapes = 16, nphases = 16, count = 0;
   PetscBool       set_shapes, set_phases;
 
+  static const char *const numbers[] = {"-start_amplitude", NULL};
+
   PetscFunctionBeginUser;
+  PetscCall(NMOptionsCheckNumbers(prob->comm, numbers, PETSC_FALSE));
   PetscOptionsBegin(prob->comm, NULL, "nemamorph multi-start", "");
   PetscCall(PetscOptionsEnumArray("-starts", "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted", "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
   PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
