@@ -386,7 +386,7 @@ def draw_profile(ax, s):
     for sk in np.arange(0.5 * spacing, arc[-1], spacing):
         rk, zk = np.interp(sk, arc, r), np.interp(sk, arc, z)
         fk, pk = np.interp(sk, arc, phi), np.interp(sk, arc, psi)
-        h = 0.5 * L * max(abs(math.cos(pk)), 0.06)
+        h = 0.5 * L * max(abs(math.cos(pk)), 0.12)  # psi = pi/2: a dot
         for sign in (1.0, -1.0):
             tx, tz = math.cos(fk) * sign, math.sin(fk)  # meridian tangent (r, zeta)
             nx, nz = -tz * sign, tx * sign  # its upward normal
@@ -423,8 +423,11 @@ def render(s, out, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-60
     sm = cm.ScalarMappable(norm=curvature_norm(limit), cmap=CMAP)
     cb = fig.colorbar(sm, cax=cax, orientation="horizontal", ticks=[-limit, 0, limit])
     cb.ax.set_xticklabels([f"−{limit:.3g}", "0", f"+{limit:.3g}"])
-    cb.set_label(f"Gaussian curvature K R²: blue < 0 < red\nlimits ±{limit:.3g} = {PERCENTILE:g}th "
-                 f"percentile of |K| by area; larger |K| (near the core) clipped", fontsize=7)
+    if limit > LIMIT_FLOOR:
+        how = f"limits ±{limit:.3g} = {PERCENTILE:g}th percentile of |K| by area; larger |K| (near the core) clipped"
+    else:
+        how = f"limits ±{limit:.3g} (the floor: |K| is below it almost everywhere, drawn as flat)"
+    cb.set_label("Gaussian curvature K R²: blue < 0 < red\n" + how, fontsize=7)
     cb.ax.tick_params(labelsize=7)
     l1, l2 = title_lines(s)
     fig.suptitle(l1 + "\n" + l2, fontsize=10, y=0.985, va="top")

@@ -25,6 +25,7 @@ typedef struct {
   PetscInt   below_count;     /* eigenvalues below the lowest one found (Sylvester count): 0 when none was missed */
   PetscReal  marginal_tol;
   NMVerdict  verdict;
+  PetscReal  hessian_time, eigen_time; /* seconds: assembly; restriction, SLEPc solves and Sylvester checks */
 } NMSpectrum;
 
 /* Settings of a spectrum computation, from -stability_* options. */

@@ -17,6 +17,8 @@ PetscErrorCode NMSpectrumJson(const NMSpectrum *spec, NMJson *js)
   nm_json_real(js, "coupling_norm", spec->coupling_norm);
   nm_json_bool(js, "decoupled", spec->decoupled);
   nm_json_int(js, "missed_below", (long)spec->below_count);
+  nm_json_real(js, "hessian_time", spec->hessian_time);
+  nm_json_real(js, "eigen_time", spec->eigen_time);
   nm_json_open(js, "eigenvalues", '[');
   for (PetscInt k = 0; k < spec->nconv; k++) nm_json_real(js, NULL, spec->eigenvalues[k]);
   nm_json_close(js, ']');

@@ -341,12 +341,14 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
 {
   IS        isall, isphi, ispsi;
   Vec       m;
-  PetscReal total;
+  PetscReal total, t0, t1, t2;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(spec, sizeof(*spec)));
   spec->marginal_tol = opt->marginal_tol;
+  PetscCall(PetscTime(&t0));
   PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  PetscCall(PetscTime(&t1));
   PetscCall(DMCreateGlobalVector(prob->da, &m));
   PetscCall(mass_vector(prob, m));
   PetscCall(free_unknowns(prob, -1, &isall));
@@ -359,6 +361,9 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
     PetscCall(solve_block(prob, isphi, m, opt->nev, NM_BLOCK_SHAPE, spec));
     if (!opt->shape_only) PetscCall(solve_block(prob, ispsi, m, opt->nev, NM_BLOCK_DIRECTOR, spec));
   } else PetscCall(solve_block(prob, isall, m, opt->nev, -1, spec));
+  PetscCall(PetscTime(&t2));
+  spec->hessian_time = t1 - t0;
+  spec->eigen_time   = t2 - t1;
   PetscCall(finish_spectrum(spec, opt->nev));
   PetscCall(ISDestroy(&isall));
   PetscCall(ISDestroy(&isphi));
