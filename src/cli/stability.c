@@ -40,8 +40,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   NMSpectrum         spec;
   NMSolveResult      res;
   Vec                X;
-  char               state[64] = "flat";
-  PetscBool          help, solved = PETSC_FALSE;
+  char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "";
+  PetscBool          help, solved = PETSC_FALSE, write_output;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
@@ -50,7 +50,10 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
   PetscCall(PetscOptionsEnum("-stability_state", "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)", "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
+  PetscCall(PetscOptionsString("-output", "Write the eigenvalues and mode shapes to this HDF5 file", "", output, output, sizeof(output), &write_output));
   PetscOptionsEnd();
+  PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
+  if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
@@ -75,6 +78,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
     PetscCall(NMSpectrumView(comm, &spec));
   }
+  if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, output));
   PetscCall(NMSpectrumDestroy(&spec));
   if (solved) PetscCall(NMSolveResultDestroy(&res));
   PetscCall(VecDestroy(&X));

@@ -207,3 +207,73 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+/*
+  NMSpectrumWriteHDF5 - write a spectrum (eigenvalues, blocks, residuals, and each
+  mode's phi and psi on the nodes) and the state's node radii to `path`, atomically.
+
+  Collective.
+*/
+PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
+{
+  PetscViewer viewer = NULL;
+  PetscMPIInt rank;
+  char        tmp[PETSC_MAX_PATH_LEN];
+  int         err = 0;
+  NMProfile   prof;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+  PetscCall(NMProfileCompute(prob, X, &prof));
+  if (rank == 0) {
+    PetscReal *blocks;
+    PetscInt   nconv = spec->nconv;
+    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
+    PetscCall(write_parameters(viewer, &prob->params, "none"));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
+    PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
+    PetscCall(write_array(viewer, "r", prof.r, prof.n + 1));
+    PetscCall(write_array(viewer, "phi", prof.phi, prof.n + 1));
+    PetscCall(write_array(viewer, "psi", prof.psi, prof.n + 1));
+    if (nconv > 0) {
+      PetscCall(write_array(viewer, "eigenvalues", spec->eigenvalues, nconv));
+      PetscCall(write_array(viewer, "residuals", spec->residuals, nconv));
+      PetscCall(PetscMalloc1(nconv, &blocks));
+      for (PetscInt k = 0; k < nconv; k++) blocks[k] = (PetscReal)spec->blocks[k];
+      PetscCall(write_array(viewer, "blocks", blocks, nconv)); /* 0 shape, 1 director, 2 mixed */
+      PetscCall(PetscFree(blocks));
+    }
+    PetscCall(PetscViewerHDF5PopGroup(viewer));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "nconv", PETSC_INT, &nconv));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "verdict", PETSC_STRING, NMVerdicts[spec->verdict]));
+    PetscCall(write_real_attr(viewer, "/stability", "lambda_min", spec->lambda_min));
+    PetscCall(write_real_attr(viewer, "/stability", "coupling_norm", spec->coupling_norm));
+  }
+  for (PetscInt k = 0; k < spec->nconv; k++) {
+    NMProfile mode;
+    char      group[64];
+    PetscCall(NMProfileCompute(prob, spec->modes[k], &mode));
+    PetscCall(PetscSNPrintf(group, sizeof(group), "/stability/modes/%" PetscInt_FMT, k));
+    if (rank == 0) {
+      PetscCall(PetscViewerHDF5PushGroup(viewer, group));
+      PetscCall(write_array(viewer, "phi", mode.phi, mode.n + 1));
+      PetscCall(write_array(viewer, "psi", mode.psi, mode.n + 1));
+      PetscCall(PetscViewerHDF5PopGroup(viewer));
+      PetscCall(write_real_attr(viewer, group, "lambda", spec->eigenvalues[k]));
+      PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "block", PETSC_STRING, NMBlocks[spec->blocks[k]]));
+    }
+    PetscCall(NMProfileDestroy(&mode));
+  }
+  PetscCall(NMProfileDestroy(&prof));
+  if (rank == 0) {
+    PetscCall(PetscViewerDestroy(&viewer));
+    if (rename(tmp, path)) {
+      err = errno;
+      remove(tmp);
+    }
+  }
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, prob->comm));
+  PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
