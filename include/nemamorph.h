@@ -74,6 +74,7 @@ PETSC_EXTERN PetscErrorCode NMProblemDestroy(NMProblem *);
 PETSC_EXTERN PetscErrorCode NMProblemEnergy(NMProblem, Vec, PetscReal *, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemHessian(NMProblem, Vec, Mat);
 PETSC_EXTERN PetscErrorCode NMProblemProject(NMProblem, Vec);
+PETSC_EXTERN NMMetric       NMProblemCellMetric(NMProblem, PetscInt, PetscReal *);
 PETSC_EXTERN PetscErrorCode NMProblemSetTaoCallbacks(NMProblem, Tao);
 PETSC_EXTERN PetscErrorCode NMRegisterLogEvents(void);
 

@@ -17,6 +17,26 @@ static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Close the viewer of rank 0 and rename its temporary file into place (removed on failure). */
+static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, const char *tmp, const char *path)
+{
+  PetscMPIInt rank;
+  int         err = 0;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) {
+    PetscCall(PetscViewerDestroy(viewer));
+    if (rename(tmp, path)) {
+      err = errno;
+      remove(tmp);
+    }
+  }
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMOutputCheckWritable - fail early, before any solve, when `path` cannot be written.
 */
@@ -183,7 +203,6 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscViewer viewer = NULL;
   PetscMPIInt rank;
   char        tmp[PETSC_MAX_PATH_LEN];
-  int         err = 0;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
@@ -196,15 +215,7 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   }
   PetscCall(write_states(prob, res, viewer, rank));
-  if (rank == 0) {
-    PetscCall(PetscViewerDestroy(&viewer));
-    if (rename(tmp, path)) {
-      err = errno;
-      remove(tmp);
-    }
-  }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, prob->comm));
-  PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -219,7 +230,6 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
   PetscViewer viewer = NULL;
   PetscMPIInt rank;
   char        tmp[PETSC_MAX_PATH_LEN];
-  int         err = 0;
   NMProfile   prof;
 
   PetscFunctionBeginUser;
@@ -266,14 +276,6 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
     PetscCall(NMProfileDestroy(&mode));
   }
   PetscCall(NMProfileDestroy(&prof));
-  if (rank == 0) {
-    PetscCall(PetscViewerDestroy(&viewer));
-    if (rename(tmp, path)) {
-      err = errno;
-      remove(tmp);
-    }
-  }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, prob->comm));
-  PetscCheck(!err, prob->comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

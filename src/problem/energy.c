@@ -28,14 +28,11 @@ typedef struct {
   NMMetric  metric; /* radius and dr/dx at the midpoint */
 } NMCell;
 
-static NMCell cell_geometry(const NMProblem prob, PetscInt i)
+static NMCell cell_geometry(NMProblem prob, PetscInt i)
 {
-  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
-  NMCell          cell;
+  NMCell cell;
 
-  cell.width         = prob->x[i + 1] - prob->x[i];
-  cell.metric.r      = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
-  cell.metric.drdx   = prob->params.grid == NM_GRID_LOG ? cell.metric.r : 1.0;
+  cell.metric = NMProblemCellMetric(prob, i, &cell.width);
   return cell;
 }
 

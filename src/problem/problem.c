@@ -92,6 +92,21 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemCellMetric - width (in the grid coordinate x) of cell i, and the radius and
+  dr/dx at its midpoint, where the energy is evaluated.
+*/
+NMMetric NMProblemCellMetric(NMProblem prob, PetscInt i, PetscReal *width)
+{
+  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
+  NMMetric        met;
+
+  *width   = prob->x[i + 1] - prob->x[i];
+  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
+  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
+  return met;
+}
+
 /* NMProblemProject - clip a state into the bounds, which also sets every fixed value. */
 PetscErrorCode NMProblemProject(NMProblem prob, Vec X)
 {

@@ -23,18 +23,6 @@ static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Midpoint radius and dr/dx of cell i, as the energy uses them. */
-static NMMetric cell_metric(NMProblem prob, PetscInt i, PetscReal *width)
-{
-  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
-  NMMetric        met;
-
-  *width   = prob->x[i + 1] - prob->x[i];
-  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
-  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
-  return met;
-}
-
 /*
   NMProfileCompute - gather X and compute the derived fields on every rank.
 
@@ -55,7 +43,7 @@ PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
   prof->max_abs_phi = PetscAbsReal(prof->phi[n]);
   for (PetscInt i = n - 1; i >= 0; i--) {
     PetscReal      width;
-    const NMMetric met = cell_metric(prob, i, &width);
+    const NMMetric met = NMProblemCellMetric(prob, i, &width);
     PetscReal      u[NM_NARG];
 
     u[NM_ARG_PHI]  = 0.5 * (prof->phi[i] + prof->phi[i + 1]);

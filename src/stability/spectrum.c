@@ -99,10 +99,9 @@ static PetscErrorCode mass_vector(NMProblem prob, Vec m)
     PetscReal weight = 0.0;
     for (PetscInt c = i - 1; c <= i; c++) {
       if (c < 0 || c >= prob->params.n) continue;
-      const PetscReal x_mid = 0.5 * (prob->x[c] + prob->x[c + 1]);
-      const PetscReal r_mid = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
-      const PetscReal drdx  = prob->params.grid == NM_GRID_LOG ? r_mid : 1.0;
-      weight += 0.5 * (prob->x[c + 1] - prob->x[c]) * drdx / r_mid;
+      PetscReal      width;
+      const NMMetric met = NMProblemCellMetric(prob, c, &width);
+      weight += 0.5 * width * met.drdx / met.r;
     }
     w[i].phi = w[i].psi = 2.0 * PETSC_PI * weight;
   }
