@@ -401,7 +401,8 @@ def draw_profile(ax, s):
     ax.grid(True, color="0.92")
 
 
-def render(s, out, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-60.0):
+def build_figure(s, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-60.0):
+    """The figure of state s: returns (fig, the 3-D axes, the colour limit)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -431,9 +432,27 @@ def render(s, out, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-60
     cb.ax.tick_params(labelsize=7)
     l1, l2 = title_lines(s)
     fig.suptitle(l1 + "\n" + l2, fontsize=10, y=0.985, va="top")
+    return fig, ax3, limit
+
+
+def render(s, out, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-60.0):
+    """Write the picture of state s to `out` (PNG of exactly size = (W, H) pixels)."""
+    import matplotlib.pyplot as plt
+
+    fig, _, limit = build_figure(s, size, dpi, profile, elev, azim)
     fig.savefig(out, dpi=dpi)
     plt.close(fig)
     return limit
+
+
+def pixel_of(fig, ax3, xyz):
+    """Pixel (column, row from the top) where the 3-D point xyz lands in the saved image."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    fig.canvas.draw()
+    x, y, _ = proj3d.proj_transform(*xyz, ax3.get_proj())
+    px, py = ax3.transData.transform((x, y))
+    return px, fig.bbox.height - py
 
 
 # ---------------------------------------------------------------------------------

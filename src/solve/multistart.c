@@ -37,6 +37,39 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Newton types solve with the exact, block-tridiagonal Hessian: a direct factorization
+   (LU; MUMPS on several ranks) is O(n) there, where TAO's default LMVM preconditioner
+   needs a growing number of Krylov iterations (docs/benchmarks.md). Kept unless the
+   user chose a preconditioner (-tao_bnk_pc_type, -tao_nls_pc_type, ...). */
+static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
+{
+  static const char *const newton[] = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
+  PetscBool                is_newton = PETSC_FALSE, user_pc;
+  const char              *kspprefix;
+  char                     option[256];
+  TaoType                  type;
+  KSP                      ksp;
+  PC                       pc;
+  PetscMPIInt              size;
+
+  PetscFunctionBeginUser;
+  (void)prefix;
+  PetscCall(TaoGetType(tao, &type));
+  for (size_t k = 0; k < sizeof(newton) / sizeof(newton[0]) && !is_newton; k++) PetscCall(PetscStrcmp(type, newton[k], &is_newton));
+  if (!is_newton) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(TaoGetKSP(tao, &ksp));
+  if (!ksp) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(KSPGetOptionsPrefix(ksp, &kspprefix));
+  PetscCall(PetscSNPrintf(option, sizeof(option), "-%spc_type", kspprefix ? kspprefix : ""));
+  PetscCall(PetscOptionsHasName(NULL, NULL, option, &user_pc));
+  if (user_pc) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  PetscCallMPI(MPI_Comm_size(PetscObjectComm((PetscObject)tao), &size));
+  if (size > 1) PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode create_tao(NMProblem prob, Vec X, const char *prefix, TaoType type, NMStall *stall, Tao *tao)
 {
   PetscFunctionBeginUser;
@@ -50,6 +83,7 @@ static PetscErrorCode create_tao(NMProblem prob, Vec X, const char *prefix, TaoT
   PetscCall(TaoSetMaximumIterations(*tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(*tao, 100000));
   PetscCall(TaoSetFromOptions(*tao));
+  PetscCall(default_newton_solver(*tao, prefix));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -1,0 +1,261 @@
+#!/bin/sh
+# Regenerate the gallery: solve every single-scene options file (options/fig1d ...
+# fig4f, -tao_type bnls -n $N), render each answer with scripts/plot_surface.py
+# --profile into docs/figures/<panel>.png (and, where the lowest state is not the
+# state the paper pictures, that state too, into docs/figures/<panel>-paper.png), and
+# write docs/gallery.md: the paper's description of each panel beside what nemamorph
+# found, with every distinct minimum of the JSON summary.
+#
+#   scripts/gallery.sh            # needs build/nemamorph (cmake --build build)
+#
+# Environment: NEMAMORPH (the executable, default build/nemamorph), PYTHON (a python3
+# with h5py, numpy, matplotlib; default /usr/bin/python3), N (cells, default 400),
+# SIZE (pixels of each image, default 1600x800).
+set -eu
+
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+EXE=${NEMAMORPH:-$ROOT/build/nemamorph}
+PY=${PYTHON:-/usr/bin/python3}
+N=${N:-400}
+SIZE=${SIZE:-1600x800}
+PANELS="fig1d fig1e fig2c fig2d fig3c fig3d fig3e fig4b fig4c fig4d fig4e fig4f"
+
+if [ ! -x "$EXE" ]; then
+  echo "gallery.sh: $EXE is not an executable (build first, or set NEMAMORPH)" >&2
+  exit 2
+fi
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/nemamorph-gallery.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT INT TERM
+export MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1
+mkdir -p "$ROOT/docs/figures"
+
+for p in $PANELS; do
+  echo "gallery.sh: solving $p (n $N)" >&2
+  "$EXE" solve -options_file "$ROOT/options/$p.opts" -tao_type bnls -n "$N" \
+    -summary_format json -output "$TMP/$p.h5" > "$TMP/$p.json"
+done
+
+exec "$PY" - "$ROOT" "$TMP" "$N" "$SIZE" "$PANELS" <<'EOF'
+"""Render the panels and write docs/gallery.md (run by scripts/gallery.sh)."""
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ROOT, TMP, N, SIZE, PANELS = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5].split()
+PLOT = os.path.join(ROOT, "scripts", "plot_surface.py")
+
+# What the paper shows in each panel (Pearce et al.: main-text captions and text, SI
+# table of parameters), and a pattern of the state label (docs/model.md "State
+# labels") that the paper's state has; `up`: its apex points up (zeta(0) > 0).
+PAPER = {
+    "fig1d": dict(title="Fig. 1d: an aster on a conical surface",
+                  caption="“(d) An aster on a conical surface” (white star of Fig. 1c: k1 = k3, ψ = 0 prescribed).",
+                  want=r"^conical aster$", up=True),
+    "fig1e": dict(title="Fig. 1e: a spiral on a concave surface",
+                  caption="“(e) a spiral on a concave surface” (red star of Fig. 1c: k3 = 1, ψ = π/8 prescribed); "
+                          "the text: when k3 ≫ k1 the maximal deformation occurs near ψ ~ π/8.",
+                  want=r"^concave spiral$", up=True),
+    "fig2c": dict(title="Fig. 2c: a conical aster surface",
+                  caption="“(c) shows a conical aster surface” (green star of Fig. 2a-b).",
+                  want=r"^conical aster$", up=True),
+    "fig2d": dict(title="Fig. 2d: a concave surface, aster at the centre, spiral at the boundary",
+                  caption="“(d) features a concave surface with an aster at the center and spiral at the boundary” "
+                          "(blue star); the text: “a conical aster close to the core combined with a negative "
+                          "Gaussian curvature spiral region near the boundary”.",
+                  want=r"spiral-to-aster$", up=True),
+    "fig3c": dict(title="Fig. 3c: pointy with an aster",
+                  caption="“(c) pointy with an aster” (black star of Fig. 3a, ζ'(R) = 0, ψ_R = 0).",
+                  want=r"^pointy aster$", up=True),
+    "fig3d": dict(title="Fig. 3d: domed with an aster-to-vortex transition",
+                  caption="“(d) domed with an aster-to-vortex transition” (turquoise star); the text: “close to the "
+                          "boundary, the surface sharply deforms toward a cylindrical shape … the director field "
+                          "transitions from an aster to a vortex … The surface flattens toward the top featuring a vortex.”",
+                  want=r"^domed", up=True),
+    "fig3e": dict(title="Fig. 3e: pointy with a vortex-to-aster transition",
+                  caption="“(e) pointy with a vortex-to-aster transition” (pink star, ψ_R = π/2); the text: “the "
+                          "transition in the phase is localized to a ring of negative Gaussian curvature”.",
+                  want=r"^pointy vortex-to-aster$", up=True),
+    "fig4b": dict(title="Fig. 4b: the pointy aster mode (black curve of Fig. 4a)",
+                  caption="The text: “when k2 is reduced to near zero, the director will locally distort to reduce "
+                          "splay and introduce twist, Fig. 4b”. The SI table gives Fig. 4b the parameters of Fig. 3c "
+                          "(k2 = 1/3), which options/fig4b.opts follows: the same scene as Fig. 3c.",
+                  want=r"^pointy aster$", up=True),
+    "fig4c": dict(title="Fig. 4c: the domed mode (cyan curve of Fig. 4a)",
+                  caption="The text: “when k2 is increased the cylindrical area is reduced and the spiral is pushed "
+                          "into the positive Gaussian curvature, Fig. 4a&c”. The SI table gives Fig. 4c the "
+                          "parameters of Fig. 3d (k2 = 1/3), which options/fig4c.opts follows: the same scene as Fig. 3d.",
+                  want=r"^domed", up=True),
+    "fig4d": dict(title="Fig. 4d: inverted pointy aster, ζ'(R) = 1",
+                  caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
+                          "the mode of Fig. 3c with the slope at the edge clamped to +1, so that ζ' changes sign.",
+                  want=r"^inverted", up=True),
+    "fig4e": dict(title="Fig. 4e: inverted domed mode, ζ'(R) = 1",
+                  caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
+                          "the mode of Fig. 3d with the slope at the edge clamped to +1.",
+                  want=r"^inverted", up=True),
+    "fig4f": dict(title="Fig. 4f: inverted pointy vortex-to-aster mode, ζ'(R) = 1",
+                  caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
+                          "the mode of Fig. 3e with the slope at the edge clamped to +1.",
+                  want=r"^inverted", up=True),
+}
+
+
+def matches(m, spec):
+    return re.search(spec["want"], m["state"] or "") is not None and (not spec["up"] or m["apex_height"] > 0)
+
+
+def profile_facts(h5, group):
+    """A line of numbers read off the fields: the range of psi and where K < 0."""
+    with h5py.File(h5, "r") as f:
+        g = f[group]
+        r, phi, psi = g["r"][:], g["phi"][:], g["psi"][:]
+        rm, K = g["r_mid"][:], g["K"][:]
+    area = rm * np.diff(r) / np.cos(0.5 * (phi[1:] + phi[:-1]))
+    neg = K < -1e-3
+    out = [f"ψ between {psi.min():.3f} and {psi.max():.3f} rad (ψ(Δ) = {psi[0]:.3f}, ψ(1) = {psi[-1]:.3f})"]
+    if neg.any():
+        # the widest run of cells with K < 0
+        runs, start = [], None
+        for i, v in enumerate(np.append(neg, False)):
+            if v and start is None:
+                start = i
+            elif not v and start is not None:
+                runs.append((area[start:i].sum(), start, i - 1))
+                start = None
+        _, a, b = max(runs)
+        frac = area[neg].sum() / area.sum()
+        out.append(f"K < 0 on {100 * frac:.0f}% of the area, widest band r = {r[a]:.2f} to {r[b + 1]:.2f}")
+    else:
+        out.append("K ≥ 0 everywhere" if (K > 1e-3).any() else "K = 0 (flat)")
+    return "; ".join(out)
+
+
+def render(h5, png, minimum=None):
+    argv = [sys.executable, PLOT, h5, "-o", png, "--profile", "--size", SIZE]
+    if minimum is not None:
+        argv += ["--minimum", str(minimum)]
+    print("gallery.sh: rendering " + os.path.relpath(png, ROOT), file=sys.stderr)
+    subprocess.run(argv, check=True)
+
+
+def flags(m):
+    f = []
+    if not m.get("converged", True):
+        f.append("not converged")
+    if m.get("gauge_limited"):
+        f.append("gauge-limited")
+    return ", ".join(f)
+
+
+def minima_table(minima, mark):
+    rows = ["| # | state | energy F | ζ(0) | ψ(Δ) | ψ(1) | notes |", "|---|---|---|---|---|---|---|"]
+    for k, m in enumerate(minima):
+        note = []
+        if k == 0:
+            note.append("lowest (the answer)")
+        if k in mark:
+            note.append(mark[k])
+        if flags(m):
+            note.append(flags(m))
+        rows.append(f"| {k} | {m['state']} | {m['energy']:.6f} | {m['apex_height']:.4f} | "
+                    f"{m['psi_center']:.3f} | {m['psi_edge']:.3f} | {'; '.join(note)} |")
+    return "\n".join(rows)
+
+
+def params_line(js):
+    p = js["parameters"]
+    bc = []
+    bc.append("free slope" if p["bc_slope"] == "free" else "slope clamped")
+    if p["phase_mode"] == "prescribed":
+        bc.append("ψ prescribed uniform")
+    else:
+        bc.append("free edge phase" if p["bc_phase"] == "free" else "edge phase fixed")
+    return (f"kB = {p['kB']:.4g}, σ = {p['sigma']:.4g}, k1 = {p['k1']:.4g}, k2 = {p['k2']:.4g}, "
+            f"k3 = {p['k3']:.4g}, Δ = {js['core_radius']:.3g}; " + ", ".join(bc))
+
+
+md = ["# Gallery: the paper's pictured states, as nemamorph finds them", "",
+      "Generated by `scripts/gallery.sh` (do not edit by hand): each single-scene options file is solved with",
+      f"`nemamorph solve -options_file options/<panel>.opts -tao_type bnls -n {N}` from every default start, the",
+      "answer (the lowest converged minimum) is drawn with `scripts/plot_surface.py --profile`, and where that",
+      "is not the state the paper pictures, the paper's state (the lowest minimum of the matching kind) is",
+      "drawn as well. The surface is coloured by Gaussian curvature (blue negative, red positive, symmetric",
+      "limits at the 98th area-weighted percentile of |K|: the core, where K ~ 1/r², is clipped); black segments",
+      "are the director n = cos ψ e_s + sin ψ e_θ. The right-hand panel is the profile ζ(r) (red) with the",
+      "director as dashes of length ∝ cos ψ (a dot is a vortex, ψ = π/2), as in the paper's Fig. 1a.",
+      "", "Labels follow docs/model.md (“State labels”): the director part names ψ at the core node (Δ) and at",
+      "the edge, so a state whose ψ changes inside the membrane but returns to the same value at both ends",
+      "keeps a one-word label (see the ψ range given for each state).", ""]
+summary_rows = ["| panel | paper | nemamorph's lowest state | paper's state found |", "|---|---|---|---|"]
+sections = []
+
+for p in PANELS:
+    spec = PAPER[p]
+    js = json.load(open(os.path.join(TMP, p + ".json")))
+    h5 = os.path.join(TMP, p + ".h5")
+    minima = js["minima"]
+    with h5py.File(h5, "r") as f:  # the HDF5 minima are the JSON minima, in the same order
+        for k, m in enumerate(minima):
+            e = float(f[f"minima/{k}"].attrs["energy"])
+            assert abs(e - m["energy"]) <= 1e-9 * abs(m["energy"]), (p, k, e, m["energy"])
+    png = os.path.join(ROOT, "docs", "figures", p + ".png")
+    render(h5, png)
+    answer = minima[0] if minima else None
+    paper_k = None
+    if answer is not None and not matches(answer, spec):
+        paper_k = next((k for k, m in enumerate(minima) if matches(m, spec)), None)
+    paper_png = os.path.join(ROOT, "docs", "figures", p + "-paper.png")
+    if paper_k is not None:
+        render(h5, paper_png, paper_k)
+    elif os.path.exists(paper_png):
+        os.remove(paper_png)
+
+    s = [f'<a id="{p}"></a>', "", f"## {spec['title']}", "", "| the paper | nemamorph |", "|---|---|"]
+    if answer is None:
+        ours = "no start converged"
+    else:
+        ours = (f"lowest state: **{answer['state']}**, ζ(0) = {answer['apex_height']:.4f}, F = {answer['energy']:.6f}"
+                + (f" ({flags(answer)})" if flags(answer) else "") + f"; {len(minima)} distinct minim"
+                + ("um" if len(minima) == 1 else "a") + f" from {js['starts']} starts.<br>"
+                + profile_facts(h5, "/state"))
+    s.append(f"| {spec['caption']}<br>Parameters: {params_line(js)} | {ours} |")
+    s.append("")
+    if answer is not None and matches(answer, spec):
+        verdict = "the lowest state"
+        s.append("The lowest state is of the kind the paper pictures.")
+    elif paper_k is not None:
+        m = minima[paper_k]
+        verdict = f"minimum #{paper_k} (ΔF = +{m['energy'] - answer['energy']:.4f})"
+        s.append(f"**Differs from the paper's picture:** nemamorph's lowest state is the {answer['state']} "
+                 f"(ζ(0) = {answer['apex_height']:.4f}); the state the paper pictures is minimum #{paper_k}, "
+                 f"the {m['state']}, ζ(0) = {m['apex_height']:.4f}, F = {m['energy']:.6f}, "
+                 f"{m['energy'] - answer['energy']:.4f} above the lowest. Both are shown.")
+    else:
+        verdict = "not found"
+        s.append("**Differs from the paper's picture:** no minimum of the kind the paper pictures "
+                 f"(label matching `{spec['want']}`) was found from the default starts.")
+    s += ["", f"![{p}: lowest state](figures/{p}.png)", ""]
+    if paper_k is not None:
+        s += [f"The paper's state, minimum #{paper_k}: {profile_facts(h5, f'/minima/{paper_k}')}.", "",
+              f"![{p}: the paper's state, minimum #{paper_k}](figures/{p}-paper.png)", ""]
+    mark = {paper_k: "the paper's state (drawn)"} if paper_k is not None else {}
+    s += ["Every distinct minimum (JSON summary):", "", minima_table(minima, mark), ""]
+    if js.get("failed_starts"):
+        s += [f"{len(js['failed_starts'])} start(s) did not converge: "
+              + ", ".join(f"{m['start']} ({m['tao_reason']})" for m in js["failed_starts"]) + ".", ""]
+    sections.append("\n".join(s))
+    summary_rows.append(f"| [{p}](#{p}) | "
+                        f"{spec['title'].split(': ', 1)[1]} | "
+                        f"{answer['state'] if answer else '-'} | {verdict} |")
+
+md += summary_rows + [""] + sections
+with open(os.path.join(ROOT, "docs", "gallery.md"), "w") as f:
+    f.write("\n".join(md))
+print("gallery.sh: wrote docs/gallery.md and docs/figures/", file=sys.stderr)
+EOF
