@@ -33,3 +33,6 @@ set_tests_properties(stability PROPERTIES LABELS "unit" TIMEOUT 120)
 
 add_test(NAME threshold COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold.py ${NM_EXE})
 set_tests_properties(threshold PROPERTIES LABELS "stability" TIMEOUT 300)
+
+add_test(NAME analytic_cli COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_analytic_cli.py ${NM_EXE})
+set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)

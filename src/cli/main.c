@@ -14,6 +14,7 @@ static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid mem
                            "  solve      minimize from a set of starts, report the distinct minima (the default command)\n"
                            "  stability  Hessian spectrum of the flat state (or of a solved one) and its verdict\n"
                            "  threshold  where the flat state's lowest shape eigenvalue crosses zero, beside SI eq:43\n"
+                           "  analytic   the paper's closed forms for the same parameters (SI-consistent B)\n"
                            "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
 
 /* The user errors reported as one line "nemamorph: error: <message>"; every other
@@ -70,6 +71,7 @@ static const struct {
   {"solve",     NMCommandSolve    },
   {"stability", NMCommandStability},
   {"threshold", NMCommandThreshold},
+  {"analytic",  NMCommandAnalytic },
 };
 
 static PetscErrorCode run(int argc, char **argv)
@@ -87,7 +89,7 @@ static PetscErrorCode run(int argc, char **argv)
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
-  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold", name);
+  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold, analytic", name);
 }
 
 int main(int argc, char **argv)
