@@ -77,11 +77,17 @@ static const struct {
 static PetscErrorCode run(int argc, char **argv)
 {
   const char *name = command_name(argc, argv);
-  PetscBool   match;
+  PetscBool   match, help;
 
   PetscFunctionBeginUser;
   PetscCall(NMRegisterLogEvents());
   PetscCall(NMStabilityInitialize());
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help && !(argc > 1 && argv[1][0] != '-')) {
+    /* "nemamorph -help": the options of every command (each lists them and returns) */
+    for (size_t k = 0; k < sizeof(commands) / sizeof(commands[0]); k++) PetscCall(commands[k].run(PETSC_COMM_WORLD));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   for (size_t k = 0; k < sizeof(commands) / sizeof(commands[0]); k++) {
     PetscCall(PetscStrcmp(name, commands[k].name, &match));
     if (match) {

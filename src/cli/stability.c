@@ -47,7 +47,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(NMStabilityOptionsFromOptions(comm, &sopt));
-  PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
+  PetscOptionsBegin(comm, NULL, "nemamorph stability: state and output", "");
   PetscCall(PetscOptionsEnum("-stability_state", "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)", "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
   PetscCall(PetscOptionsString("-output", "Write the eigenvalues and mode shapes to this HDF5 file", "", output, output, sizeof(output), &write_output));

@@ -33,7 +33,7 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   opt->marginal_tol = 1e-8;
   opt->decouple_tol = 1e-12;
   opt->shape_only   = PETSC_FALSE;
-  PetscOptionsBegin(comm, NULL, "nemamorph stability", "");
+  PetscOptionsBegin(comm, NULL, "nemamorph Hessian spectrum", "");
   PetscCall(PetscOptionsInt("-stability_nev", "Number of lowest eigenvalues to compute", "", opt->nev, &opt->nev, NULL));
   PetscCall(PetscOptionsReal("-stability_marginal_tol", "Eigenvalues with |lambda| below this are marginal", "", opt->marginal_tol, &opt->marginal_tol, NULL));
   PetscOptionsEnd();
