@@ -64,10 +64,13 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   if (which == NM_STABILITY_FLAT) PetscCall(NMFlatState(prob, params.phase, X));
   else {
+    const NMMinimum *m;
     PetscCall(NMSolveMultiStart(prob, &res));
-    PetscCheck(NMSolveResultAnswer(&res), comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
-    PetscCall(VecCopy(NMSolveResultAnswer(&res)->X, X));
-    PetscCall(PetscStrncpy(state, NMSolveResultAnswer(&res)->state, sizeof(state)));
+    /* the answer; when every converged state was a saddle, the lowest saddle */
+    m = res.nminima ? &res.minima[0] : (res.nsaddles ? &res.saddles[0] : NMSolveResultAnswer(&res));
+    PetscCheck(m, comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
+    PetscCall(VecCopy(m->X, X));
+    PetscCall(PetscStrncpy(state, m->state, sizeof(state)));
     solved = PETSC_TRUE;
   }
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));

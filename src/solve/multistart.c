@@ -124,17 +124,15 @@ static PetscErrorCode run_tao(NMProblem prob, const char *prefix, TaoType type, 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool polish, NMMinimum *m)
+/* Minimize from m->X (TAO, then the Newton polish when it stops unconverged) and
+   derive the summary numbers of the state. */
+static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
 {
   NMProfile prof;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscMemzero(m, sizeof(*m)));
   m->lambda_min = NAN;
   m->stable     = PETSC_TRUE;
-  PetscCall(NMStartName(start, m->start, sizeof(m->start)));
-  PetscCall(DMCreateGlobalVector(prob->da, &m->X));
-  PetscCall(NMStartFill(prob, start, m->X));
   PetscCall(run_tao(prob, NULL, TAOBLMVM, m));
   m->primary_reason = m->reason;
   if (m->reason <= 0 && polish) {
@@ -154,6 +152,17 @@ static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool 
   m->gauge_limited = (PetscBool)(prof.max_abs_phi >= NMParamsPhiBound(&prob->params) - 1e-8);
   PetscCall(NMLabelState(&prof, m->state, sizeof(m->state)));
   PetscCall(NMProfileDestroy(&prof));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool polish, NMMinimum *m)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(m, sizeof(*m)));
+  PetscCall(NMStartName(start, m->start, sizeof(m->start)));
+  PetscCall(DMCreateGlobalVector(prob->da, &m->X));
+  PetscCall(NMStartFill(prob, start, m->X));
+  PetscCall(minimize(prob, polish, m));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -179,58 +188,140 @@ static int compare_energy(const void *a, const void *b)
   return (ea > eb) - (ea < eb);
 }
 
-/* Keep m if it is new; otherwise free it. */
-static PetscErrorCode keep_distinct(NMSolveResult *res, NMMinimum *m)
+/* Append m to list[*count] if it is new there; otherwise free it. */
+static PetscErrorCode keep_distinct(NMMinimum *list, PetscInt *count, NMMinimum *m, PetscBool *kept)
 {
   PetscFunctionBeginUser;
-  for (PetscInt k = 0; k < res->nminima; k++) {
+  *kept = PETSC_FALSE;
+  for (PetscInt k = 0; k < *count; k++) {
     PetscBool same;
-    PetscCall(same_minimum(&res->minima[k], m, &same));
+    PetscCall(same_minimum(&list[k], m, &same));
     if (same) {
       PetscCall(VecDestroy(&m->X));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
-  res->minima[res->nminima++] = *m;
+  list[(*count)++] = *m;
+  *kept            = PETSC_TRUE;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check)
+static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check, PetscBool *escape)
 {
   PetscFunctionBeginUser;
   *polish = PETSC_TRUE;
   *check  = PETSC_TRUE;
+  *escape = PETSC_TRUE;
   PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
   PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", *polish, polish, NULL));
   PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", *check, check, NULL));
+  PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", *escape, escape, NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The lowest Hessian eigenvalue of every distinct converged state; those with a
-   negative one are saddles and leave the list of minima. */
-static PetscErrorCode separate_saddles(NMProblem prob, NMSolveResult *res)
+/* The lowest Hessian eigenvalue of a converged state and its mode (caller destroys it). */
+static PetscErrorCode classify(NMProblem prob, NMMinimum *m, Vec *mode)
 {
   NMStabilityOptions opt;
-  PetscInt           kept = 0;
+  NMSpectrum         spec;
 
   PetscFunctionBeginUser;
   PetscCall(NMStabilityOptionsFromOptions(prob->comm, &opt));
   opt.nev = 1;
+  PetscCall(NMSpectrumCompute(prob, m->X, &opt, &spec));
+  m->lambda_min = spec.lambda_min;
+  m->stable     = (PetscBool)(spec.verdict != NM_UNSTABLE);
+  *mode         = NULL;
+  if (spec.nconv > 0) {
+    PetscCall(VecDuplicate(spec.modes[0], mode));
+    PetscCall(VecCopy(spec.modes[0], *mode));
+  }
+  PetscCall(NMSpectrumDestroy(&spec));
+  if (!m->stable) PetscCall(PetscStrlcat(m->state, " (saddle)", sizeof(m->state)));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Reflect psi into [0, pi/2] (the energy is even about 0 and pi/2) and clip phi into the gauge. */
+static PetscErrorCode reflect_into_bounds(NMProblem prob, Vec X)
+{
+  NMNode  *x;
+  PetscInt xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    if (x[i].psi < 0) x[i].psi = -x[i].psi;
+    if (x[i].psi > PETSC_PI / 2) x[i].psi = PETSC_PI - x[i].psi;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemProject(prob, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Step from a saddle along its unstable mode (scaled to NM_ESCAPE_STEP rad in max norm),
+   both ways, and minimize again; new stable states join the minima, new saddles the saddles. */
+#define NM_ESCAPE_STEP 0.05
+
+static PetscErrorCode escape_saddle(NMProblem prob, PetscBool polish, const NMMinimum *saddle, Vec mode, NMSolveResult *res)
+{
+  PetscReal vmax;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecNorm(mode, NORM_INFINITY, &vmax));
+  if (vmax == 0.0) PetscFunctionReturn(PETSC_SUCCESS);
+  for (PetscInt sign = 1; sign >= -1; sign -= 2) {
+    NMMinimum m;
+    Vec       next_mode;
+    PetscBool kept;
+
+    PetscCall(PetscMemzero(&m, sizeof(m)));
+    PetscCall(PetscSNPrintf(m.start, sizeof(m.start), "escape%c from %s", sign > 0 ? '+' : '-', saddle->start));
+    PetscCall(VecDuplicate(saddle->X, &m.X));
+    PetscCall(VecWAXPY(m.X, sign * NM_ESCAPE_STEP / vmax, mode, saddle->X));
+    PetscCall(reflect_into_bounds(prob, m.X));
+    PetscCall(minimize(prob, polish, &m));
+    if (!m.converged) {
+      res->failed[res->nfailed++] = m;
+      continue;
+    }
+    PetscCall(classify(prob, &m, &next_mode));
+    PetscCall(VecDestroy(&next_mode));
+    if (m.stable) PetscCall(keep_distinct(res->minima, &res->nminima, &m, &kept));
+    else PetscCall(keep_distinct(res->saddles, &res->nsaddles, &m, &kept));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Classify every distinct converged state; saddles leave the minima, and (with
+   escape) each of the first saddles is left along its unstable mode once. */
+static PetscErrorCode separate_saddles(NMProblem prob, PetscBool polish, PetscBool escape, NMSolveResult *res)
+{
+  PetscInt kept = 0, nfirst;
+  Vec     *modes;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(res->nminima, &modes));
   for (PetscInt k = 0; k < res->nminima; k++) {
     NMMinimum *m = &res->minima[k];
-    NMSpectrum spec;
-    PetscCall(NMSpectrumCompute(prob, m->X, &opt, &spec));
-    m->lambda_min = spec.lambda_min;
-    m->stable     = (PetscBool)(spec.verdict != NM_UNSTABLE);
-    PetscCall(NMSpectrumDestroy(&spec));
-    if (m->stable) res->minima[kept++] = *m;
-    else {
-      PetscCall(PetscStrlcat(m->state, " (saddle)", sizeof(m->state)));
+    Vec        mode;
+    PetscCall(classify(prob, m, &mode));
+    if (m->stable) {
+      res->minima[kept++] = *m;
+      PetscCall(VecDestroy(&mode));
+    } else {
+      modes[res->nsaddles]          = mode;
       res->saddles[res->nsaddles++] = *m;
     }
   }
   res->nminima = kept;
+  nfirst       = res->nsaddles;
+  for (PetscInt k = 0; k < nfirst; k++) {
+    if (escape && modes[k]) PetscCall(escape_saddle(prob, polish, &res->saddles[k], modes[k], res));
+    PetscCall(VecDestroy(&modes[k]));
+  }
+  PetscCall(PetscFree(modes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -246,12 +337,12 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   Vec      X;
 
   PetscFunctionBeginUser;
-  PetscBool polish, check;
+  PetscBool          polish, check, escape;
   NMStabilityOptions sopt;
 
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
-  PetscCall(solve_options(prob, &polish, &check));
+  PetscCall(solve_options(prob, &polish, &check, &escape));
   PetscCall(NMStabilityOptionsFromOptions(prob->comm, &sopt));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &tao));
@@ -275,31 +366,35 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   Tao       probe;
   Vec       X;
   TaoType   type;
-  PetscBool check;
+  PetscBool check, escape;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(res, sizeof(*res)));
   PetscCall(NMStartListFromOptions(prob, &starts, &res->nstarts));
-  PetscCall(PetscMalloc3(res->nstarts, &res->minima, res->nstarts, &res->failed, res->nstarts, &res->saddles));
+  /* every start, and two escapes from each saddle, can add one entry */
+  PetscCall(PetscMalloc3(3 * res->nstarts, &res->minima, 3 * res->nstarts, &res->failed, 3 * res->nstarts, &res->saddles));
   /* the TAO type the options select, for the summary */
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &probe));
   PetscCall(TaoGetType(probe, &type));
   PetscCall(PetscStrncpy(res->tao_type, type, sizeof(res->tao_type)));
   PetscCall(TaoDestroy(&probe));
-  PetscCall(solve_options(prob, &res->polish, &check));
+  PetscCall(solve_options(prob, &res->polish, &check, &escape));
   PetscCall(VecDestroy(&X));
   PetscCall(PetscTime(&t0));
   for (PetscInt s = 0; s < res->nstarts; s++) {
     NMMinimum m;
     PetscCall(solve_one(prob, &starts[s], res->polish, &m));
-    if (m.converged) PetscCall(keep_distinct(res, &m));
+    PetscBool kept;
+    if (m.converged) PetscCall(keep_distinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
   }
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
-  if (check) PetscCall(separate_saddles(prob, res));
+  if (check) PetscCall(separate_saddles(prob, res->polish, escape, res));
+  qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
+  qsort(res->saddles, (size_t)res->nsaddles, sizeof(NMMinimum), compare_energy);
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);
   PetscCall(PetscFree(starts));
   PetscFunctionReturn(PETSC_SUCCESS);

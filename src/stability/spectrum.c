@@ -63,21 +63,39 @@ PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The free unknowns (lower < upper) of one field (0 phi, 1 psi) or of both (-1). */
-static PetscErrorCode free_unknowns(NMProblem prob, PetscInt field, IS *is)
+/* A bound is active (and its unknown left out of the spectrum, since the bound's
+   multiplier, not the Hessian, decides there) when the unknown sits on it and the
+   gradient pushes outward by more than this; an unknown on a bound with a vanishing
+   gradient (psi = 0 everywhere, by the symmetry psi -> -psi) stays free. */
+#define NM_ACTIVE_GRADIENT 1e-7
+
+/* The free unknowns of one field (0 phi, 1 psi) or of both (-1): not fixed (lower < upper)
+   and not on an active bound. */
+static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field, IS *is)
 {
-  const PetscScalar *lo, *hi;
+  const PetscScalar *lo, *hi, *x, *g;
   PetscInt           start, end, count = 0, *idx;
 
   PetscFunctionBeginUser;
   PetscCall(VecGetOwnershipRange(prob->lower, &start, &end));
   PetscCall(VecGetArrayRead(prob->lower, &lo));
   PetscCall(VecGetArrayRead(prob->upper, &hi));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(G, &g));
   PetscCall(PetscMalloc1(end - start, &idx));
-  for (PetscInt k = start; k < end; k++)
-    if ((field < 0 || k % 2 == field) && PetscRealPart(lo[k - start]) < PetscRealPart(hi[k - start])) idx[count++] = k;
+  for (PetscInt k = start; k < end; k++) {
+    const PetscInt  j = k - start;
+    const PetscReal xj = PetscRealPart(x[j]), gj = PetscRealPart(g[j]);
+    if (field >= 0 && k % 2 != field) continue;
+    if (PetscRealPart(lo[j]) >= PetscRealPart(hi[j])) continue;
+    if (xj <= PetscRealPart(lo[j]) && gj > NM_ACTIVE_GRADIENT) continue;
+    if (xj >= PetscRealPart(hi[j]) && gj < -NM_ACTIVE_GRADIENT) continue;
+    idx[count++] = k;
+  }
   PetscCall(VecRestoreArrayRead(prob->lower, &lo));
   PetscCall(VecRestoreArrayRead(prob->upper, &hi));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(VecRestoreArrayRead(G, &g));
   PetscCall(ISCreateGeneral(prob->comm, count, idx, PETSC_OWN_POINTER, is));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -350,9 +368,16 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   PetscCall(PetscTime(&t1));
   PetscCall(DMCreateGlobalVector(prob->da, &m));
   PetscCall(mass_vector(prob, m));
-  PetscCall(free_unknowns(prob, -1, &isall));
-  PetscCall(free_unknowns(prob, 0, &isphi));
-  PetscCall(free_unknowns(prob, 1, &ispsi));
+  {
+    Vec       G;
+    PetscReal F;
+    PetscCall(VecDuplicate(X, &G));
+    PetscCall(NMProblemEnergy(prob, X, &F, G));
+    PetscCall(free_unknowns(prob, X, G, -1, &isall));
+    PetscCall(free_unknowns(prob, X, G, 0, &isphi));
+    PetscCall(free_unknowns(prob, X, G, 1, &ispsi));
+    PetscCall(VecDestroy(&G));
+  }
   PetscCall(coupling_norm(prob->hessian, isphi, ispsi, &spec->coupling_norm, &total));
   spec->decoupled = (PetscBool)(spec->coupling_norm <= opt->decouple_tol * total);
   PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
