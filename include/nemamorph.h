@@ -77,6 +77,7 @@ PETSC_EXTERN PetscErrorCode NMProblemProject(NMProblem, Vec);
 PETSC_EXTERN NMMetric       NMProblemCellMetric(NMProblem, PetscInt, PetscReal *);
 PETSC_EXTERN PetscErrorCode NMProblemSetTaoCallbacks(NMProblem, Tao);
 PETSC_EXTERN PetscErrorCode NMRegisterLogEvents(void);
+PETSC_EXTERN PetscErrorCode NMRegisterTaoTypes(void);
 
 /* A gathered copy of a state on every rank, with the derived fields. Node arrays have
    n + 1 entries; cell arrays (midpoint quantities, as the energy uses them) have n. */

@@ -70,6 +70,25 @@ static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* BLMVM's default diagonal J0 scaling of PETSc 3.18 stalls early on this problem; the
+   scalar scaling reaches a gradient about 100 times smaller in a quarter of the
+   iterations (docs/benchmarks.md). The LMVM matrix of BLMVM is not reachable through
+   the API, so the default goes in as an option for the duration of TaoSetFromOptions,
+   unless the user gave one. */
+static PetscErrorCode set_from_options_with_defaults(Tao tao, const char *prefix)
+{
+  char      option[256];
+  PetscBool user_scale;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(option, sizeof(option), "-%stao_blmvm_mat_lmvm_scale_type", prefix ? prefix : ""));
+  PetscCall(PetscOptionsHasName(NULL, NULL, option, &user_scale));
+  if (!user_scale) PetscCall(PetscOptionsSetValue(NULL, option, "scalar"));
+  PetscCall(TaoSetFromOptions(tao));
+  if (!user_scale) PetscCall(PetscOptionsClearValue(NULL, option));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode create_tao(NMProblem prob, Vec X, const char *prefix, TaoType type, NMStall *stall, Tao *tao)
 {
   PetscFunctionBeginUser;
@@ -82,7 +101,7 @@ static PetscErrorCode create_tao(NMProblem prob, Vec X, const char *prefix, TaoT
   PetscCall(TaoSetTolerances(*tao, 1e-9, 0.0, 0.0));
   PetscCall(TaoSetMaximumIterations(*tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(*tao, 100000));
-  PetscCall(TaoSetFromOptions(*tao));
+  PetscCall(set_from_options_with_defaults(*tao, prefix));
   PetscCall(default_newton_solver(*tao, prefix));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
