@@ -21,8 +21,10 @@ set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 
 add_test(NAME reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_reference.py ${NM_EXE})
 set_tests_properties(reference PROPERTIES LABELS "reference" TIMEOUT 300)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
+add_subdirectory(cli)
+add_subdirectory(anneal)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plots/CMakeLists.txt)
+  add_subdirectory(plots)
 endif()
 
 add_executable(test_stability test_stability.c)

@@ -81,6 +81,7 @@ static PetscErrorCode run(int argc, char **argv)
 
   PetscFunctionBeginUser;
   PetscCall(NMRegisterLogEvents());
+  PetscCall(NMRegisterTaoTypes());
   PetscCall(NMStabilityInitialize());
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help && !(argc > 1 && argv[1][0] != '-')) {

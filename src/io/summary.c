@@ -133,7 +133,7 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
     PetscCall(PetscPrintf(comm, "  failed starts (not minima):\n"));
     for (PetscInt k = 0; k < res->nfailed; k++) {
       PetscCall(minimum_row(comm, k, &res->failed[k]));
-      PetscCall(PetscPrintf(comm, "      reason: %s\n", TaoConvergedReasons[res->failed[k].reason]));
+      PetscCall(PetscPrintf(comm, "      TAO reason %s, projected gradient %.1e\n", TaoConvergedReasons[res->failed[k].reason], (double)res->failed[k].gnorm));
     }
   }
   if (!best) {

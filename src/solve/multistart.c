@@ -124,20 +124,59 @@ static PetscErrorCode choose_branch(NMProblem prob, Vec X, NMProfile *prof)
 }
 
 /* Minimize from X with the TAO of the given prefix; add its iterations and time to m. */
+/* The 2-norm of the gradient projected on the bounds: components of fixed unknowns,
+   and of unknowns on a bound with the gradient pointing outward, are dropped. */
+static PetscErrorCode projected_gradient_norm(NMProblem prob, Vec X, PetscReal *norm)
+{
+  const PetscScalar *x, *lo, *hi;
+  PetscScalar       *g;
+  PetscInt           n;
+  PetscReal          F;
+  Vec                G;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(VecGetLocalSize(X, &n));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(prob->lower, &lo));
+  PetscCall(VecGetArrayRead(prob->upper, &hi));
+  PetscCall(VecGetArray(G, &g));
+  for (PetscInt k = 0; k < n; k++) {
+    const PetscReal xk = PetscRealPart(x[k]), gk = PetscRealPart(g[k]);
+    if (PetscRealPart(lo[k]) >= PetscRealPart(hi[k]) || (xk <= PetscRealPart(lo[k]) && gk > 0) || (xk >= PetscRealPart(hi[k]) && gk < 0)) g[k] = 0.0;
+  }
+  PetscCall(VecRestoreArray(G, &g));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(VecRestoreArrayRead(prob->lower, &lo));
+  PetscCall(VecRestoreArrayRead(prob->upper, &hi));
+  PetscCall(VecNorm(G, NORM_2, norm));
+  PetscCall(VecDestroy(&G));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Minimize from m->X with the TAO of the given prefix; add its iterations and time to m.
+   The state counts as converged when TAO says so and its projected gradient, computed
+   here (a gradient-free type such as nmanneal has none of its own), is within ten
+   times the absolute tolerance: TAO's other stopping tests (relative tolerances, a
+   temperature rule) do not make a stationary point. */
 static PetscErrorCode run_tao(NMProblem prob, const char *prefix, TaoType type, NMMinimum *m)
 {
   Tao       tao;
   NMStall   stall = {PETSC_MAX_REAL, 0};
   PetscInt  its;
-  PetscReal t0, t1;
+  PetscReal t0, t1, gatol;
 
   PetscFunctionBeginUser;
   PetscCall(create_tao(prob, m->X, prefix, type, &stall, &tao));
   PetscCall(PetscTime(&t0));
   PetscCall(TaoSolve(tao));
   PetscCall(PetscTime(&t1));
-  PetscCall(TaoGetSolutionStatus(tao, &its, &m->energy, &m->gnorm, NULL, NULL, &m->reason));
+  PetscCall(TaoGetSolutionStatus(tao, &its, &m->energy, NULL, NULL, NULL, &m->reason));
+  PetscCall(TaoGetTolerances(tao, &gatol, NULL, NULL));
   PetscCall(TaoDestroy(&tao));
+  PetscCall(projected_gradient_norm(prob, m->X, &m->gnorm));
+  m->converged = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * gatol);
   m->iterations += its;
   m->solve_time += t1 - t0;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -154,12 +193,11 @@ static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
   m->stable     = PETSC_TRUE;
   PetscCall(run_tao(prob, NULL, TAOBLMVM, m));
   m->primary_reason = m->reason;
-  if (m->reason <= 0 && polish) {
+  if (!m->converged && polish) {
     /* a first-order method stalls where F's rounding hides further decrease: finish with Newton */
     PetscCall(run_tao(prob, "polish_", TAOBNLS, m));
     m->polished = PETSC_TRUE;
   }
-  m->converged = (PetscBool)(m->reason > 0);
   PetscCall(NMProfileCompute(prob, m->X, &prof));
   PetscCall(choose_branch(prob, m->X, &prof));
   PetscCall(NMProblemEnergy(prob, m->X, &m->energy, NULL));
