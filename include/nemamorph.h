@@ -120,6 +120,7 @@ typedef struct {
 
 PETSC_EXTERN PetscErrorCode NMSolveMultiStart(NMProblem, NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolveOptionsView(NMProblem);
+PETSC_EXTERN PetscErrorCode NMSolveFromState(NMProblem, Vec, const char *, NMMinimum *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMLabelState(const NMProfile *, char *, size_t);
 

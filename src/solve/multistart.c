@@ -182,6 +182,10 @@ static PetscErrorCode run_tao(NMProblem prob, const char *prefix, TaoType type, 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscErrorCode solve_options(NMProblem, PetscBool *, PetscBool *, PetscBool *);
+static PetscErrorCode classify(NMProblem, NMMinimum *, Vec *);
+static PetscErrorCode reflect_into_bounds(NMProblem, Vec);
+
 /* Minimize from m->X (TAO, then the Newton polish when it stops unconverged) and
    derive the summary numbers of the state. */
 static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
@@ -209,6 +213,33 @@ static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
   m->gauge_limited = (PetscBool)(prof.max_abs_phi >= NMParamsPhiBound(&prob->params) - 1e-8);
   PetscCall(NMLabelState(&prof, m->state, sizeof(m->state)));
   PetscCall(NMProfileDestroy(&prof));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolveFromState - minimize from the state X0 (copied; e.g. a neighbour's solution in
+  a continuation), with the TAO options of the run and the Newton polish, and classify
+  the result (lambda_min, stable) as `solve` does. `name` becomes the start's name.
+
+  Collective. Destroy m->X when done.
+*/
+PetscErrorCode NMSolveFromState(NMProblem prob, Vec X0, const char *name, NMMinimum *m)
+{
+  PetscBool polish, check, escape;
+  Vec       mode;
+
+  PetscFunctionBeginUser;
+  PetscCall(solve_options(prob, &polish, &check, &escape));
+  PetscCall(PetscMemzero(m, sizeof(*m)));
+  PetscCall(PetscStrncpy(m->start, name, sizeof(m->start)));
+  PetscCall(VecDuplicate(X0, &m->X));
+  PetscCall(VecCopy(X0, m->X));
+  PetscCall(reflect_into_bounds(prob, m->X));
+  PetscCall(minimize(prob, polish, m));
+  if (m->converged && check) {
+    PetscCall(classify(prob, m, &mode));
+    PetscCall(VecDestroy(&mode));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
