@@ -38,3 +38,6 @@ set_tests_properties(threshold PROPERTIES LABELS "stability" TIMEOUT 300)
 
 add_test(NAME analytic_cli COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_analytic_cli.py ${NM_EXE})
 set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)
+
+add_test(NAME crash_safety COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_crash_safety.py ${NM_EXE})
+set_tests_properties(crash_safety PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
