@@ -1,4 +1,4 @@
-#!/bin/sh
+#!/bin/bash
 # Regenerate the gallery: solve every single-scene options file (options/fig1d ...
 # fig4f, -tao_type bnls -n $N), render each answer with scripts/plot_surface.py
 # --profile into docs/figures/<panel>.png (and, where the lowest state is not the
@@ -10,7 +10,7 @@
 #
 # Environment: NEMAMORPH (the executable, default build/nemamorph), PYTHON (a python3
 # with h5py, numpy, matplotlib; default /usr/bin/python3), N (cells, default 400),
-# SIZE (pixels of each image, default 1600x800).
+# SIZE (pixels of each image, default 1600x800), JOBS (solves at a time, default 2).
 set -eu
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,6 +18,7 @@ EXE=${NEMAMORPH:-$ROOT/build/nemamorph}
 PY=${PYTHON:-/usr/bin/python3}
 N=${N:-400}
 SIZE=${SIZE:-1600x800}
+JOBS=${JOBS:-2}
 PANELS="fig1d fig1e fig2c fig2d fig3c fig3d fig3e fig4b fig4c fig4d fig4e fig4f"
 
 if [ ! -x "$EXE" ]; then
@@ -29,13 +30,32 @@ trap 'rm -rf "$TMP"' EXIT INT TERM
 export MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1
 mkdir -p "$ROOT/docs/figures"
 
+# the solves, $JOBS at a time, the slow ones first (fig4e takes minutes at n 400)
+solve() {
+  echo "gallery.sh: solving $1 (n $N)" >&2
+  if "$EXE" solve -options_file "$ROOT/options/$1.opts" -tao_type bnls -n "$N" \
+    -summary_format json -output "$TMP/$1.h5" > "$TMP/$1.json" 2> "$TMP/$1.err"; then
+    : > "$TMP/$1.ok"
+  fi
+}
+ORDER="fig4e fig3d fig4c"
 for p in $PANELS; do
-  echo "gallery.sh: solving $p (n $N)" >&2
-  "$EXE" solve -options_file "$ROOT/options/$p.opts" -tao_type bnls -n "$N" \
-    -summary_format json -output "$TMP/$p.h5" > "$TMP/$p.json"
+  case " $ORDER " in *" $p "*) ;; *) ORDER="$ORDER $p" ;; esac
+done
+for p in $ORDER; do
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+  solve "$p" &
+done
+wait
+for p in $PANELS; do
+  if [ ! -e "$TMP/$p.ok" ]; then
+    echo "gallery.sh: nemamorph solve failed on options/$p.opts:" >&2
+    cat "$TMP/$p.err" >&2
+    exit 1
+  fi
 done
 
-exec "$PY" - "$ROOT" "$TMP" "$N" "$SIZE" "$PANELS" <<'EOF'
+"$PY" - "$ROOT" "$TMP" "$N" "$SIZE" "$PANELS" "$JOBS" <<'EOF'
 """Render the panels and write docs/gallery.md (run by scripts/gallery.sh)."""
 import json
 import math
@@ -47,7 +67,7 @@ import sys
 import h5py
 import numpy as np
 
-ROOT, TMP, N, SIZE, PANELS = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5].split()
+ROOT, TMP, N, SIZE, PANELS, JOBS = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5].split(), int(sys.argv[6])
 PLOT = os.path.join(ROOT, "scripts", "plot_surface.py")
 
 # What the paper shows in each panel (Pearce et al.: main-text captions and text, SI
@@ -94,20 +114,21 @@ PAPER = {
     "fig4d": dict(title="Fig. 4d: inverted pointy aster, ζ'(R) = 1",
                   caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
                           "the mode of Fig. 3c with the slope at the edge clamped to +1, so that ζ' changes sign.",
-                  want=r"^inverted", up=True),
+                  want=r"^inverted aster$", up=True),
     "fig4e": dict(title="Fig. 4e: inverted domed mode, ζ'(R) = 1",
                   caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
                           "the mode of Fig. 3d with the slope at the edge clamped to +1.",
-                  want=r"^inverted", up=True),
+                  want=r"^inverted aster$", up=True),
     "fig4f": dict(title="Fig. 4f: inverted pointy vortex-to-aster mode, ζ'(R) = 1",
                   caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
                           "the mode of Fig. 3e with the slope at the edge clamped to +1.",
-                  want=r"^inverted", up=True),
+                  want=r"^inverted vortex-to-aster$", up=True),
 }
 
 
 def matches(m, spec):
-    return re.search(spec["want"], m["state"] or "") is not None and (not spec["up"] or m["apex_height"] > 0)
+    label = re.sub(r" \(saddle\)$", "", m["state"] or "")
+    return re.search(spec["want"], label) is not None and (not spec["up"] or m["apex_height"] > 0)
 
 
 def profile_facts(h5, group):
@@ -136,7 +157,38 @@ def profile_facts(h5, group):
     return "; ".join(out)
 
 
+RENDERS = []  # (h5, png, minimum), run JOBS at a time at the end
+
+
+def caveats(h5, group, m, minima):
+    """Sentences on what the label and the energy do not say, computed from the fields."""
+    out = []
+    with h5py.File(h5, "r") as f:
+        g = f[group]
+        r, phi, psi = g["r"][:], g["phi"][:], g["psi"][:]
+    area = np.diff(r**2) / np.cos(0.5 * (phi[1:] + phi[:-1]))  # per cell, up to a constant
+    psim = 0.5 * (psi[1:] + psi[:-1])
+    words = (m["state"] or "").split()
+    if words and words[-1] == "aster" and psi.max() > 1.0:
+        frac = area[psim > 1.0].sum() / area.sum()
+        out.append(f"The label says *aster* because ψ = {psi[0]:.3f} at the core node and {psi[-1]:.3f} at the edge, "
+                   f"but ψ exceeds 1 rad (towards the vortex, π/2) on {100 * frac:.0f}% of the area "
+                   f"(at most {psi.max():.3f}): the director turns from aster to nearly vortex and back inside the "
+                   "membrane, seen as circumferential segments in the picture.")
+    if m.get("gauge_limited"):
+        ng = sum(1 for x in minima if x.get("gauge_limited"))
+        out.append(f"This state is gauge-limited: |φ| reaches the bound π/2 − gauge_margin (max |φ| = "
+                   f"{m['max_abs_phi']:.4f}), i.e. it wants a vertical wall the Monge gauge cannot represent "
+                   f"(docs/model.md); {ng} of the {len(minima)} minima are gauge-limited.")
+    return out
+
+
 def render(h5, png, minimum=None):
+    RENDERS.append((h5, png, minimum))
+
+
+def run_render(job):
+    h5, png, minimum = job
     argv = [sys.executable, PLOT, h5, "-o", png, "--profile", "--size", SIZE]
     if minimum is not None:
         argv += ["--minimum", str(minimum)]
@@ -181,7 +233,8 @@ def params_line(js):
 
 
 md = ["# Gallery: the paper's pictured states, as nemamorph finds them", "",
-      "Generated by `scripts/gallery.sh` (do not edit by hand): each single-scene options file is solved with",
+      "Generated by `scripts/gallery.sh` (do not edit by hand; it needs `build/nemamorph` and takes a few",
+      "minutes on two cores): each single-scene options file is solved with",
       f"`nemamorph solve -options_file options/<panel>.opts -tao_type bnls -n {N}` from every default start, the",
       "answer (the lowest converged minimum) is drawn with `scripts/plot_surface.py --profile`, and where that",
       "is not the state the paper pictures, the paper's state (the lowest minimum of the matching kind) is",
@@ -222,7 +275,8 @@ for p in PANELS:
     else:
         ours = (f"lowest state: **{answer['state']}**, ζ(0) = {answer['apex_height']:.4f}, F = {answer['energy']:.6f}"
                 + (f" ({flags(answer)})" if flags(answer) else "") + f"; {len(minima)} distinct minim"
-                + ("um" if len(minima) == 1 else "a") + f" from {js['starts']} starts.<br>"
+                + ("um" if len(minima) == 1 else "a") + f" and {len(js.get('saddles', []))} saddle(s) "
+                + f"from {js['starts']} starts.<br>"
                 + profile_facts(h5, "/state"))
     s.append(f"| {spec['caption']}<br>Parameters: {params_line(js)} | {ours} |")
     s.append("")
@@ -239,11 +293,23 @@ for p in PANELS:
     else:
         verdict = "not found"
         s.append("**Differs from the paper's picture:** no minimum of the kind the paper pictures "
-                 f"(label matching `{spec['want']}`) was found from the default starts.")
+                 f"(label matching `{spec['want']}`, apex up) was found from the default starts.")
+    saddles = [m for m in js.get("saddles", []) if matches(m, spec)]
+    if saddles and not (answer is not None and matches(answer, spec)):
+        verdict += "; as a saddle" if paper_k is None else ""
+        s.append("")
+        s.append("Stationary states of that kind that are saddles (a negative Hessian eigenvalue, so not "
+                 "minima; not in the HDF5 file, so not drawn): " + "; ".join(
+                     f"{m['state']}, ζ(0) = {m['apex_height']:.4f}, F = {m['energy']:.6f}, "
+                     f"λ_min = {m.get('lambda_min', float('nan')):.3g}" for m in saddles[:4])
+                 + (f" (and {len(saddles) - 4} more)" if len(saddles) > 4 else "") + ".")
+    if answer is not None:
+        s += [""] + caveats(h5, "/state", answer, minima)
     s += ["", f"![{p}: lowest state](figures/{p}.png)", ""]
     if paper_k is not None:
-        s += [f"The paper's state, minimum #{paper_k}: {profile_facts(h5, f'/minima/{paper_k}')}.", "",
-              f"![{p}: the paper's state, minimum #{paper_k}](figures/{p}-paper.png)", ""]
+        s += [f"The paper's state, minimum #{paper_k}: {profile_facts(h5, f'/minima/{paper_k}')}."]
+        s += caveats(h5, f"/minima/{paper_k}", minima[paper_k], minima)
+        s += ["", f"![{p}: the paper's state, minimum #{paper_k}](figures/{p}-paper.png)", ""]
     mark = {paper_k: "the paper's state (drawn)"} if paper_k is not None else {}
     s += ["Every distinct minimum (JSON summary):", "", minima_table(minima, mark), ""]
     if js.get("failed_starts"):
@@ -253,6 +319,11 @@ for p in PANELS:
     summary_rows.append(f"| [{p}](#{p}) | "
                         f"{spec['title'].split(': ', 1)[1]} | "
                         f"{answer['state'] if answer else '-'} | {verdict} |")
+
+from concurrent.futures import ThreadPoolExecutor
+
+with ThreadPoolExecutor(max_workers=max(1, JOBS)) as pool:
+    list(pool.map(run_render, RENDERS))
 
 md += summary_rows + [""] + sections
 with open(os.path.join(ROOT, "docs", "gallery.md"), "w") as f:

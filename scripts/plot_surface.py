@@ -192,15 +192,6 @@ def merged_cells(values, area, keep):
     return out
 
 
-def tangent_frames(phi, th):
-    """e_s, e_theta, normal at nodes phi (shape m) and angles th (shape k): (m, k, 3)."""
-    P, T = np.meshgrid(phi, th, indexing="ij")
-    es = np.stack([np.cos(T) * np.cos(P), np.sin(T) * np.cos(P), np.sin(P)], axis=-1)
-    et = np.stack([-np.sin(T), np.cos(T), np.zeros_like(T)], axis=-1)
-    nn = np.cross(es, et)
-    return es, et, nn
-
-
 def director_samples(c, spacing):
     """Points (r, zeta, phi, psi, theta) roughly `spacing` apart on the surface."""
     r, z = c["r"], c["zeta"]
@@ -341,36 +332,44 @@ def draw_surface(ax, s, elev, azim):
     ax.view_init(elev=elev, azim=azim)
     ax.set_axis_off()
 
-    # the director: short segments along n = cos(psi) e_s + sin(psi) e_theta
-    arc = arc_length(c["r"], c["zeta"])[-1]
+    draw_director(ax, c, elev, azim)
+    return limit
+
+
+def draw_director(ax, c, elev, azim):
+    """The director as short black segments along n = cos(psi) e_s + sin(psi) e_theta,
+    about evenly spread over the surface; the segments hidden behind the surface from the
+    camera of `ax` are left out (the axes must have their final view and limits)."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+
+    full = arc_length(c["r"], c["zeta"])
+    arc = full[-1]
     spacing = max(arc, 1.0) / 16.0
     pts = director_samples(c, spacing)
-    if len(pts):
-        pr, pz, pphi, ppsi, pth = pts.T
-        es = np.stack([np.cos(pth) * np.cos(pphi), np.sin(pth) * np.cos(pphi), np.sin(pphi)], axis=-1)
-        et = np.stack([-np.sin(pth), np.cos(pth), np.zeros_like(pth)], axis=-1)
-        nrm = np.cross(es, et)
-        d = np.cos(ppsi)[:, None] * es + np.sin(ppsi)[:, None] * et
-        mid = np.stack([pr * np.cos(pth), pr * np.sin(pth), pz], axis=-1)
-        # dense samples of the surface for the visibility test
-        dk = display_nodes(c["r"], c["zeta"], count=700)
-        tt = np.linspace(0, 2 * math.pi, 721)[:-1]
-        RR, TT = np.meshgrid(c["r"][dk], tt, indexing="ij")
-        ZZ = np.repeat(c["zeta"][dk][:, None], tt.size, axis=1)
-        surf = np.stack([(RR * np.cos(TT)).ravel(), (RR * np.sin(TT)).ravel(), ZZ.ravel()], axis=-1)
-        # lift the segments off the surface, to the side of the camera
-        e, a = math.radians(elev), math.radians(azim)
-        view = np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
-        side = np.sign(nrm @ view)[:, None]
-        side[side == 0] = 1
-        lifted = mid + 0.05 * spacing * side * nrm
-        vis = depth_buffer_visible(ax, surf, mid)
-        half = 0.33 * spacing
-        segs = np.stack([lifted - half * d, lifted + half * d], axis=1)[vis]
-        from mpl_toolkits.mplot3d.art3d import Line3DCollection
-
-        ax.add_collection3d(Line3DCollection(segs, colors="k", linewidths=1.1, zorder=5))
-    return limit
+    if not len(pts):
+        return
+    pr, pz, pphi, ppsi, pth = pts.T
+    es = np.stack([np.cos(pth) * np.cos(pphi), np.sin(pth) * np.cos(pphi), np.sin(pphi)], axis=-1)
+    et = np.stack([-np.sin(pth), np.cos(pth), np.zeros_like(pth)], axis=-1)
+    nrm = np.cross(es, et)
+    d = np.cos(ppsi)[:, None] * es + np.sin(ppsi)[:, None] * et
+    mid = np.stack([pr * np.cos(pth), pr * np.sin(pth), pz], axis=-1)
+    # dense samples of the surface for the visibility test, evenly in arc length and
+    # between the nodes too (a wall at the gauge bound is a single cell)
+    sd = np.linspace(0.0, arc, 800)
+    tt = np.linspace(0, 2 * math.pi, 721)[:-1]
+    RR, TT = np.meshgrid(np.interp(sd, full, c["r"]), tt, indexing="ij")
+    ZZ = np.repeat(np.interp(sd, full, c["zeta"])[:, None], tt.size, axis=1)
+    surf = np.stack([(RR * np.cos(TT)).ravel(), (RR * np.sin(TT)).ravel(), ZZ.ravel()], axis=-1)
+    vis = depth_buffer_visible(ax, surf, mid)
+    # lift the segments a little off the surface, to the side of the camera
+    e, a = math.radians(elev), math.radians(azim)
+    view = np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+    side = np.where(nrm @ view < 0, -1.0, 1.0)[:, None]
+    lifted = mid + 0.05 * spacing * side * nrm
+    half = 0.33 * spacing
+    segs = np.stack([lifted - half * d, lifted + half * d], axis=1)[vis]
+    ax.add_collection3d(Line3DCollection(segs, colors="k", linewidths=1.1, zorder=5))
 
 
 def draw_profile(ax, s):
@@ -431,7 +430,8 @@ def build_figure(s, size=(1200, 900), dpi=150, profile=False, elev=28.0, azim=-6
     cb.set_label("Gaussian curvature K R²: blue < 0 < red\n" + how, fontsize=7)
     cb.ax.tick_params(labelsize=7)
     l1, l2 = title_lines(s)
-    fig.suptitle(l1 + "\n" + l2, fontsize=10, y=0.985, va="top")
+    fs = max(5.0, 10.0 * min(1.0, w / dpi / 8.0))  # the title fits narrow pictures too
+    fig.suptitle(l1 + "\n" + l2, fontsize=fs, y=0.985, va="top")
     return fig, ax3, limit
 
 

@@ -5,6 +5,8 @@ typedef struct {
   NMSummaryFormat format;
   char            output[PETSC_MAX_PATH_LEN];
   PetscBool       write_output;
+  char            output_xdmf[PETSC_MAX_PATH_LEN];
+  PetscBool       write_xdmf;
 } NMSolveOptions;
 
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
@@ -15,8 +17,10 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscOptionsBegin(comm, NULL, "nemamorph solve output", "");
   PetscCall(PetscOptionsEnum("-summary_format", "Summary on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
   PetscCall(PetscOptionsString("-output", "Write the fields and every minimum to this HDF5 file", "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
+  PetscCall(PetscOptionsString("-output_xdmf", "Write the answer's surface as XDMF (+ .surface.h5) for ParaView", "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
   PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
+  PetscCheck(!opt->write_xdmf || opt->output_xdmf[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -37,6 +41,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMParamsSetFromOptions(comm, &params));
   PetscCall(solve_options(comm, &opt));
   if (opt.write_output) PetscCall(NMOutputCheckWritable(comm, "-output", opt.output));
+  if (opt.write_xdmf) PetscCall(NMOutputCheckWritable(comm, "-output_xdmf", opt.output_xdmf));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) PetscCall(NMSolveOptionsView(prob));
@@ -44,6 +49,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
     PetscCall(NMSolveMultiStart(prob, &res));
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
+    if (opt.write_xdmf) PetscCall(NMSolveWriteXDMF(prob, &res, opt.output_xdmf, NULL));
     PetscCall(NMSolveResultDestroy(&res));
   }
   PetscCall(NMProblemDestroy(&prob));
