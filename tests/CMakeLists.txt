@@ -41,3 +41,9 @@ set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)
 
 add_test(NAME crash_safety COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_crash_safety.py ${NM_EXE})
 set_tests_properties(crash_safety PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
+
+add_executable(test_label test_label.c)
+target_include_directories(test_label PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_label PRIVATE nemamorph)
+add_test(NAME label COMMAND test_label)
+set_tests_properties(label PROPERTIES LABELS "unit" TIMEOUT 60)

@@ -38,18 +38,41 @@ static const char *phase_word(PetscReal psi)
   return "spiral";
 }
 
+/* With the same word at the edge and the centre: the word of the node whose phase is
+   farthest from the edge's, when at least NM_LABEL_INTERIOR_FRAC of the nodes carry a
+   different word (a flat vortex whose phase dips to a spiral in between is not a
+   "flat vortex"); NULL otherwise. */
+#define NM_LABEL_INTERIOR_FRAC 0.05
+
+static const char *interior_word(const NMProfile *prof, const char *end_word)
+{
+  PetscInt  differ = 0, far = 0;
+  PetscReal farthest = -1.0;
+
+  for (PetscInt i = 1; i < prof->n; i++) {
+    PetscBool same;
+    PetscStrcmp(phase_word(prof->psi[i]), end_word, &same);
+    if (!same) differ++;
+    if (PetscAbsReal(prof->psi[i] - prof->psi_edge) > farthest) farthest = PetscAbsReal(prof->psi[i] - prof->psi_edge), far = i;
+  }
+  if (differ < NM_LABEL_INTERIOR_FRAC * (prof->n + 1)) return NULL;
+  return phase_word(prof->psi[far]);
+}
+
 /*
   NMLabelState - label a state, e.g. "conical aster", "flat vortex", "domed
-  aster-to-vortex" (edge phase first, centre phase second, as in the paper's Fig. 3).
+  aster-to-vortex" (edge phase first, centre phase second, as in the paper's Fig. 3),
+  "flat vortex-spiral-vortex" (same at both ends, another phase in between).
 */
 PetscErrorCode NMLabelState(const NMProfile *prof, char *label, size_t len)
 {
-  const char *edge = phase_word(prof->psi_edge), *center = phase_word(prof->psi_center);
+  const char *edge = phase_word(prof->psi_edge), *center = phase_word(prof->psi_center), *inner;
   PetscBool   same;
 
   PetscFunctionBeginUser;
   PetscCall(PetscStrcmp(edge, center, &same));
-  if (same) PetscCall(PetscSNPrintf(label, len, "%s %s", shape_word(prof), center));
-  else PetscCall(PetscSNPrintf(label, len, "%s %s-to-%s", shape_word(prof), edge, center));
+  if (!same) PetscCall(PetscSNPrintf(label, len, "%s %s-to-%s", shape_word(prof), edge, center));
+  else if ((inner = interior_word(prof, edge))) PetscCall(PetscSNPrintf(label, len, "%s %s-%s-%s", shape_word(prof), edge, inner, center));
+  else PetscCall(PetscSNPrintf(label, len, "%s %s", shape_word(prof), center));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
