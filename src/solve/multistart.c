@@ -67,6 +67,8 @@ static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
   PetscCall(PCSetType(pc, PCLU));
   PetscCallMPI(MPI_Comm_size(PetscObjectComm((PetscObject)tao), &size));
   if (size > 1) PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  /* a zero pivot of this LU without pivoting is a KSP failure, which TAO's Newton types
+     answer with a gradient step */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

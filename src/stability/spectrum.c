@@ -158,10 +158,45 @@ static PetscErrorCode pairs_destroy(NMPairs *p)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* PETSc's own LU (fast on these band matrices) does not pivot, and H - target M is
+   indefinite: it can meet a zero pivot on a nonsingular matrix (seen at k1 = k2 = 0).
+   Try it once; fall back to MUMPS, which pivots, when it fails (and on several ranks). */
+static PetscErrorCode factor_package(Mat A, Mat B, PetscReal target, MatSolverType *package)
+{
+  PetscMPIInt    size;
+  Mat            C, F;
+  IS             row, col;
+  MatFactorInfo  info;
+  MatFactorError err;
+
+  PetscFunctionBeginUser;
+  *package = MATSOLVERMUMPS;
+  PetscCallMPI(MPI_Comm_size(PetscObjectComm((PetscObject)A), &size));
+  if (size > 1) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(MatDuplicate(A, MAT_COPY_VALUES, &C));
+  PetscCall(MatAXPY(C, -target, B, SUBSET_NONZERO_PATTERN));
+  PetscCall(MatGetFactor(C, MATSOLVERPETSC, MAT_FACTOR_LU, &F));
+  PetscCall(MatGetOrdering(C, MATORDERINGND, &row, &col));
+  PetscCall(MatFactorInfoInitialize(&info));
+  info.zeropivot = 100.0 * PETSC_MACHINE_EPSILON; /* PCLU's default */
+  info.fill      = 5.0;
+  PetscCall(MatLUFactorSymbolic(F, C, row, col, &info));
+  PetscCall(MatSetErrorIfFailure(C, PETSC_FALSE));
+  PetscCall(MatSetErrorIfFailure(F, PETSC_FALSE));
+  PetscCall(MatLUFactorNumeric(F, C, &info));
+  PetscCall(MatFactorGetError(F, &err));
+  if (err == MAT_FACTOR_NOERROR) *package = MATSOLVERPETSC;
+  PetscCall(ISDestroy(&row));
+  PetscCall(ISDestroy(&col));
+  PetscCall(MatDestroy(&F));
+  PetscCall(MatDestroy(&C));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NMPairs *pairs)
 {
+  MatSolverType package;
   MPI_Comm    comm = PetscObjectComm((PetscObject)A);
-  PetscMPIInt size;
   PetscInt    N, nconv;
   EPS         eps;
   ST          st;
@@ -169,8 +204,8 @@ static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NM
   PC          pc;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCall(MatGetSize(A, &N, NULL));
+  PetscCall(factor_package(A, B, target, &package));
   PetscCall(EPSCreate(comm, &eps));
   PetscCall(EPSSetOperators(eps, A, B));
   PetscCall(EPSSetProblemType(eps, EPS_GHEP));
@@ -184,7 +219,7 @@ static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NM
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCLU));
-  if (size > 1) PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  PetscCall(PCFactorSetMatSolverType(pc, package));
   PetscCall(EPSSetFromOptions(eps));
   PetscCall(EPSSetTarget(eps, target)); /* -eps_target gives the first target, lowest_pairs() may move it */
   PetscCall(PetscLogEventBegin(NM_EVENT_EIGEN, A, B, 0, 0));
