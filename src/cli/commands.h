@@ -8,5 +8,6 @@ PetscErrorCode NMCommandSolve(MPI_Comm);
 PetscErrorCode NMCommandStability(MPI_Comm);
 PetscErrorCode NMCommandThreshold(MPI_Comm);
 PetscErrorCode NMCommandAnalytic(MPI_Comm);
+PetscErrorCode NMCommandSweep(MPI_Comm);
 
 #endif

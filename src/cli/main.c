@@ -15,6 +15,7 @@ static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid mem
                            "  stability  Hessian spectrum of the flat state (or of a solved one) and its verdict\n"
                            "  threshold  where the flat state's lowest shape eigenvalue crosses zero, beside SI eq:43\n"
                            "  analytic   the paper's closed forms for the same parameters (SI-consistent B)\n"
+                           "  sweep      a phase diagram: a grid of scenes over MPI ranks, with continuation, journal and resume\n"
                            "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
 
 /* The user errors reported as one line "nemamorph: error: <message>"; every other
@@ -72,6 +73,7 @@ static const struct {
   {"stability", NMCommandStability},
   {"threshold", NMCommandThreshold},
   {"analytic",  NMCommandAnalytic },
+  {"sweep",     NMCommandSweep    },
 };
 
 static PetscErrorCode run(int argc, char **argv)

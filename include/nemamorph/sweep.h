@@ -1,0 +1,108 @@
+/* Parameter sweeps (phase diagrams): a grid of scenes over one or two parameters,
+   each point solved with multi-start plus continuation along its row, distributed
+   over MPI ranks by rows, with a crash-safe journal and one HDF5 file (docs/sweep.md). */
+#ifndef NEMAMORPH_SWEEP_H
+#define NEMAMORPH_SWEEP_H
+
+#include "nemamorph.h"
+
+/* The parameter spaces of -sweep_space. */
+typedef enum { NM_SWEEP_LINE, NM_SWEEP_RATIO, NM_SWEEP_SIMPLEX, NM_SWEEP_TRIANGLE } NMSweepSpace;
+PETSC_EXTERN const char *const NMSweepSpaces[];
+
+/* The parameters a line or a ratio sweep can vary (k: one constant, k1 = k2 = k3 = k/3). */
+typedef enum { NM_SWEEP_K1, NM_SWEEP_K2, NM_SWEEP_K3, NM_SWEEP_KB, NM_SWEEP_SIGMA, NM_SWEEP_PHASE, NM_SWEEP_PHASE_EDGE, NM_SWEEP_CORE_RADIUS, NM_SWEEP_SLOPE, NM_SWEEP_K } NMSweepParam;
+PETSC_EXTERN const char *const NMSweepParams[];
+
+/* Where the multi-start runs: at every point, or at each row's first point only (and
+   wherever continuation does not end on a stable minimum). */
+typedef enum { NM_SWEEP_STARTS_FULL, NM_SWEEP_STARTS_FIRST } NMSweepStarts;
+PETSC_EXTERN const char *const NMSweepStartModes[];
+
+/* What a sweep covers and how each point is solved (-sweep_* options). */
+typedef struct {
+  NMSweepSpace  space;
+  NMSweepParam  param, param2;
+  PetscReal     range[2], range2[2];
+  PetscInt      points, points2;
+  PetscReal     step, sum;
+  PetscInt      segment; /* split rows into segments of at most this many points (0: whole rows) */
+  PetscBool     reverse; /* run every row from its last point to its first */
+  NMSweepStarts starts;
+  PetscBool     flat_stability;
+} NMSweepSpec;
+
+/* The values stored per point, in this order (NMSweepValueNames). */
+enum { NM_SWEEP_V_K1, NM_SWEEP_V_K2, NM_SWEEP_V_K3, NM_SWEEP_V_KB, NM_SWEEP_V_SIGMA, NM_SWEEP_V_PHASE, NM_SWEEP_V_PHASE_EDGE, NM_SWEEP_V_CORE_RADIUS, NM_SWEEP_V_SLOPE, NM_SWEEP_NVALUES };
+PETSC_EXTERN const char *const NMSweepValueNames[];
+
+/* The points of a sweep, stored row after row: point p of row r is row_start[r] + p.
+   Every rank builds the same grid from the same options. */
+typedef struct {
+  PetscInt   npoints, nrows;
+  PetscInt  *row_start; /* nrows + 1 */
+  NMParams  *params;    /* npoints scenes */
+  PetscReal *values;    /* npoints x NM_SWEEP_NVALUES */
+  PetscReal *axes;      /* npoints x 2: the plot coordinates (axis_names) */
+  char       axis_names[2][32];
+  char       description[512]; /* one line, e.g. "simplex k1 + k2 + k3 = 1, step 0.1" */
+} NMSweepGrid;
+
+/* One state found at a point: the summary numbers of an NMMinimum. */
+typedef struct {
+  PetscReal energy, apex_height, psi_center, psi_edge, lambda_min;
+  PetscBool converged, stable;
+  char      state[64];
+  char      start[64]; /* the start, "forward" or "backward" (continuation) */
+} NMSweepState;
+
+/* The result of one point: the answer (lowest stable converged state; else the
+   lowest saddle; else the lowest failed solve), every distinct stable minimum found
+   (lowest energy first), the flat state's lowest shape eigenvalue (NaN when not
+   computed) and the solve time (seconds, forward and backward passes). */
+typedef struct {
+  PetscInt      index, row, pos;
+  PetscReal     values[NM_SWEEP_NVALUES];
+  NMSweepState  best;
+  PetscReal     lambda_min_shape, solve_time;
+  PetscInt      nminima;
+  NMSweepState *minima;
+} NMSweepRecord;
+
+/* How a sweep runs and where it writes (-sweep_output and the journal options). */
+typedef struct {
+  char      output[PETSC_MAX_PATH_LEN];
+  char      journal[PETSC_MAX_PATH_LEN];
+  PetscBool resume, overwrite, quiet;
+} NMSweepRunOptions;
+
+/* What a finished sweep reports. */
+typedef struct {
+  PetscInt    npoints, nrows, resumed_points, solved_points;
+  PetscInt    converged, stable, failed, errors; /* answers: converged, stable minima, not converged, solver errors */
+  PetscReal   wall_time;
+  PetscMPIInt nranks;
+} NMSweepSummary;
+
+PETSC_EXTERN PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm, const NMParams *, NMSweepSpec *);
+PETSC_EXTERN PetscErrorCode NMSweepGridCreate(MPI_Comm, const NMSweepSpec *, const NMParams *, NMSweepGrid *);
+PETSC_EXTERN PetscErrorCode NMSweepGridDestroy(NMSweepGrid *);
+PETSC_EXTERN PetscErrorCode NMSweepFlatPhase(const NMParams *, PetscReal *);
+
+/* Solve the points [first, first + count) of the grid (one segment of a row) in order
+   with continuation, on PETSC_COMM_SELF; `poll` (may be NULL) is called after every
+   solve so that a caller can serve messages. records[] get count entries. */
+typedef PetscErrorCode (*NMSweepPoll)(void *ctx, PetscBool point_done);
+PETSC_EXTERN PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *, const NMSweepGrid *, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx);
+PETSC_EXTERN PetscErrorCode NMSweepRecordReset(NMSweepRecord *);
+
+/* The journal: one JSON line per finished point (docs/sweep.md). */
+PETSC_EXTERN PetscErrorCode NMSweepRecordFormat(const NMSweepRecord *, char **line);
+PETSC_EXTERN PetscErrorCode NMSweepRecordParse(const char *line, NMSweepRecord *, PetscBool *ok);
+
+/* The whole sweep over the ranks of comm; rank 0 gathers, journals and writes. */
+PETSC_EXTERN PetscErrorCode NMSweepRun(MPI_Comm, const NMSweepSpec *, const NMSweepGrid *, const NMParams *, const NMSweepRunOptions *, NMSweepRecord **records, NMSweepSummary *);
+PETSC_EXTERN PetscErrorCode NMSweepRecordsDestroy(PetscInt, NMSweepRecord **);
+PETSC_EXTERN PetscErrorCode NMSweepWriteHDF5(const NMSweepSpec *, const NMSweepGrid *, const NMParams *, const NMSweepRecord *, const char *path);
+
+#endif

@@ -1,0 +1,161 @@
+/* nemamorph sweep: a phase diagram, a grid of scenes over one or two parameters,
+   solved with multi-start and continuation over the MPI ranks, journaled, written
+   to one HDF5 file (docs/sweep.md). */
+#include <string.h>
+
+#include "commands.h"
+#include "nemamorph/sweep.h"
+
+typedef struct {
+  NMSweepRunOptions run;
+  NMSummaryFormat   format;
+} NMSweepCliOptions;
+
+static PetscErrorCode sweep_run_options(MPI_Comm comm, NMSweepCliOptions *opt)
+{
+  PetscBool set_output, set_journal;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(opt, sizeof(*opt)));
+  PetscCall(PetscStrncpy(opt->run.output, "sweep.h5", sizeof(opt->run.output)));
+  opt->format = NM_SUMMARY_HUMAN;
+  PetscOptionsBegin(comm, NULL, "nemamorph sweep: output, journal and progress", "");
+  PetscCall(PetscOptionsString("-sweep_output", "HDF5 file of the sweep (written atomically at the end)", "", opt->run.output, opt->run.output, sizeof(opt->run.output), &set_output));
+  PetscCall(PetscOptionsString("-sweep_journal", "Journal of finished points, one JSON line each (default: the output name + .journal)", "", opt->run.journal, opt->run.journal, sizeof(opt->run.journal), &set_journal));
+  PetscCall(PetscOptionsBool("-sweep_resume", "Continue an interrupted sweep from its journal: finished rows are kept, the others solved", "", opt->run.resume, &opt->run.resume, NULL));
+  PetscCall(PetscOptionsBool("-sweep_overwrite", "Discard an existing journal of an unfinished sweep and start over", "", opt->run.overwrite, &opt->run.overwrite, NULL));
+  PetscCall(PetscOptionsBool("-sweep_quiet", "No progress on stderr", "", opt->run.quiet, &opt->run.quiet, NULL));
+  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a few lines) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscOptionsEnd();
+  PetscCheck(opt->run.output[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_output needs a file name");
+  PetscCheck(!set_journal || opt->run.journal[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_journal needs a file name");
+  PetscCheck(!(opt->run.resume && opt->run.overwrite), comm, PETSC_ERR_USER_INPUT, "Option -sweep_overwrite contradicts -sweep_resume: give one of them");
+  if (!set_journal) PetscCall(PetscSNPrintf(opt->run.journal, sizeof(opt->run.journal), "%s.journal", opt->run.output));
+  PetscCheck(strcmp(opt->run.journal, opt->run.output), comm, PETSC_ERR_USER_INPUT, "Option -sweep_journal must differ from -sweep_output (both are %s)", opt->run.output);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The distinct answer labels and how many points have each, in order of first appearance. */
+typedef struct {
+  char     label[64];
+  PetscInt count;
+} LabelCount;
+
+static PetscErrorCode count_labels(const NMSweepRecord *rec, PetscInt np, LabelCount **labels, PetscInt *nlabels)
+{
+  PetscFunctionBeginUser;
+  *nlabels = 0;
+  PetscCall(PetscMalloc1(np + 1, labels));
+  for (PetscInt k = 0; k < np; k++) {
+    PetscInt j;
+    for (j = 0; j < *nlabels; j++)
+      if (!strcmp((*labels)[j].label, rec[k].best.state)) break;
+    if (j == *nlabels) {
+      PetscCall(PetscStrncpy((*labels)[j].label, rec[k].best.state, sizeof((*labels)[j].label)));
+      (*labels)[j].count = 0;
+      (*nlabels)++;
+    }
+    (*labels)[j].count++;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *params, const NMSweepRecord *rec, const NMSweepSummary *sum)
+{
+  PetscMPIInt rank;
+  LabelCount *labels;
+  PetscInt    nlabels;
+  PetscReal   lo = PETSC_MAX_REAL, hi = -PETSC_MAX_REAL;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(count_labels(rec, grid->npoints, &labels, &nlabels));
+  for (PetscInt k = 0; k < grid->npoints; k++)
+    if (!PetscIsInfOrNanReal(rec[k].best.apex_height)) lo = PetscMin(lo, rec[k].best.apex_height), hi = PetscMax(hi, rec[k].best.apex_height);
+  if (opt->format == NM_SUMMARY_JSON) {
+    NMJson js;
+    nm_json_begin(&js, PETSC_STDOUT);
+    nm_json_string(&js, "command", "sweep");
+    nm_json_string(&js, "space", NMSweepSpaces[spec->space]);
+    nm_json_string(&js, "description", grid->description);
+    nm_json_int(&js, "points", (long)sum->npoints);
+    nm_json_int(&js, "rows", (long)sum->nrows);
+    nm_json_int(&js, "ranks", (long)sum->nranks);
+    nm_json_int(&js, "solved_points", (long)sum->solved_points);
+    nm_json_int(&js, "resumed_points", (long)sum->resumed_points);
+    nm_json_int(&js, "converged", (long)sum->converged);
+    nm_json_int(&js, "stable", (long)sum->stable);
+    nm_json_int(&js, "failed", (long)sum->failed);
+    nm_json_int(&js, "errors", (long)sum->errors);
+    nm_json_real(&js, "wall_time", sum->wall_time);
+    nm_json_real(&js, "points_per_second", sum->wall_time > 0 ? sum->solved_points / sum->wall_time : NAN);
+    nm_json_string(&js, "output", opt->run.output);
+    nm_json_string(&js, "journal", opt->run.journal);
+    nm_json_string(&js, "starts", NMSweepStartModes[spec->starts]);
+    nm_json_int(&js, "n", (long)params->n);
+    nm_json_real(&js, "apex_height_min", lo <= hi ? lo : NAN);
+    nm_json_real(&js, "apex_height_max", lo <= hi ? hi : NAN);
+    nm_json_open(&js, "states", '{');
+    for (PetscInt j = 0; j < nlabels; j++)
+      nm_json_int(&js, labels[j].label, (long)labels[j].count);
+    nm_json_close(&js, '}');
+    PetscCall(NMParamsJson(params, &js));
+    nm_json_end(&js);
+  } else {
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "nemamorph sweep: %s\n", grid->description));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  %" PetscInt_FMT " points in %" PetscInt_FMT " rows on %d ranks, n %" PetscInt_FMT ", starts %s: %" PetscInt_FMT " solved, %" PetscInt_FMT " resumed from the journal, in %.2f s\n", sum->npoints,
+                          sum->nrows, (int)sum->nranks, params->n, NMSweepStartModes[spec->starts], sum->solved_points, sum->resumed_points, (double)sum->wall_time));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  answers: %" PetscInt_FMT " stable minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " not converged; apex height in [%g, %g]\n", sum->stable, sum->converged - sum->stable, sum->failed,
+                          lo <= hi ? (double)lo : NAN, lo <= hi ? (double)hi : NAN));
+    if (sum->errors) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  warning: at %" PetscInt_FMT " points every solve raised a PETSc error (state \"error\"; the message is in /sweep/start)\n", sum->errors));
+    for (PetscInt j = 0; j < nlabels; j++)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "    %6" PetscInt_FMT "  %s\n", labels[j].count, labels[j].label));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  output %s, journal %s\n", opt->run.output, opt->run.journal));
+  }
+  PetscCall(PetscFree(labels));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMCommandSweep - read the scene and the sweep, solve every point over the ranks,
+  write the HDF5 file and print the summary. With -help it lists the options.
+*/
+PetscErrorCode NMCommandSweep(MPI_Comm comm)
+{
+  NMParams          params;
+  NMSweepSpec       spec;
+  NMSweepCliOptions opt;
+  NMSweepGrid       grid;
+  NMSweepRecord    *records;
+  NMSweepSummary    sum;
+  PetscBool         help;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&params));
+  PetscCall(NMParamsSetFromOptions(comm, &params));
+  PetscCall(NMSweepSpecSetFromOptions(comm, &params, &spec));
+  PetscCall(sweep_run_options(comm, &opt));
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) {
+    NMProblem prob;
+    PetscCall(NMProblemCreate(comm, &params, &prob));
+    PetscCall(NMSolveOptionsView(prob));
+    PetscCall(NMProblemDestroy(&prob));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(NMOutputCheckWritable(comm, "-sweep_output", opt.run.output));
+  PetscCall(NMSweepGridCreate(comm, &spec, &params, &grid));
+  {
+    /* the solve options are read now, once, so that a bad one fails before any point */
+    NMProblem prob;
+    PetscCall(NMProblemCreate(comm, &grid.params[0], &prob));
+    PetscCall(NMSolveOptionsView(prob));
+    PetscCall(NMProblemDestroy(&prob));
+  }
+  PetscCall(NMSweepRun(comm, &spec, &grid, &params, &opt.run, &records, &sum));
+  PetscCall(summary(comm, &opt, &spec, &grid, &params, records, &sum));
+  PetscCall(NMSweepRecordsDestroy(grid.npoints, &records));
+  PetscCall(NMSweepGridDestroy(&grid));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

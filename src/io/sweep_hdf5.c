@@ -1,0 +1,301 @@
+/* HDF5 output of a sweep: one file, written by rank 0 through PetscViewerHDF5 on
+   PETSC_COMM_SELF to a temporary name and renamed (layout: docs/sweep.md). Real
+   arrays are Vecs viewed into the file, as in hdf5.c; integer and string arrays,
+   which a Vec cannot hold, are written with the HDF5 calls on the viewer's file. */
+#include <errno.h>
+#include <petscviewerhdf5.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "nemamorph/stability.h"
+#include "nemamorph/sweep.h"
+
+#define NM_SWEEP_STRLEN 64
+
+/* HDF5 calls return a negative value on failure. */
+#define NM_H5(call)                                                                                                                                                                                                                                      \
+  do {                                                                                                                                                                                                                                                   \
+    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                               \
+  } while (0)
+#define NM_H5R(var, call)                                                                                                                                                                                                                                \
+  do {                                                                                                                                                                                                                                                   \
+    (var) = (call);                                                                                                                                                                                                                                      \
+    if ((var) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                                \
+  } while (0)
+
+static PetscErrorCode write_reals(PetscViewer viewer, const char *group, const char *name, const PetscReal *values, PetscInt count)
+{
+  PetscFunctionBeginUser;
+  if (count > 0) {
+    Vec v;
+    PetscCall(PetscViewerHDF5PushGroup(viewer, group));
+    PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, count, values, &v));
+    PetscCall(PetscObjectSetName((PetscObject)v, name));
+    PetscCall(VecView(v, viewer));
+    PetscCall(VecDestroy(&v));
+    PetscCall(PetscViewerHDF5PopGroup(viewer));
+  } else {
+    hid_t   file, grp, space, dset;
+    hsize_t dim = 0;
+    PetscCall(PetscViewerHDF5OpenGroup(viewer, group, &file, &grp));
+    NM_H5R(space, H5Screate_simple(1, &dim, NULL));
+    NM_H5R(dset, H5Dcreate2(grp, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    NM_H5(H5Dclose(dset));
+    NM_H5(H5Sclose(space));
+    NM_H5(H5Gclose(grp));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_ints(PetscViewer viewer, const char *group, const char *name, const int64_t *values, PetscInt count)
+{
+  hid_t   file, grp, space, dset;
+  hsize_t dim = (hsize_t)count;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5OpenGroup(viewer, group, &file, &grp));
+  NM_H5R(space, H5Screate_simple(1, &dim, NULL));
+  NM_H5R(dset, H5Dcreate2(grp, name, H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (count > 0) NM_H5(H5Dwrite(dset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values));
+  NM_H5(H5Dclose(dset));
+  NM_H5(H5Sclose(space));
+  NM_H5(H5Gclose(grp));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Fixed-length strings of NM_SWEEP_STRLEN bytes (h5py reads them as bytes). */
+static PetscErrorCode write_strings(PetscViewer viewer, const char *group, const char *name, const char *values, PetscInt count)
+{
+  hid_t   file, grp, space, dset, type;
+  hsize_t dim = (hsize_t)count;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5OpenGroup(viewer, group, &file, &grp));
+  NM_H5R(type, H5Tcopy(H5T_C_S1));
+  NM_H5(H5Tset_size(type, NM_SWEEP_STRLEN));
+  NM_H5(H5Tset_strpad(type, H5T_STR_NULLTERM));
+  NM_H5R(space, H5Screate_simple(1, &dim, NULL));
+  NM_H5R(dset, H5Dcreate2(grp, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (count > 0) NM_H5(H5Dwrite(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values));
+  NM_H5(H5Dclose(dset));
+  NM_H5(H5Sclose(space));
+  NM_H5(H5Tclose(type));
+  NM_H5(H5Gclose(grp));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_real_attr(PetscViewer viewer, const char *group, const char *name, PetscReal value)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_REAL, &value));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_int_attr(PetscViewer viewer, const char *group, const char *name, PetscInt value)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_INT, &value));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_scene(PetscViewer viewer, const NMParams *p)
+{
+  const char *g = "/parameters";
+  char       *options;
+
+  PetscFunctionBeginUser;
+  PetscCall(write_real_attr(viewer, g, "kB", p->moduli.kB));
+  PetscCall(write_real_attr(viewer, g, "sigma", p->moduli.sigma));
+  PetscCall(write_real_attr(viewer, g, "k1", p->moduli.k1));
+  PetscCall(write_real_attr(viewer, g, "k2", p->moduli.k2));
+  PetscCall(write_real_attr(viewer, g, "k3", p->moduli.k3));
+  PetscCall(write_real_attr(viewer, g, "core_radius", p->core_radius));
+  PetscCall(write_int_attr(viewer, g, "n", p->n));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "grid", PETSC_STRING, NMGridTypes[p->grid]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_slope", PETSC_STRING, NMSlopeBCs[p->bc_slope]));
+  PetscCall(write_real_attr(viewer, g, "slope", p->slope));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_phase", PETSC_STRING, NMPhaseBCs[p->bc_phase]));
+  PetscCall(write_real_attr(viewer, g, "phase_edge", p->phase_edge));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
+  PetscCall(write_real_attr(viewer, g, "phase", p->phase));
+  PetscCall(write_real_attr(viewer, g, "gauge_margin", p->gauge_margin));
+  PetscCall(PetscOptionsGetAll(NULL, &options));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
+  PetscCall(PetscFree(options));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const NMSweepGrid *grid)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-sweep-1"));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "space", PETSC_STRING, NMSweepSpaces[s->space]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "description", PETSC_STRING, grid->description));
+  PetscCall(write_int_attr(viewer, "/", "npoints", grid->npoints));
+  PetscCall(write_int_attr(viewer, "/", "nrows", grid->nrows));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis0", PETSC_STRING, grid->axis_names[0]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis1", PETSC_STRING, grid->axis_names[1]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "starts", PETSC_STRING, NMSweepStartModes[s->starts]));
+  PetscCall(write_int_attr(viewer, "/", "flat_stability", s->flat_stability));
+  PetscCall(write_int_attr(viewer, "/", "segment", s->segment));
+  PetscCall(write_int_attr(viewer, "/", "reverse", s->reverse));
+  switch (s->space) {
+  case NM_SWEEP_LINE:
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "param", PETSC_STRING, NMSweepParams[s->param]));
+    PetscCall(write_real_attr(viewer, "/", "range_lo", s->range[0]));
+    PetscCall(write_real_attr(viewer, "/", "range_hi", s->range[1]));
+    break;
+  case NM_SWEEP_RATIO:
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "param2", PETSC_STRING, NMSweepParams[s->param2]));
+    PetscCall(write_real_attr(viewer, "/", "range_lo", s->range[0]));
+    PetscCall(write_real_attr(viewer, "/", "range_hi", s->range[1]));
+    PetscCall(write_real_attr(viewer, "/", "range2_lo", s->range2[0]));
+    PetscCall(write_real_attr(viewer, "/", "range2_hi", s->range2[1]));
+    PetscCall(write_real_attr(viewer, "/", "sum", s->sum));
+    break;
+  case NM_SWEEP_SIMPLEX:
+  case NM_SWEEP_TRIANGLE:
+    PetscCall(write_real_attr(viewer, "/", "step", s->step));
+    PetscCall(write_real_attr(viewer, "/", "sum", s->sum));
+    break;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The per-state columns of a list of states (answers or minima) into group g. */
+static PetscErrorCode write_states(PetscViewer viewer, const char *g, const NMSweepState *const *states, PetscInt count)
+{
+  PetscReal *buf;
+  int64_t   *ibuf;
+  char      *sbuf;
+  const struct {
+    const char *name;
+    size_t      offset;
+  } reals[] = {
+      {"energy", offsetof(NMSweepState, energy)},     {"apex_height", offsetof(NMSweepState, apex_height)}, {"psi_center", offsetof(NMSweepState, psi_center)},
+      {"psi_edge", offsetof(NMSweepState, psi_edge)}, {"lambda_min", offsetof(NMSweepState, lambda_min)},
+  };
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc3(PetscMax(count, 1), &buf, PetscMax(count, 1), &ibuf, NM_SWEEP_STRLEN * PetscMax(count, 1), &sbuf));
+  for (size_t f = 0; f < sizeof(reals) / sizeof(reals[0]); f++) {
+    for (PetscInt k = 0; k < count; k++)
+      buf[k] = *(const PetscReal *)((const char *)states[k] + reals[f].offset);
+    PetscCall(write_reals(viewer, g, reals[f].name, buf, count));
+  }
+  for (PetscInt k = 0; k < count; k++)
+    ibuf[k] = states[k]->converged;
+  PetscCall(write_ints(viewer, g, "converged", ibuf, count));
+  for (PetscInt k = 0; k < count; k++)
+    ibuf[k] = states[k]->stable;
+  PetscCall(write_ints(viewer, g, "stable", ibuf, count));
+  PetscCall(PetscMemzero(sbuf, NM_SWEEP_STRLEN * PetscMax(count, 1)));
+  for (PetscInt k = 0; k < count; k++)
+    PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->state, NM_SWEEP_STRLEN));
+  PetscCall(write_strings(viewer, g, "state", sbuf, count));
+  PetscCall(PetscMemzero(sbuf, NM_SWEEP_STRLEN * PetscMax(count, 1)));
+  for (PetscInt k = 0; k < count; k++)
+    PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->start, NM_SWEEP_STRLEN));
+  PetscCall(write_strings(viewer, g, "start", sbuf, count));
+  PetscCall(PetscFree3(buf, ibuf, sbuf));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *base, const NMSweepRecord *rec)
+{
+  const PetscInt       np   = grid->npoints;
+  PetscInt             nmin = 0;
+  PetscReal           *buf;
+  int64_t             *ibuf;
+  const NMSweepState **states;
+
+  PetscFunctionBeginUser;
+  PetscCall(write_spec(viewer, spec, grid));
+  PetscCall(write_scene(viewer, base));
+  for (PetscInt k = 0; k < np; k++)
+    nmin += rec[k].nminima;
+  PetscCall(PetscMalloc3(np + 1, &buf, PetscMax(np, grid->nrows) + 1, &ibuf, PetscMax(np, nmin) + 1, &states));
+  /* /sweep: one entry per point */
+  for (int a = 0; a < 2; a++) {
+    for (PetscInt k = 0; k < np; k++)
+      buf[k] = grid->axes[2 * k + a];
+    PetscCall(write_reals(viewer, "/sweep", a ? "axis1" : "axis0", buf, np));
+  }
+  for (int v = 0; v < NM_SWEEP_NVALUES; v++) {
+    for (PetscInt k = 0; k < np; k++)
+      buf[k] = grid->values[k * NM_SWEEP_NVALUES + v];
+    PetscCall(write_reals(viewer, "/sweep", NMSweepValueNames[v], buf, np));
+  }
+  for (PetscInt k = 0; k < np; k++)
+    ibuf[k] = rec[k].row;
+  PetscCall(write_ints(viewer, "/sweep", "row", ibuf, np));
+  for (PetscInt k = 0; k < np; k++)
+    ibuf[k] = rec[k].pos;
+  PetscCall(write_ints(viewer, "/sweep", "pos", ibuf, np));
+  for (PetscInt k = 0; k < np; k++)
+    ibuf[k] = rec[k].nminima;
+  PetscCall(write_ints(viewer, "/sweep", "nminima", ibuf, np));
+  for (PetscInt r = 0; r <= grid->nrows; r++)
+    ibuf[r] = grid->row_start[r];
+  PetscCall(write_ints(viewer, "/sweep", "row_start", ibuf, grid->nrows + 1));
+  for (PetscInt k = 0; k < np; k++)
+    buf[k] = rec[k].lambda_min_shape;
+  PetscCall(write_reals(viewer, "/sweep", "lambda_min_shape", buf, np));
+  for (PetscInt k = 0; k < np; k++)
+    buf[k] = rec[k].solve_time;
+  PetscCall(write_reals(viewer, "/sweep", "solve_time", buf, np));
+  for (PetscInt k = 0; k < np; k++)
+    states[k] = &rec[k].best;
+  PetscCall(write_states(viewer, "/sweep", states, np));
+  /* /minima: every distinct minimum of every point, point after point */
+  {
+    int64_t *offset, *point;
+    PetscInt m = 0;
+    PetscCall(PetscMalloc2(np + 1, &offset, PetscMax(nmin, 1), &point));
+    for (PetscInt k = 0; k < np; k++) {
+      offset[k] = m;
+      for (PetscInt j = 0; j < rec[k].nminima; j++, m++) {
+        states[m] = &rec[k].minima[j];
+        point[m]  = k;
+      }
+    }
+    offset[np] = m;
+    PetscCall(write_ints(viewer, "/minima", "offset", offset, np + 1));
+    PetscCall(write_ints(viewer, "/minima", "point", point, nmin));
+    PetscCall(write_states(viewer, "/minima", states, nmin));
+    PetscCall(PetscFree2(offset, point));
+  }
+  PetscCall(PetscFree3(buf, ibuf, states));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSweepWriteHDF5 - write the records of every point to `path`, atomically: a
+  temporary file in the same directory, renamed into place (removed on failure).
+  Not collective: call it on the rank that holds the records.
+*/
+PetscErrorCode NMSweepWriteHDF5(const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *base, const NMSweepRecord *rec, const char *path)
+{
+  PetscViewer    viewer = NULL;
+  char           tmp[PETSC_MAX_PATH_LEN];
+  PetscErrorCode ierr;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid()));
+  ierr = PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer);
+  if (!ierr) ierr = write_file(viewer, spec, grid, base, rec);
+  if (viewer) {
+    PetscErrorCode ierr2 = PetscViewerDestroy(&viewer);
+    if (!ierr) ierr = ierr2;
+  }
+  if (!ierr && rename(tmp, path)) {
+    const int e = errno;
+    remove(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Option -sweep_output: cannot rename %s to %s (%s)", tmp, path, strerror(e));
+  }
+  if (ierr) remove(tmp);
+  PetscCall(ierr);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,361 @@
+/* One segment of a sweep row, solved on PETSC_COMM_SELF: multi-start, then
+   continuation forward (from the previous point's answer) and backward (from the
+   next point's final answer); each point keeps the lowest stable minimum found
+   (docs/sweep.md, "Continuation"). */
+#include <stdio.h>
+#include <string.h>
+
+#include "nemamorph/stability.h"
+#include "nemamorph/sweep.h"
+
+/* Two states are the same minimum when their energies agree to this relative
+   tolerance and their nodal fields to this absolute one: the rule of `solve`
+   (src/solve/multistart.c, docs/model.md "Distinct minima"). */
+#define NM_SWEEP_SAME_ENERGY_RTOL 1e-7
+#define NM_SWEEP_SAME_FIELD_ATOL 1e-3
+
+/* A state with its nodal values (2 (n + 1) reals, the DMDA layout). */
+typedef struct {
+  NMSweepState info;
+  PetscScalar *x;
+} Candidate;
+
+/* The kinds of fallback answers when no stable minimum was found, best first; an
+   error is a solve that raised a PETSc error (its message is kept, it has no state). */
+enum { KIND_MINIMUM = 0, KIND_SADDLE = 1, KIND_FAILED = 2, KIND_ERROR = 3, KIND_NONE = 4 };
+
+typedef struct {
+  PetscInt   nmin, cap;
+  Candidate *min;      /* distinct stable minima, in the order found */
+  Candidate  fallback; /* the lowest saddle, else the lowest failed solve */
+  int        fallback_kind;
+  PetscInt   best; /* index into min[], or -1: the answer is the fallback */
+  PetscReal  lambda_shape, time;
+} Point;
+
+static PetscErrorCode candidate_from(const NMMinimum *m, PetscInt size, Candidate *c)
+{
+  const PetscScalar *x;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(c, sizeof(*c)));
+  c->info.energy      = m->energy;
+  c->info.apex_height = m->apex_height;
+  c->info.psi_center  = m->psi_center;
+  c->info.psi_edge    = m->psi_edge;
+  c->info.lambda_min  = m->lambda_min;
+  c->info.converged   = m->converged;
+  c->info.stable      = (PetscBool)(m->converged && m->stable);
+  PetscCall(PetscStrncpy(c->info.state, m->state, sizeof(c->info.state)));
+  PetscCall(PetscStrncpy(c->info.start, m->start, sizeof(c->info.start)));
+  PetscCall(PetscMalloc1(size, &c->x));
+  PetscCall(VecGetArrayRead(m->X, &x));
+  PetscCall(PetscArraycpy(c->x, x, size));
+  PetscCall(VecRestoreArrayRead(m->X, &x));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscBool same_state(const Candidate *a, const Candidate *b, PetscInt size)
+{
+  if (PetscAbsReal(a->info.energy - b->info.energy) > NM_SWEEP_SAME_ENERGY_RTOL * PetscMax(1.0, PetscAbsReal(a->info.energy))) return PETSC_FALSE;
+  for (PetscInt k = 0; k < size; k++)
+    if (PetscAbsScalar(a->x[k] - b->x[k]) > NM_SWEEP_SAME_FIELD_ATOL) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
+/* Take c (its array is owned by the point afterwards or freed); returns in *index
+   the position of the minimum c is, new or already known. */
+static PetscErrorCode add_minimum(Point *pt, Candidate *c, PetscInt size, PetscInt *index)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < pt->nmin; k++)
+    if (same_state(&pt->min[k], c, size)) {
+      PetscCall(PetscFree(c->x));
+      *index = k;
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  if (pt->nmin == pt->cap) {
+    Candidate *grown;
+    pt->cap = pt->cap ? 2 * pt->cap : 8;
+    PetscCall(PetscMalloc1(pt->cap, &grown));
+    if (pt->nmin) PetscCall(PetscArraycpy(grown, pt->min, pt->nmin));
+    PetscCall(PetscFree(pt->min));
+    pt->min = grown;
+  }
+  pt->min[pt->nmin] = *c;
+  *index            = pt->nmin++;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode offer_fallback(Point *pt, Candidate *c, int kind)
+{
+  PetscFunctionBeginUser;
+  if (kind < pt->fallback_kind || (kind == pt->fallback_kind && c->info.energy < pt->fallback.info.energy)) {
+    PetscCall(PetscFree(pt->fallback.x));
+    pt->fallback      = *c;
+    pt->fallback_kind = kind;
+  } else
+    PetscCall(PetscFree(c->x));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* File one solve's result at the point; *index: its minimum, or -1. */
+static PetscErrorCode offer(Point *pt, const NMMinimum *m, PetscInt size, int kind, PetscInt *index)
+{
+  Candidate c;
+
+  PetscFunctionBeginUser;
+  *index = -1;
+  PetscCall(candidate_from(m, size, &c));
+  if (kind == KIND_MINIMUM)
+    PetscCall(add_minimum(pt, &c, size, index));
+  else
+    PetscCall(offer_fallback(pt, &c, kind));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static int kind_of(const NMMinimum *m)
+{
+  if (!m->converged) return KIND_FAILED;
+  return m->stable ? KIND_MINIMUM : KIND_SADDLE;
+}
+
+/* The lowest-energy minimum (the first found on ties), or -1. */
+static PetscInt lowest(const Point *pt)
+{
+  PetscInt best = -1;
+  for (PetscInt k = 0; k < pt->nmin; k++)
+    if (best < 0 || pt->min[k].info.energy < pt->min[best].info.energy) best = k;
+  return best;
+}
+
+static const Candidate *answer(const Point *pt)
+{
+  if (pt->best >= 0) return &pt->min[pt->best];
+  return pt->fallback_kind == KIND_NONE ? NULL : &pt->fallback;
+}
+
+/* The state a neighbour continues from: the answer, when it has one. */
+static const PetscScalar *continuation_state(const Point *pt)
+{
+  const Candidate *c = answer(pt);
+  return c ? c->x : NULL;
+}
+
+/* ---- errors of one solve are recorded, not fatal: a sweep of a thousand points
+   should not stop at one point where a solver breaks down ---- */
+
+static char trap_message[256];
+
+static PetscErrorCode trap_handler(MPI_Comm comm, int line, const char *func, const char *file, PetscErrorCode code, PetscErrorType type, const char *message, void *ctx)
+{
+  (void)comm, (void)line, (void)file, (void)ctx;
+  if (type == PETSC_ERROR_INITIAL) snprintf(trap_message, sizeof(trap_message), "%s (in %s)", message ? message : "error", func ? func : "?");
+  return code;
+}
+
+static PetscErrorCode offer_error(Point *pt, PetscErrorCode code)
+{
+  Candidate c;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(&c, sizeof(c)));
+  c.info.energy = c.info.apex_height = c.info.psi_center = c.info.psi_edge = c.info.lambda_min = NAN;
+  PetscCall(PetscStrncpy(c.info.state, "error", sizeof(c.info.state)));
+  PetscCall(PetscSNPrintf(c.info.start, sizeof(c.info.start), "error %d: %s", (int)code, trap_message));
+  if (pt->fallback_kind > KIND_ERROR) {
+    pt->fallback      = c;
+    pt->fallback_kind = KIND_ERROR;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
+{
+  NMSolveResult res;
+  PetscInt      index;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMSolveMultiStart(prob, &res));
+  for (PetscInt k = 0; k < res.nminima; k++)
+    PetscCall(offer(pt, &res.minima[k], size, KIND_MINIMUM, &index));
+  if (res.nsaddles > 0) PetscCall(offer(pt, &res.saddles[0], size, KIND_SADDLE, &index));
+  if (res.nfailed > 0) PetscCall(offer(pt, &res.failed[0], size, KIND_FAILED, &index));
+  PetscCall(NMSolveResultDestroy(&res));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Minimize at prob from the state x of a neighbour; *index: the minimum it gave, or -1. */
+static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const char *name, Point *pt, PetscInt size, PetscInt *index)
+{
+  NMMinimum    m;
+  Vec          X0;
+  PetscScalar *a;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMCreateGlobalVector(prob->da, &X0));
+  PetscCall(VecGetArray(X0, &a));
+  PetscCall(PetscArraycpy(a, x, size));
+  PetscCall(VecRestoreArray(X0, &a));
+  PetscCall(NMSolveFromState(prob, X0, name, &m));
+  PetscCall(offer(pt, &m, size, kind_of(&m), index));
+  PetscCall(VecDestroy(&m.X));
+  PetscCall(VecDestroy(&X0));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* One multi-start (x NULL) or one continuation from x, on a problem of its own, with
+   a PETSc error caught and filed as an error candidate (the objects of the broken
+   solve are leaked). *index: the minimum found, or -1. */
+static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, const char *name, Point *pt, PetscInt size, PetscInt *index)
+{
+  NMProblem      prob = NULL;
+  PetscErrorCode ierr;
+
+  PetscFunctionBeginUser;
+  *index          = -1;
+  trap_message[0] = '\0';
+  PetscCall(PetscPushErrorHandler(trap_handler, NULL));
+  ierr = NMProblemCreate(PETSC_COMM_SELF, p, &prob);
+  if (!ierr) ierr = x ? continue_from(prob, x, name, pt, size, index) : multistart(prob, pt, size);
+  if (!ierr) ierr = NMProblemDestroy(&prob);
+  PetscCall(PetscPopErrorHandler());
+  if (ierr) PetscCall(offer_error(pt, ierr));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode flat_eigenvalue(const NMSweepSpec *spec, const NMParams *p, PetscReal *lambda)
+{
+  NMParams       flat = *p;
+  PetscErrorCode ierr;
+
+  PetscFunctionBeginUser;
+  *lambda = NAN;
+  /* without the reflection symmetry the flat disc is not a stationary state */
+  if (!spec->flat_stability || !NMParamsReflectionSymmetric(p)) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMSweepFlatPhase(p, &flat.phase));
+  PetscCall(PetscPushErrorHandler(trap_handler, NULL));
+  ierr = NMFlatShapeEigenvalue(PETSC_COMM_SELF, &flat, lambda);
+  PetscCall(PetscPopErrorHandler());
+  if (ierr) *lambda = NAN; /* recorded as not computed */
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static int compare_state_energy(const void *a, const void *b)
+{
+  const PetscReal ea = ((const NMSweepState *)a)->energy, eb = ((const NMSweepState *)b)->energy;
+  return (ea > eb) - (ea < eb);
+}
+
+static PetscErrorCode fill_record(const NMSweepGrid *grid, PetscInt index, const Point *pt, NMSweepRecord *rec)
+{
+  const Candidate *best = answer(pt);
+  PetscInt         row  = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMSweepRecordReset(rec));
+  while (grid->row_start[row + 1] <= index)
+    row++;
+  rec->index = index;
+  rec->row   = row;
+  rec->pos   = index - grid->row_start[row];
+  PetscCall(PetscArraycpy(rec->values, &grid->values[index * NM_SWEEP_NVALUES], NM_SWEEP_NVALUES));
+  if (best)
+    rec->best = best->info;
+  else {
+    rec->best.energy = rec->best.apex_height = rec->best.psi_center = rec->best.psi_edge = rec->best.lambda_min = NAN;
+    PetscCall(PetscStrncpy(rec->best.state, "none", sizeof(rec->best.state)));
+    PetscCall(PetscStrncpy(rec->best.start, "none", sizeof(rec->best.start)));
+  }
+  rec->lambda_min_shape = pt->lambda_shape;
+  rec->solve_time       = pt->time;
+  rec->nminima          = pt->nmin;
+  PetscCall(PetscMalloc1(PetscMax(pt->nmin, 1), &rec->minima));
+  for (PetscInt k = 0; k < pt->nmin; k++)
+    rec->minima[k] = pt->min[k].info;
+  qsort(rec->minima, (size_t)pt->nmin, sizeof(NMSweepState), compare_state_energy);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSweepRecordReset - free a record's minima and zero it.
+*/
+PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree(rec->minima));
+  PetscCall(PetscMemzero(rec, sizeof(*rec)));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSweepSolveSegment - solve the points first .. first + count - 1 (consecutive
+  points of one row) on PETSC_COMM_SELF.
+
+  Forward, point by point: the multi-start (every point with -sweep_starts full; the
+  first point, and any point whose forward continuation ends on no stable minimum,
+  with first), and from the second point on a solve from the previous point's
+  answer. Backward, from the second-to-last point down: a solve from the next point's
+  final answer, kept when lower. The answer of a point is its lowest stable minimum;
+  every distinct one found is recorded. Nothing depends on the rank or on other
+  segments, so the results are the same for any number of ranks.
+*/
+PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx)
+{
+  Point         *pts;
+  const PetscInt size = 2 * (grid->params[first].n + 1);
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 1; i < count; i++)
+    PetscCheck(grid->params[first + i].n == grid->params[first].n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Points of one row must have the same grid");
+  PetscCall(PetscCalloc1(count, &pts));
+  for (PetscInt i = 0; i < count; i++) {
+    pts[i].best          = -1;
+    pts[i].fallback_kind = KIND_NONE;
+  }
+  /* forward */
+  for (PetscInt i = 0; i < count; i++) {
+    const NMParams *p = &grid->params[first + i];
+    PetscReal       t0, t1;
+    PetscInt        index = -1;
+    Point          *pt    = &pts[i];
+
+    PetscCall(PetscTime(&t0));
+    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(p, NULL, NULL, pt, size, &index));
+    if (i > 0) {
+      const PetscScalar *prev = continuation_state(&pts[i - 1]);
+      index                   = -1;
+      if (prev) PetscCall(solve_guarded(p, prev, "forward", pt, size, &index));
+      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(p, NULL, NULL, pt, size, &index));
+    }
+    pt->best = lowest(pt);
+    PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
+    PetscCall(PetscTime(&t1));
+    pt->time += t1 - t0;
+    if (poll) PetscCall(poll(ctx, PETSC_TRUE));
+  }
+  /* backward */
+  for (PetscInt i = count - 2; i >= 0; i--) {
+    PetscReal          t0, t1;
+    PetscInt           index;
+    Point             *pt   = &pts[i];
+    const PetscScalar *next = continuation_state(&pts[i + 1]);
+
+    if (!next) continue;
+    PetscCall(PetscTime(&t0));
+    PetscCall(solve_guarded(&grid->params[first + i], next, "backward", pt, size, &index));
+    if (index >= 0 && (pt->best < 0 || pt->min[index].info.energy < pt->min[pt->best].info.energy)) pt->best = index;
+    PetscCall(PetscTime(&t1));
+    pt->time += t1 - t0;
+    if (poll) PetscCall(poll(ctx, PETSC_FALSE));
+  }
+  for (PetscInt i = 0; i < count; i++) {
+    PetscCall(fill_record(grid, first + i, &pts[i], &records[i]));
+    for (PetscInt k = 0; k < pts[i].nmin; k++)
+      PetscCall(PetscFree(pts[i].min[k].x));
+    PetscCall(PetscFree(pts[i].min));
+    PetscCall(PetscFree(pts[i].fallback.x));
+  }
+  PetscCall(PetscFree(pts));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

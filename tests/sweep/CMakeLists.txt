@@ -1,0 +1,30 @@
+# Tests of `nemamorph sweep` (docs/sweep.md): a line sweep against single solves, the
+# same file on 1 and 2 ranks, a sweep killed with SIGKILL and resumed, the plot script
+# headless, and one-line errors for bad options. The parent defines NM_EXE (the
+# executable, possibly a generator expression), NM_PYTHON (/usr/bin/python3: h5py, numpy,
+# matplotlib) and NM_MPIEXEC (mpiexec, may be empty or NOTFOUND).
+
+set(_sweep ${CMAKE_CURRENT_SOURCE_DIR})
+set(_sweep_plot ${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/plot_phase.py)
+
+set(_sweep_mpiexec "")
+if(NM_MPIEXEC)
+  set(_sweep_mpiexec "${NM_MPIEXEC}")
+endif()
+
+add_test(NAME sweep_line_vs_solve COMMAND ${NM_PYTHON} ${_sweep}/line_vs_solve.py ${NM_EXE})
+add_test(NAME sweep_kill_resume COMMAND ${NM_PYTHON} ${_sweep}/kill_resume.py ${NM_EXE} "${_sweep_mpiexec}")
+add_test(NAME sweep_plot COMMAND ${NM_PYTHON} ${_sweep}/plot_headless.py ${NM_EXE} ${_sweep_plot})
+add_test(NAME sweep_bad_input COMMAND ${NM_PYTHON} ${_sweep}/bad_input.py ${NM_EXE})
+set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input)
+
+if(NM_MPIEXEC)
+  add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})
+  list(APPEND _sweep_tests sweep_ranks)
+  # runs 2 ranks (and 3, oversubscribed) on 2 cores: keep other tests off the machine meanwhile
+  set_tests_properties(sweep_ranks PROPERTIES RUN_SERIAL TRUE)
+else()
+  message(STATUS "nemamorph: no mpiexec, sweep_ranks not registered")
+endif()
+
+set_tests_properties(${_sweep_tests} PROPERTIES LABELS "sweep" TIMEOUT 180 ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")

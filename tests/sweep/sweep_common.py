@@ -1,0 +1,114 @@
+"""Helpers shared by the sweep_* tests (run with NM_PYTHON, /usr/bin/python3).
+
+Every test prints what it checked and exits non-zero when a check failed.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+# Wall-clock limit of one nemamorph run; ctest's TIMEOUT (180 s) bounds the whole test.
+RUN_TIMEOUT = 120
+
+# Small and fast: n = 60, four starts, Newton (docs/sweep.md, "Tests").
+FAST = ["-n", "60", "-starts", "cone,flat", "-start_phases", "0,1.5", "-tao_type", "bnls"]
+# The Fig. 2a-b scene (kB = sigma = 1/10, free edges), whose simplex crosses Eq. 5 and Eq. 6.
+SCENE = ["-kB", "0.1", "-sigma", "0.1", "-k1", "0.5", "-k2", "0.1", "-k3", "0.4", "-core_radius", "0.01",
+         "-bc_slope", "free", "-bc_phase", "free", "-phase_mode", "field"]
+
+# Datasets that may differ between runs of the same sweep: wall-clock times.
+TIMING = {"solve_time"}
+
+
+class Checker:
+    """Collects failed checks so that one run reports all of them."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failures = []
+        self.nchecks = 0
+
+    def check(self, ok, what):
+        self.nchecks += 1
+        if not ok:
+            self.failures.append(what)
+            print("FAIL: " + what, flush=True)
+        return ok
+
+    def finish(self):
+        if self.failures:
+            print("%s: %d of %d checks failed" % (self.name, len(self.failures), self.nchecks))
+            sys.exit(1)
+        print("%s: all %d checks passed" % (self.name, self.nchecks))
+        sys.exit(0)
+
+
+def run(argv, cwd=None, env=None):
+    """Run argv; return (returncode, stdout, stderr) as text. A timeout is a failure."""
+    print("+ " + " ".join(argv), flush=True)
+    e = dict(os.environ)
+    if env:
+        e.update(env)
+    try:
+        p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd, timeout=RUN_TIMEOUT, env=e)
+    except subprocess.TimeoutExpired:
+        print("FAIL: timed out after %d s" % RUN_TIMEOUT)
+        sys.exit(1)
+    return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
+
+
+def mpi_argv(mpiexec, nranks, exe):
+    return [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", str(nranks), exe]
+
+
+class TempDir:
+    """A fresh directory, removed at exit unless NM_KEEP_TMP is set."""
+
+    def __init__(self, prefix):
+        self.path = tempfile.mkdtemp(prefix=prefix)
+
+    def __enter__(self):
+        return self.path
+
+    def __exit__(self, *exc):
+        if not os.environ.get("NM_KEEP_TMP"):
+            shutil.rmtree(self.path, ignore_errors=True)
+        return False
+
+
+def read_sweep(path):
+    """Every dataset of /sweep and /minima, and the root attributes, as numpy arrays."""
+    import h5py
+    out = {}
+    with h5py.File(path, "r") as f:
+        for g in ("sweep", "minima"):
+            for k in f[g].keys():
+                out[g + "/" + k] = f[g][k][()]
+        attrs = {k: f.attrs[k] for k in f.attrs.keys()}
+    return out, attrs
+
+
+def compare_sweeps(chk, a, b, tag):
+    """Every dataset (values and labels) identical, bit for bit, timings aside."""
+    da, _ = read_sweep(a)
+    db, _ = read_sweep(b)
+    chk.check(sorted(da) == sorted(db), "%s: same datasets (%s vs %s)" % (tag, sorted(da), sorted(db)))
+    ndiff = 0
+    for k in sorted(set(da) & set(db)):
+        if k.split("/")[-1] in TIMING:
+            continue
+        x, y = da[k], db[k]
+        if x.dtype.kind == "f":
+            same = x.shape == y.shape and np.array_equal(x, y, equal_nan=True)
+        else:
+            same = x.shape == y.shape and np.array_equal(x, y)
+        if not chk.check(same, "%s: dataset %s identical" % (tag, k)):
+            ndiff += 1
+            if x.shape == y.shape:
+                bad = np.nonzero(~((x == y) | ((x != x) & (y != y))))[0][:5] if x.dtype.kind == "f" else np.nonzero(x != y)[0][:5]
+                for i in bad:
+                    print("   entry %d: %r vs %r" % (i, x[i], y[i]))
+    return ndiff == 0
