@@ -49,10 +49,11 @@ def _scalar(value):
     return a.reshape(-1)[0].item() if a.size else None
 
 
-def load_state(path, minimum=None):
+def load_state(path, minimum=None, kind="minima"):
     """Read one state of a nemamorph HDF5 file into a dict of numpy arrays and scalars.
 
-    minimum: None for /state, or the index K of /minima/K (int or string)."""
+    minimum: None for /state, or the index K of /<kind>/K (int or string);
+    kind: "minima" or "saddles"."""
     import h5py
 
     if not os.path.exists(path):
@@ -68,12 +69,12 @@ def load_state(path, minimum=None):
             try:
                 k = int(str(minimum), 10)
             except ValueError:
-                raise InputError(f"--minimum {minimum!r}: not an integer")
-            nmin = len(f["minima"]) if "minima" in f else 0
+                raise InputError(f"--{'minimum' if kind == 'minima' else 'saddle'} {minimum!r}: not an integer")
+            nmin = len(f[kind]) if kind in f else 0
             if k < 0 or k >= nmin:
-                have = f"the file has {nmin} minima" + (f" (0..{nmin - 1})" if nmin else "")
-                raise InputError(f"--minimum {k}: {path} has no group /minima/{k}; {have}")
-            group = f"/minima/{k}"
+                have = f"the file has {nmin} {kind}" + (f" (0..{nmin - 1})" if nmin else "")
+                raise InputError(f"--{'minimum' if kind == 'minima' else 'saddle'} {k}: {path} has no group /{kind}/{k}; {have}")
+            group = f"/{kind}/{k}"
         if group not in f:
             raise InputError(f"{path}: no group {group} (not a file of nemamorph solve -output?)")
         g = f[group]
@@ -479,6 +480,7 @@ def main(argv=None):
     ap.add_argument("state", metavar="STATE.h5")
     ap.add_argument("-o", "--output", required=True, metavar="STATE.png")
     ap.add_argument("--minimum", metavar="K", help="draw /minima/K instead of the answer /state")
+    ap.add_argument("--saddle", metavar="K", help="draw the saddle /saddles/K (a stationary state that is not a minimum)")
     ap.add_argument("--profile", action="store_true", help="add the Fig. 1a-style profile panel")
     ap.add_argument("--size", default="1200x900", help="image size WxH in pixels (default 1200x900)")
     ap.add_argument("--dpi", type=float, default=150.0)
@@ -492,7 +494,9 @@ def main(argv=None):
         outdir = os.path.dirname(os.path.abspath(a.output))
         if not os.path.isdir(outdir):
             raise InputError(f"-o {a.output}: no directory {outdir}")
-        s = load_state(a.state, a.minimum)
+        if a.minimum is not None and a.saddle is not None:
+            raise InputError("--minimum and --saddle: give one")
+        s = load_state(a.state, a.saddle, "saddles") if a.saddle is not None else load_state(a.state, a.minimum)
         render(s, a.output, size=size, dpi=a.dpi, profile=a.profile, elev=a.elev, azim=a.azim)
     except InputError as e:
         print(f"plot_surface.py: error: {e}", file=sys.stderr)

@@ -179,15 +179,20 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
   char             group[64];
 
   PetscFunctionBeginUser;
-  for (PetscInt k = -1; k < res->nminima; k++) {
-    const NMMinimum *m = k < 0 ? best : &res->minima[k];
+  for (PetscInt k = -1; k < res->nminima + res->nsaddles; k++) {
+    const PetscBool  saddle = (PetscBool)(k >= res->nminima);
+    const NMMinimum *m      = k < 0 ? best : (saddle ? &res->saddles[k - res->nminima] : &res->minima[k]);
     NMProfile        prof;
 
     if (!m) continue;
     PetscCall(NMProfileCompute(prob, m->X, &prof));
     if (k < 0) PetscCall(PetscStrncpy(group, "/state", sizeof(group)));
+    else if (saddle) PetscCall(PetscSNPrintf(group, sizeof(group), "/saddles/%" PetscInt_FMT, k - res->nminima));
     else PetscCall(PetscSNPrintf(group, sizeof(group), "/minima/%" PetscInt_FMT, k));
-    if (rank == 0) PetscCall(write_state(viewer, group, &prof, m));
+    if (rank == 0) {
+      PetscCall(write_state(viewer, group, &prof, m));
+      if (k >= 0) PetscCall(write_real_attr(viewer, group, "lambda_min", m->lambda_min));
+    }
     PetscCall(NMProfileDestroy(&prof));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -208,10 +213,11 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
   PetscCall(temporary_name(path, tmp, sizeof(tmp)));
   if (rank == 0) {
-    PetscInt nminima = res->nminima;
+    PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
     PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
     PetscCall(write_parameters(viewer, &prob->params, res->tao_type));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   }
   PetscCall(write_states(prob, res, viewer, rank));
