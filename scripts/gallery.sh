@@ -183,15 +183,17 @@ def caveats(h5, group, m, minima):
     return out
 
 
-def render(h5, png, minimum=None):
-    RENDERS.append((h5, png, minimum))
+def render(h5, png, minimum=None, saddle=None):
+    RENDERS.append((h5, png, minimum, saddle))
 
 
 def run_render(job):
-    h5, png, minimum = job
+    h5, png, minimum, saddle = job
     argv = [sys.executable, PLOT, h5, "-o", png, "--profile", "--size", SIZE]
     if minimum is not None:
         argv += ["--minimum", str(minimum)]
+    if saddle is not None:
+        argv += ["--saddle", str(saddle)]
     print("gallery.sh: rendering " + os.path.relpath(png, ROOT), file=sys.stderr)
     subprocess.run(argv, check=True)
 
@@ -267,7 +269,7 @@ for p in PANELS:
     if paper_k is not None:
         render(h5, paper_png, paper_k)
     elif os.path.exists(paper_png):
-        os.remove(paper_png)
+        os.remove(paper_png)  # drawn again below when the paper's state is a saddle
 
     s = [f'<a id="{p}"></a>', "", f"## {spec['title']}", "", "| the paper | nemamorph |", "|---|---|"]
     if answer is None:
@@ -295,11 +297,15 @@ for p in PANELS:
         s.append("**Differs from the paper's picture:** no minimum of the kind the paper pictures "
                  f"(label matching `{spec['want']}`, apex up) was found from the default starts.")
     saddles = [m for m in js.get("saddles", []) if matches(m, spec)]
+    saddle_k = None
+    if saddles and paper_k is None and not (answer is not None and matches(answer, spec)):
+        saddle_k = js["saddles"].index(saddles[0])  # the JSON and HDF5 saddles share their order
+        render(h5, paper_png, saddle=saddle_k)
     if saddles and not (answer is not None and matches(answer, spec)):
-        verdict += "; as a saddle" if paper_k is None else ""
+        verdict += "; as a saddle (drawn)" if paper_k is None else ""
         s.append("")
         s.append("Stationary states of that kind that are saddles (a negative Hessian eigenvalue, so not "
-                 "minima; not in the HDF5 file, so not drawn): " + "; ".join(
+                 "minima" + ("; the first is drawn below" if saddle_k is not None else "") + "): " + "; ".join(
                      f"{m['state']}, ζ(0) = {m['apex_height']:.4f}, F = {m['energy']:.6f}, "
                      f"λ_min = {m.get('lambda_min', float('nan')):.3g}" for m in saddles[:4])
                  + (f" (and {len(saddles) - 4} more)" if len(saddles) > 4 else "") + ".")
@@ -310,6 +316,10 @@ for p in PANELS:
         s += [f"The paper's state, minimum #{paper_k}: {profile_facts(h5, f'/minima/{paper_k}')}."]
         s += caveats(h5, f"/minima/{paper_k}", minima[paper_k], minima)
         s += ["", f"![{p}: the paper's state, minimum #{paper_k}](figures/{p}-paper.png)", ""]
+    if saddle_k is not None:
+        s += [f"The paper's kind of state as found here, a saddle (saddle #{saddle_k}, λ_min = "
+              f"{js['saddles'][saddle_k].get('lambda_min', float('nan')):.3g}): {profile_facts(h5, f'/saddles/{saddle_k}')}.",
+              "", f"![{p}: the paper's kind of state, a saddle here](figures/{p}-paper.png)", ""]
     mark = {paper_k: "the paper's state (drawn)"} if paper_k is not None else {}
     s += ["Every distinct minimum (JSON summary):", "", minima_table(minima, mark), ""]
     if js.get("failed_starts"):

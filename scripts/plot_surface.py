@@ -269,7 +269,8 @@ def title_lines(s):
     elif p:
         bcs.append("free edge phase")
     line2 = f"{moduli}   Δ={_nice(p.get('core_radius'))}   " + ", ".join(bcs)
-    where = "answer" if s["group"] == "/state" else f"minimum #{s['group'].rsplit('/', 1)[-1]} of {s['nminima']}"
+    kind, _, index = s["group"].strip("/").partition("/")
+    where = "answer" if s["group"] == "/state" else (f"saddle #{index}" if kind == "saddles" else f"minimum #{index} of {s['nminima']}")
     flags = []
     if a.get("converged") == 0:
         flags.append("NOT CONVERGED")
