@@ -3,70 +3,17 @@
 Every test prints what it checked and exits non-zero on the first list of failures.
 """
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
-import threading
 
 # Wall-clock limit of one nemamorph run; ctest's TIMEOUT (120 s) bounds the whole test.
 RUN_TIMEOUT = 90
 
-
-class Checker:
-    """Collects failed checks so that one run reports all of them."""
-
-    def __init__(self, name):
-        self.name = name
-        self.failures = []
-        self.nchecks = 0
-        self.lock = threading.Lock()  # cases may run in threads
-
-    def check(self, ok, what):
-        with self.lock:
-            self.nchecks += 1
-            if not ok:
-                self.failures.append(what)
-                print("FAIL: " + what, flush=True)
-        return ok
-
-    def finish(self):
-        if self.failures:
-            print("%s: %d of %d checks failed" % (self.name, len(self.failures), self.nchecks))
-            sys.exit(1)
-        print("%s: all %d checks passed" % (self.name, self.nchecks))
-        sys.exit(0)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from testlib import Checker, TempDir, mpi_argv, rel_diff  # noqa: E402,F401  (shared with the other test dirs)
+import testlib  # noqa: E402
 
 
 def run(argv, cwd=None):
     """Run argv; return (returncode, stdout, stderr) as text. A timeout is a failure."""
-    print("+ " + " ".join(argv), flush=True)
-    try:
-        p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd, timeout=RUN_TIMEOUT)
-    except subprocess.TimeoutExpired:
-        print("FAIL: timed out after %d s" % RUN_TIMEOUT)
-        sys.exit(1)
-    return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
+    return testlib.run(argv, cwd=cwd, timeout=RUN_TIMEOUT)
 
-
-def mpi_argv(mpiexec, nranks, exe):
-    return [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", str(nranks), exe]
-
-
-class TempDir:
-    """A fresh directory, removed at exit unless NM_KEEP_TMP is set."""
-
-    def __init__(self, prefix):
-        self.path = tempfile.mkdtemp(prefix=prefix)
-
-    def __enter__(self):
-        return self.path
-
-    def __exit__(self, *exc):
-        if not os.environ.get("NM_KEEP_TMP"):
-            shutil.rmtree(self.path, ignore_errors=True)
-        return False
-
-
-def rel_diff(a, b):
-    return abs(a - b) / max(abs(a), abs(b), 1e-300)

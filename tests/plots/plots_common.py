@@ -3,11 +3,8 @@
 Every test prints what it checked and exits non-zero when a check failed.
 """
 import os
-import shutil
 import struct
-import subprocess
 import sys
-import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPTS = os.path.join(ROOT, "scripts")
@@ -16,40 +13,18 @@ OPTIONS = os.path.join(ROOT, "options")
 RUN_TIMEOUT = 90  # s, one command; ctest's TIMEOUT (120 s) bounds the whole test
 
 # A small solved state: Fig. 3c (pointy aster), Newton from one cone start.
-SMALL_SOLVE = ["-options_file", os.path.join(OPTIONS, "fig3c.opts"), "-n", "60", "-starts", "cone",
-               "-start_phases", "0", "-tao_type", "bnls"]
-
-
-class Checker:
-    def __init__(self, name):
-        self.name, self.failures, self.nchecks = name, [], 0
-
-    def check(self, ok, what):
-        self.nchecks += 1
-        if not ok:
-            self.failures.append(what)
-            print("FAIL: " + what, flush=True)
-        return ok
-
-    def finish(self):
-        if self.failures:
-            print("%s: %d of %d checks failed" % (self.name, len(self.failures), self.nchecks))
-            sys.exit(1)
-        print("%s: all %d checks passed" % (self.name, self.nchecks))
-        sys.exit(0)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from testlib import Checker, TempDir, mpi_argv, rel_diff  # noqa: E402,F401  (shared with the other test dirs)
+import testlib  # noqa: E402
 
 
 def run(argv, env=None, cwd=None):
-    """Run argv; return (returncode, stdout, stderr) as text. A timeout is a failure."""
-    print("+ " + " ".join(argv), flush=True)
-    e = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
-    e.update(env or {})
-    try:
-        p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=RUN_TIMEOUT, env=e, cwd=cwd)
-    except subprocess.TimeoutExpired:
-        print("FAIL: timed out after %d s" % RUN_TIMEOUT)
-        sys.exit(1)
-    return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
+    """Run argv headless; return (returncode, stdout, stderr) as text. A timeout is a failure."""
+    return testlib.run(argv, cwd=cwd, env=dict({"MPLBACKEND": "Agg", "PYTHONDONTWRITEBYTECODE": "1"}, **(env or {})), timeout=RUN_TIMEOUT)
+
+
+SMALL_SOLVE = ["-options_file", os.path.join(OPTIONS, "fig3c.opts"), "-n", "60", "-starts", "cone",
+               "-start_phases", "0", "-tao_type", "bnls"]
 
 
 def png_size(path):
@@ -60,18 +35,3 @@ def png_size(path):
         return None
     return struct.unpack(">II", head[16:24])
 
-
-class TempDir:
-    """A fresh directory, removed at exit unless NM_KEEP_TMP is set."""
-
-    def __init__(self, prefix):
-        self.path = tempfile.mkdtemp(prefix=prefix)
-
-    def __enter__(self):
-        return self.path
-
-    def __exit__(self, *exc):
-        if os.environ.get("NM_KEEP_TMP"):
-            print("kept " + self.path)
-        else:
-            shutil.rmtree(self.path, ignore_errors=True)

@@ -3,10 +3,7 @@
 Every test prints what it checked and exits non-zero when a check failed.
 """
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
@@ -22,61 +19,14 @@ SCENE = ["-kB", "0.1", "-sigma", "0.1", "-k1", "0.5", "-k2", "0.1", "-k3", "0.4"
 # Datasets that may differ between runs of the same sweep: wall-clock times.
 TIMING = {"solve_time"}
 
-
-class Checker:
-    """Collects failed checks so that one run reports all of them."""
-
-    def __init__(self, name):
-        self.name = name
-        self.failures = []
-        self.nchecks = 0
-
-    def check(self, ok, what):
-        self.nchecks += 1
-        if not ok:
-            self.failures.append(what)
-            print("FAIL: " + what, flush=True)
-        return ok
-
-    def finish(self):
-        if self.failures:
-            print("%s: %d of %d checks failed" % (self.name, len(self.failures), self.nchecks))
-            sys.exit(1)
-        print("%s: all %d checks passed" % (self.name, self.nchecks))
-        sys.exit(0)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from testlib import Checker, TempDir, mpi_argv, rel_diff  # noqa: E402,F401  (shared with the other test dirs)
+import testlib  # noqa: E402
 
 
 def run(argv, cwd=None, env=None):
     """Run argv; return (returncode, stdout, stderr) as text. A timeout is a failure."""
-    print("+ " + " ".join(argv), flush=True)
-    e = dict(os.environ)
-    if env:
-        e.update(env)
-    try:
-        p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd, timeout=RUN_TIMEOUT, env=e)
-    except subprocess.TimeoutExpired:
-        print("FAIL: timed out after %d s" % RUN_TIMEOUT)
-        sys.exit(1)
-    return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
-
-
-def mpi_argv(mpiexec, nranks, exe):
-    return [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", str(nranks), exe]
-
-
-class TempDir:
-    """A fresh directory, removed at exit unless NM_KEEP_TMP is set."""
-
-    def __init__(self, prefix):
-        self.path = tempfile.mkdtemp(prefix=prefix)
-
-    def __enter__(self):
-        return self.path
-
-    def __exit__(self, *exc):
-        if not os.environ.get("NM_KEEP_TMP"):
-            shutil.rmtree(self.path, ignore_errors=True)
-        return False
+    return testlib.run(argv, cwd=cwd, env=env, timeout=RUN_TIMEOUT)
 
 
 def read_sweep(path):
