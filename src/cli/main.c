@@ -24,7 +24,7 @@ static PetscBool user_error_reported = PETSC_FALSE;
 
 static PetscBool is_user_error(PetscErrorCode code)
 {
-  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
+  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_NOT_CONVERGED || code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
 }
 
 static PetscErrorCode error_handler(MPI_Comm comm, int line, const char *func, const char *file, PetscErrorCode code, PetscErrorType type, const char *message, void *ctx)

@@ -7,6 +7,7 @@ typedef struct {
   PetscBool       write_output;
   char            output_xdmf[PETSC_MAX_PATH_LEN];
   PetscBool       write_xdmf;
+  PetscBool       strict;
 } NMSolveOptions;
 
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
@@ -17,6 +18,7 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscOptionsBegin(comm, NULL, "nemamorph solve output", "");
   PetscCall(PetscOptionsEnum("-summary_format", "Summary on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
   PetscCall(PetscOptionsString("-output", "Write the fields and every minimum to this HDF5 file", "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
+  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when the answer is not a converged minimum (after printing and writing it)", "", opt->strict, &opt->strict, NULL));
   PetscCall(PetscOptionsString("-output_xdmf", "Write the answer's surface as XDMF (+ .surface.h5) for ParaView", "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
   PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
@@ -50,7 +52,12 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
     if (opt.write_xdmf) PetscCall(NMSolveWriteXDMF(prob, &res, opt.output_xdmf, NULL));
-    PetscCall(NMSolveResultDestroy(&res));
+    {
+      const NMMinimum *best      = NMSolveResultAnswer(&res);
+      const PetscBool  converged = (PetscBool)(best && best->converged && res.nminima > 0);
+      PetscCall(NMSolveResultDestroy(&res));
+      PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the answer is not a converged minimum (see the summary)");
+    }
   }
   PetscCall(NMProblemDestroy(&prob));
   PetscFunctionReturn(PETSC_SUCCESS);
