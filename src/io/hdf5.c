@@ -143,7 +143,11 @@ static PetscErrorCode write_state(PetscViewer viewer, const char *group, const N
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, const char *tao_type)
+/*
+  NMParamsWriteHDF5 - the scene as attributes of /parameters, with every option of the
+  run (rank 0's viewer). Shared by the solve, stability and sweep files.
+*/
+PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p)
 {
   const char *g = "/parameters";
   PetscInt    n = p->n;
@@ -165,10 +169,17 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, co
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
   PetscCall(write_real_attr(viewer, g, "phase", p->phase));
   PetscCall(write_real_attr(viewer, g, "gauge_margin", p->gauge_margin));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "tao_type", PETSC_STRING, tao_type));
   PetscCall(PetscOptionsGetAll(NULL, &options));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
   PetscCall(PetscFree(options));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, const char *tao_type)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsWriteHDF5(viewer, p));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "tao_type", PETSC_STRING, tao_type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "nemamorph/private/io.h"
 #include "nemamorph/stability.h"
 #include "nemamorph/sweep.h"
 
@@ -100,33 +101,6 @@ static PetscErrorCode write_int_attr(PetscViewer viewer, const char *group, cons
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_scene(PetscViewer viewer, const NMParams *p)
-{
-  const char *g = "/parameters";
-  char       *options;
-
-  PetscFunctionBeginUser;
-  PetscCall(write_real_attr(viewer, g, "kB", p->moduli.kB));
-  PetscCall(write_real_attr(viewer, g, "sigma", p->moduli.sigma));
-  PetscCall(write_real_attr(viewer, g, "k1", p->moduli.k1));
-  PetscCall(write_real_attr(viewer, g, "k2", p->moduli.k2));
-  PetscCall(write_real_attr(viewer, g, "k3", p->moduli.k3));
-  PetscCall(write_real_attr(viewer, g, "core_radius", p->core_radius));
-  PetscCall(write_int_attr(viewer, g, "n", p->n));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "grid", PETSC_STRING, NMGridTypes[p->grid]));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_slope", PETSC_STRING, NMSlopeBCs[p->bc_slope]));
-  PetscCall(write_real_attr(viewer, g, "slope", p->slope));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_phase", PETSC_STRING, NMPhaseBCs[p->bc_phase]));
-  PetscCall(write_real_attr(viewer, g, "phase_edge", p->phase_edge));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
-  PetscCall(write_real_attr(viewer, g, "phase", p->phase));
-  PetscCall(write_real_attr(viewer, g, "gauge_margin", p->gauge_margin));
-  PetscCall(PetscOptionsGetAll(NULL, &options));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
-  PetscCall(PetscFree(options));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const NMSweepGrid *grid)
 {
   PetscFunctionBeginUser;
@@ -213,7 +187,7 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
 
   PetscFunctionBeginUser;
   PetscCall(write_spec(viewer, spec, grid));
-  PetscCall(write_scene(viewer, base));
+  PetscCall(NMParamsWriteHDF5(viewer, base));
   for (PetscInt k = 0; k < np; k++)
     nmin += rec[k].nminima;
   PetscCall(PetscMalloc3(np + 1, &buf, PetscMax(np, grid->nrows) + 1, &ibuf, PetscMax(np, nmin) + 1, &states));

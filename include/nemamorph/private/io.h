@@ -4,6 +4,8 @@
 
 #include <stdio.h>
 
+#include <petscviewer.h>
+
 #include "nemamorph.h"
 #include "nemamorph/stability.h"
 
@@ -33,6 +35,7 @@ PETSC_EXTERN const NMMinimum *NMSolveResultAnswer(const NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
 PETSC_EXTERN PetscErrorCode NMSpectrumView(MPI_Comm, const NMSpectrum *);
 
+PETSC_EXTERN PetscErrorCode NMParamsWriteHDF5(PetscViewer, const NMParams *);
 PETSC_EXTERN PetscErrorCode NMOutputCheckWritable(MPI_Comm, const char *option, const char *path);
 PETSC_EXTERN PetscErrorCode NMSolveWriteHDF5(NMProblem, const NMSolveResult *, const char *path);
 PETSC_EXTERN PetscErrorCode NMSolveWriteXDMF(NMProblem, const NMSolveResult *, const char *xmf_path, const char *h5_path);
