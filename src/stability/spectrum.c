@@ -255,17 +255,50 @@ static PetscReal pairs_min(const NMPairs *p)
    threshold) is never factored at its zero eigenvalue. */
 #define NM_DEFAULT_TARGET -1.0
 
+/* The rounding error of an eigenvalue of (A, B), B diagonal: eps ||B^-1 A||_inf. It
+   grows like n^2 (1e-7 at n = 1e5 on Fig. 2c): a Sylvester count closer than this
+   to an eigenvalue can see it on the wrong side. */
+static PetscErrorCode pencil_rounding(Mat A, Mat B, PetscReal *rounding)
+{
+  const PetscScalar *d;
+  PetscInt           start, end;
+  PetscReal          local = 0.0;
+  Vec                diag;
+
+  PetscFunctionBeginUser;
+  PetscCall(MatCreateVecs(B, &diag, NULL));
+  PetscCall(MatGetDiagonal(B, diag));
+  PetscCall(MatGetOwnershipRange(A, &start, &end));
+  PetscCall(VecGetArrayRead(diag, &d));
+  for (PetscInt i = start; i < end; i++) {
+    const PetscScalar *v;
+    PetscInt           ncols;
+    PetscReal          row = 0.0;
+    PetscCall(MatGetRow(A, i, &ncols, NULL, &v));
+    for (PetscInt k = 0; k < ncols; k++) row += PetscAbsScalar(v[k]);
+    PetscCall(MatRestoreRow(A, i, &ncols, NULL, &v));
+    local = PetscMax(local, row / PetscAbsScalar(d[i - start]));
+  }
+  PetscCall(VecRestoreArrayRead(diag, &d));
+  PetscCall(VecDestroy(&diag));
+  PetscCall(MPIU_Allreduce(&local, rounding, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)A)));
+  *rounding *= PETSC_MACHINE_EPSILON;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
 {
-  PetscReal target = NM_DEFAULT_TARGET;
+  PetscReal target = NM_DEFAULT_TARGET, rounding;
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
+  PetscCall(pencil_rounding(A, B, &rounding));
   for (PetscInt attempt = 0; attempt < 8; attempt++) {
     PetscCall(eps_solve(A, B, nev, target, pairs));
     PetscCheck(pairs->nconv > 0, PetscObjectComm((PetscObject)A), PETSC_ERR_CONV_FAILED, "SLEPc found no converged eigenpair (target %g); try -eps_ncv or -eps_max_it", (double)target);
     const PetscReal lowest = pairs_min(pairs);
-    PetscCall(NMPencilCountBelow(A, B, lowest - 1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), below));
+    /* count below the lowest found, by more than its rounding error (x 100) */
+    PetscCall(NMPencilCountBelow(A, B, lowest - PetscMax(1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), 100 * rounding), below));
     if (*below == 0) PetscFunctionReturn(PETSC_SUCCESS);
     target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
     PetscCall(pairs_destroy(pairs));
