@@ -66,16 +66,39 @@ struct _n_NMProblem {
   PetscReal *r;    /* radius of every node, length n + 1 */
   Vec       lower, upper;
   Mat       hessian;
+  PetscInt  hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
   Vec       local_x, local_g;
+  /* The unknowns TAO iterates on (src/problem/tao_space.c): all nodal fields, or with a
+     prescribed phase only phi. Set up on first use by NMProblemTaoSpaceSetUp. */
+  struct {
+    PetscBool setup, reduced;
+    IS        is;            /* reduced: the entries of phi in the full vector */
+    Vec       x, lower, upper; /* TAO's solution and bounds */
+    Vec       full_x, full_g;  /* reduced: full-size work vectors of the callbacks */
+    Mat       hessian;         /* TAO's Hessian (reduced: the phi-phi block) */
+  } tao_space;
+  /* The problem's TAO solvers (primary, polish), created on first use and reused by
+     every start (src/solve/multistart.c). */
+  struct _n_NMTaoSolver *solver[2];
+  /* Grid sequencing: the scene on n/2 cells (NMProblemGetCoarse), and on a coarse
+     problem the interpolation to the finer one's grid. */
+  struct _n_NMProblem *coarse;
+  Mat                  interpolation;
 };
 
 PETSC_EXTERN PetscErrorCode NMProblemCreate(MPI_Comm, const NMParams *, NMProblem *);
 PETSC_EXTERN PetscErrorCode NMProblemDestroy(NMProblem *);
+PETSC_EXTERN PetscErrorCode NMProblemGetCoarse(NMProblem, NMProblem *);
 PETSC_EXTERN PetscErrorCode NMProblemEnergy(NMProblem, Vec, PetscReal *, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemHessian(NMProblem, Vec, Mat);
 PETSC_EXTERN PetscErrorCode NMProblemProject(NMProblem, Vec);
 PETSC_EXTERN NMMetric       NMProblemCellMetric(NMProblem, PetscInt, PetscReal *);
 PETSC_EXTERN PetscErrorCode NMProblemSetTaoCallbacks(NMProblem, Tao);
+PETSC_EXTERN PetscErrorCode NMProblemTaoSpaceSetUp(NMProblem, PetscBool);
+PETSC_EXTERN PetscErrorCode NMProblemToTao(NMProblem, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemFromTao(NMProblem, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemSetTaoSpaceCallbacks(NMProblem, Tao);
+PETSC_EXTERN PetscErrorCode NMProblemGradientFloor(NMProblem, Vec, PetscBool, PetscReal *);
 PETSC_EXTERN PetscErrorCode NMRegisterLogEvents(void);
 PETSC_EXTERN PetscErrorCode NMRegisterTaoTypes(void);
 
@@ -102,6 +125,8 @@ typedef struct {
   TaoConvergedReason reason, primary_reason; /* final, and of the first TAO before any polish */
   PetscBool          polished;
   PetscReal          gnorm;
+  PetscReal          gradient_floor; /* rounding floor of the projected gradient at X (NMProblemGradientFloor) */
+  PetscInt           unknowns;       /* TAO's unknowns (n + 1 with a prescribed phase, else 2 (n + 1)) */
   PetscInt           iterations;
   PetscReal          solve_time;
   PetscReal          lambda_min; /* lowest Hessian eigenvalue on the free unknowns (NaN: not computed) */
@@ -122,6 +147,7 @@ PETSC_EXTERN PetscErrorCode NMSolveMultiStart(NMProblem, NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolveOptionsView(NMProblem);
 PETSC_EXTERN PetscErrorCode NMSolveFromState(NMProblem, Vec, const char *, NMMinimum *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
+PETSC_EXTERN PetscErrorCode NMTaoSolverDestroy(struct _n_NMTaoSolver **);
 PETSC_EXTERN PetscErrorCode NMLabelState(const NMProfile *, char *, size_t);
 
 #endif

@@ -51,6 +51,7 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_bool(js, "polished", m->polished);
   if (m->polished) nm_json_string(js, "primary_reason", TaoConvergedReasons[m->primary_reason]);
   nm_json_real(js, "gradient_norm", m->gnorm);
+  nm_json_real(js, "gradient_floor", m->gradient_floor);
   nm_json_real(js, "lambda_min", m->lambda_min);
   nm_json_bool(js, "stable", m->stable);
   nm_json_int(js, "iterations", (long)m->iterations);
@@ -83,6 +84,7 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_string(&js, "tao_type", res->tao_type);
   nm_json_int(&js, "iterations", best ? (long)best->iterations : 0);
   nm_json_int(&js, "starts", (long)res->nstarts);
+  nm_json_int(&js, "unknowns", best ? (long)best->unknowns : 0);
   nm_json_real(&js, "solve_time", res->solve_time);
   PetscCall(NMParamsJson(p, &js));
   nm_json_open(&js, "minima", '[');

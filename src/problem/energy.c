@@ -195,6 +195,7 @@ PetscErrorCode NMProblemHessian(NMProblem prob, Vec X, Mat H)
   PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
   PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
+  if (H == prob->hessian) prob->hessian_assemblies++;
   PetscCall(PetscLogEventEnd(NM_EVENT_HESSIAN, X, H, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -54,6 +54,30 @@ static PetscErrorCode build_bounds(NMProblem prob)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over). */
+static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, DM da, NMProblem *prob)
+{
+  NMProblem p;
+  PetscInt  nodes;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetInfo(da, NULL, &nodes, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCheck(nodes == params->n + 1, comm, PETSC_ERR_USER_INPUT, "Option -da_grid_x (or -da_refine) changed the number of nodes to %" PetscInt_FMT "; set the grid with -n instead", nodes);
+  PetscCall(PetscNew(&p));
+  p->comm   = comm;
+  p->params = *params;
+  p->da     = da;
+  PetscCall(build_grid(p));
+  PetscCall(DMDASetFieldName(p->da, 0, "phi"));
+  PetscCall(DMDASetFieldName(p->da, 1, "psi"));
+  PetscCall(DMCreateMatrix(p->da, &p->hessian));
+  PetscCall(DMCreateLocalVector(p->da, &p->local_x));
+  PetscCall(VecDuplicate(p->local_x, &p->local_g));
+  PetscCall(build_bounds(p));
+  *prob = p;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMProblemCreate - build the discretized problem of a validated scene.
 
@@ -66,29 +90,38 @@ static PetscErrorCode build_bounds(NMProblem prob)
 */
 PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem *prob)
 {
-  NMProblem p;
+  DM da;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsValidate(params));
-  PetscCall(PetscNew(&p));
-  p->comm   = comm;
-  p->params = *params;
-  PetscCall(build_grid(p));
-  PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &p->da));
-  PetscCall(DMSetFromOptions(p->da));
-  PetscCall(DMSetUp(p->da));
-  {
-    PetscInt nodes;
-    PetscCall(DMDAGetInfo(p->da, NULL, &nodes, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-    PetscCheck(nodes == params->n + 1, comm, PETSC_ERR_USER_INPUT, "Option -da_grid_x (or -da_refine) changed the number of nodes to %" PetscInt_FMT "; set the grid with -n instead", nodes);
+  PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
+  PetscCall(DMSetFromOptions(da));
+  PetscCall(DMSetUp(da));
+  PetscCall(create_on_da(comm, params, da, prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemGetCoarse - the same scene on a grid of n/2 cells (DMCoarsen of the DMDA),
+  with the interpolation from it to this grid (DMCreateInterpolation), created on
+  first use and kept with the problem. Both grids are uniform in their coordinate
+  (t = ln r or r), so the DMDA's interpolation, linear in the node index, is linear in
+  the coordinate: exact for the P1 fields.
+*/
+PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
+{
+  NMParams params = prob->params;
+  DM       cda;
+
+  PetscFunctionBeginUser;
+  if (!prob->coarse) {
+    PetscCheck(prob->params.n % 2 == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT, "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
+    params.n = prob->params.n / 2;
+    PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
+    PetscCall(create_on_da(prob->comm, &params, cda, &prob->coarse));
+    PetscCall(DMCreateInterpolation(cda, prob->da, &prob->coarse->interpolation, NULL));
   }
-  PetscCall(DMDASetFieldName(p->da, 0, "phi"));
-  PetscCall(DMDASetFieldName(p->da, 1, "psi"));
-  PetscCall(DMCreateMatrix(p->da, &p->hessian));
-  PetscCall(DMCreateLocalVector(p->da, &p->local_x));
-  PetscCall(VecDuplicate(p->local_x, &p->local_g));
-  PetscCall(build_bounds(p));
-  *prob = p;
+  *coarse = prob->coarse;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -125,6 +158,16 @@ PetscErrorCode NMProblemDestroy(NMProblem *prob)
   PetscCall(VecDestroy(&(*prob)->local_x));
   PetscCall(VecDestroy(&(*prob)->local_g));
   PetscCall(MatDestroy(&(*prob)->hessian));
+  PetscCall(ISDestroy(&(*prob)->tao_space.is));
+  PetscCall(VecDestroy(&(*prob)->tao_space.x));
+  PetscCall(VecDestroy(&(*prob)->tao_space.lower));
+  PetscCall(VecDestroy(&(*prob)->tao_space.upper));
+  PetscCall(VecDestroy(&(*prob)->tao_space.full_x));
+  PetscCall(VecDestroy(&(*prob)->tao_space.full_g));
+  PetscCall(MatDestroy(&(*prob)->tao_space.hessian));
+  for (int k = 0; k < 2; k++) PetscCall(NMTaoSolverDestroy(&(*prob)->solver[k]));
+  PetscCall(MatDestroy(&(*prob)->interpolation));
+  PetscCall(NMProblemDestroy(&(*prob)->coarse));
   PetscCall(DMDestroy(&(*prob)->da));
   PetscCall(PetscFree(*prob));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -13,27 +13,69 @@
    precision sets for a line search on F (docs/model.md, "Solvers"). */
 #define NM_STALL_ITS 50
 
-typedef struct {
-  PetscReal best_energy;
+/* A TAO solver of the problem and the state of nemamorph's stopping tests. */
+struct _n_NMTaoSolver {
+  NMProblem prob;
+  Tao       tao;
+  PetscReal best_energy;    /* stagnation: lowest energy so far, and its iteration */
   PetscInt  best_it;
-} NMStall;
+  PetscReal floor, floor_gnorm; /* rounding floor of the gradient, and TAO's gnorm when it was computed */
+  PetscInt  run_assemblies, floor_assemblies; /* prob->hessian_assemblies at the run's start, after the last floor */
+  PetscBool reuse; /* kept for the next start (-solve_reuse_tao) */
+};
+typedef struct _n_NMTaoSolver NMTaoSolver;
 
+/* The floor is recomputed (one Hessian assembly) at the first iteration and whenever
+   the gradient has fallen tenfold since, once it is within this factor of the floor. */
+#define NM_FLOOR_REFRESH 100.0
+
+/* The rounding floor at TAO's iterate Xt, from the Hessian a Newton type assembled
+   since the last floor if there is one (no extra assembly), else assembled here. */
+static PetscErrorCode update_floor(NMTaoSolver *s, Vec Xt)
+{
+  NMProblem prob = s->prob;
+  Vec       X    = Xt;
+
+  PetscFunctionBeginUser;
+  if (prob->tao_space.reduced) {
+    PetscCall(NMProblemFromTao(prob, Xt, prob->tao_space.full_x));
+    X = prob->tao_space.full_x;
+  }
+  const PetscBool stale = (PetscBool)(prob->hessian_assemblies == s->run_assemblies || prob->hessian_assemblies == s->floor_assemblies);
+  PetscCall(NMProblemGradientFloor(prob, X, stale, &s->floor));
+  s->floor_assemblies = prob->hessian_assemblies;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* TAO's tests, then two of nemamorph's: a gradient at its rounding floor
+   (NMProblemGradientFloor) is converged (reason CONVERGED_USER), and a stagnating
+   energy stops the run (DIVERGED_USER). */
 static PetscErrorCode convergence_test(Tao tao, void *ctx)
 {
-  NMStall           *stall = (NMStall *)ctx;
+  NMTaoSolver       *s = (NMTaoSolver *)ctx;
   TaoConvergedReason reason;
   PetscInt           its;
-  PetscReal          f;
+  PetscReal          f, gnorm;
 
   PetscFunctionBeginUser;
   PetscCall(TaoDefaultConvergenceTest(tao, NULL));
   PetscCall(TaoGetConvergedReason(tao, &reason));
   if (reason != TAO_CONTINUE_ITERATING) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(TaoGetSolutionStatus(tao, &its, &f, NULL, NULL, NULL, NULL));
-  if (its == 0 || f < stall->best_energy - 100 * PETSC_MACHINE_EPSILON * PetscAbsReal(f)) {
-    stall->best_energy = f;
-    stall->best_it     = its;
-  } else if (its - stall->best_it >= NM_STALL_ITS) PetscCall(TaoSetConvergedReason(tao, TAO_DIVERGED_USER));
+  PetscCall(TaoGetSolutionStatus(tao, &its, &f, &gnorm, NULL, NULL, NULL));
+  if (its == 0 || (gnorm < NM_FLOOR_REFRESH * s->floor && gnorm < 0.1 * s->floor_gnorm)) {
+    Vec Xt;
+    PetscCall(TaoGetSolution(tao, &Xt));
+    PetscCall(update_floor(s, Xt));
+    s->floor_gnorm = gnorm;
+  }
+  if (gnorm > 0 && gnorm <= s->floor) {
+    PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (its == 0 || f < s->best_energy - 100 * PETSC_MACHINE_EPSILON * PetscAbsReal(f)) {
+    s->best_energy = f;
+    s->best_it     = its;
+  } else if (its - s->best_it >= NM_STALL_ITS) PetscCall(TaoSetConvergedReason(tao, TAO_DIVERGED_USER));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -67,6 +109,13 @@ static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
   PetscCall(PCSetType(pc, PCLU));
   PetscCallMPI(MPI_Comm_size(PetscObjectComm((PetscObject)tao), &size));
   if (size > 1) PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  /* the DMDA's node order makes the Hessian a band of half-width 3, which LU without
+     reordering fills only inside the band (7 entries a row for 6): natural ordering
+     and a fill estimate to match; nested dissection (PETSc's default) doubles the
+     factor's memory at n = 1e6 (docs/benchmarks.md) */
+  PetscCall(PCFactorSetMatOrderingType(pc, MATORDERINGNATURAL));
+  PetscCall(PCFactorSetFill(pc, 1.25));
+  PetscCall(PCSetFromOptions(pc)); /* the user's -..._pc_factor_* options now apply to the LU */
   /* a zero pivot of this LU without pivoting is a KSP failure, which TAO's Newton types
      answer with a gradient step */
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -91,20 +140,57 @@ static PetscErrorCode set_from_options_with_defaults(Tao tao, const char *prefix
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode create_tao(NMProblem prob, Vec X, const char *prefix, TaoType type, NMStall *stall, Tao *tao)
+/* The two roles of a TAO solver in a solve, with their options prefix and default type. */
+typedef enum { NM_ROLE_PRIMARY, NM_ROLE_POLISH } NMTaoRole;
+static const char *const role_prefix[] = {NULL, "polish_"};
+static const TaoType     role_type[]   = {TAOBLMVM, TAOBNLS};
+
+static PetscErrorCode solve_options(NMProblem, PetscBool *, PetscBool *, PetscBool *, PetscBool *);
+static PetscErrorCode grid_sequence_option(NMProblem, PetscInt *, PetscBool *);
+
+/* The problem's TAO solver of a role: created, and its options read, on first use;
+   every later start reuses it with its work vectors, matrix and factorization
+   storage (docs/benchmarks.md, "Skipping what a scene does not need"). */
+static PetscErrorCode get_solver(NMProblem prob, NMTaoRole role, NMTaoSolver **solver)
+{
+  const char  *prefix = role_prefix[role];
+  NMTaoSolver *s;
+  PetscBool    polish, check, escape, reduce, reuse;
+  PetscInt     levels;
+
+  PetscFunctionBeginUser;
+  if (prob->solver[role]) {
+    *solver = prob->solver[role];
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(solve_options(prob, &polish, &check, &escape, &reduce));
+  PetscCall(grid_sequence_option(prob, &levels, &reuse));
+  PetscCall(NMProblemTaoSpaceSetUp(prob, reduce));
+  PetscCall(PetscNew(&s));
+  s->prob  = prob;
+  s->reuse = reuse;
+  PetscCall(TaoCreate(prob->comm, &s->tao));
+  PetscCall(TaoSetOptionsPrefix(s->tao, prefix));
+  PetscCall(TaoSetType(s->tao, role_type[role]));
+  PetscCall(TaoSetConvergenceTest(s->tao, convergence_test, s));
+  PetscCall(NMProblemSetTaoSpaceCallbacks(prob, s->tao));
+  PetscCall(TaoSetTolerances(s->tao, 1e-9, 0.0, 0.0));
+  PetscCall(TaoSetMaximumIterations(s->tao, 10000));
+  PetscCall(TaoSetMaximumFunctionEvaluations(s->tao, 100000));
+  PetscCall(set_from_options_with_defaults(s->tao, prefix));
+  PetscCall(default_newton_solver(s->tao, prefix));
+  prob->solver[role] = s;
+  *solver            = s;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMTaoSolverDestroy - free a problem's TAO solver (NMProblemDestroy calls it). */
+PetscErrorCode NMTaoSolverDestroy(NMTaoSolver **solver)
 {
   PetscFunctionBeginUser;
-  PetscCall(TaoCreate(prob->comm, tao));
-  PetscCall(TaoSetOptionsPrefix(*tao, prefix));
-  PetscCall(TaoSetType(*tao, type));
-  if (stall) PetscCall(TaoSetConvergenceTest(*tao, convergence_test, stall));
-  PetscCall(TaoSetSolution(*tao, X));
-  PetscCall(NMProblemSetTaoCallbacks(prob, *tao));
-  PetscCall(TaoSetTolerances(*tao, 1e-9, 0.0, 0.0));
-  PetscCall(TaoSetMaximumIterations(*tao, 10000));
-  PetscCall(TaoSetMaximumFunctionEvaluations(*tao, 100000));
-  PetscCall(set_from_options_with_defaults(*tao, prefix));
-  PetscCall(default_newton_solver(*tao, prefix));
+  if (!*solver) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(TaoDestroy(&(*solver)->tao));
+  PetscCall(PetscFree(*solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -162,29 +248,38 @@ static PetscErrorCode projected_gradient_norm(NMProblem prob, Vec X, PetscReal *
    here (a gradient-free type such as nmanneal has none of its own), is within ten
    times the absolute tolerance: TAO's other stopping tests (relative tolerances, a
    temperature rule) do not make a stationary point. */
-static PetscErrorCode run_tao(NMProblem prob, const char *prefix, TaoType type, NMMinimum *m)
+static PetscErrorCode run_tao(NMProblem prob, NMTaoRole role, NMMinimum *m)
 {
-  Tao       tao;
-  NMStall   stall = {PETSC_MAX_REAL, 0};
-  PetscInt  its;
-  PetscReal t0, t1, gatol;
+  NMTaoSolver *s;
+  PetscInt     its;
+  PetscReal    t0, t1, gatol;
 
   PetscFunctionBeginUser;
-  PetscCall(create_tao(prob, m->X, prefix, type, &stall, &tao));
+  PetscCall(get_solver(prob, role, &s));
+  s->best_energy = PETSC_MAX_REAL;
+  s->best_it     = 0;
+  s->floor       = 0.0;
+  s->floor_gnorm = PETSC_MAX_REAL;
+  s->run_assemblies   = prob->hessian_assemblies;
+  s->floor_assemblies = s->run_assemblies;
+  PetscCall(NMProblemToTao(prob, m->X, prob->tao_space.x));
   PetscCall(PetscTime(&t0));
-  PetscCall(TaoSolve(tao));
+  PetscCall(TaoSolve(s->tao));
   PetscCall(PetscTime(&t1));
-  PetscCall(TaoGetSolutionStatus(tao, &its, &m->energy, NULL, NULL, NULL, &m->reason));
-  PetscCall(TaoGetTolerances(tao, &gatol, NULL, NULL));
-  PetscCall(TaoDestroy(&tao));
+  PetscCall(TaoGetSolutionStatus(s->tao, &its, &m->energy, NULL, NULL, NULL, &m->reason));
+  PetscCall(TaoGetTolerances(s->tao, &gatol, NULL, NULL));
+  PetscCall(NMProblemFromTao(prob, prob->tao_space.x, m->X));
+  PetscCall(VecGetSize(prob->tao_space.x, &m->unknowns));
   PetscCall(projected_gradient_norm(prob, m->X, &m->gnorm));
-  m->converged = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * gatol);
+  PetscCall(update_floor(s, prob->tao_space.x));
+  m->gradient_floor = s->floor;
+  m->converged = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
   m->iterations += its;
   m->solve_time += t1 - t0;
+  if (!s->reuse) PetscCall(NMTaoSolverDestroy(&prob->solver[role]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_options(NMProblem, PetscBool *, PetscBool *, PetscBool *);
 static PetscErrorCode classify(NMProblem, NMMinimum *, Vec *);
 static PetscErrorCode reflect_into_bounds(NMProblem, Vec);
 
@@ -197,11 +292,11 @@ static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
   PetscFunctionBeginUser;
   m->lambda_min = NAN;
   m->stable     = PETSC_TRUE;
-  PetscCall(run_tao(prob, NULL, TAOBLMVM, m));
+  PetscCall(run_tao(prob, NM_ROLE_PRIMARY, m));
   m->primary_reason = m->reason;
   if (!m->converged && polish) {
     /* a first-order method stalls where F's rounding hides further decrease: finish with Newton */
-    PetscCall(run_tao(prob, "polish_", TAOBNLS, m));
+    PetscCall(run_tao(prob, NM_ROLE_POLISH, m));
     m->polished = PETSC_TRUE;
   }
   PetscCall(NMProfileCompute(prob, m->X, &prof));
@@ -231,7 +326,7 @@ PetscErrorCode NMSolveFromState(NMProblem prob, Vec X0, const char *name, NMMini
   Vec       mode;
 
   PetscFunctionBeginUser;
-  PetscCall(solve_options(prob, &polish, &check, &escape));
+  PetscCall(solve_options(prob, &polish, &check, &escape, NULL));
   PetscCall(PetscMemzero(m, sizeof(*m)));
   PetscCall(PetscStrncpy(m->start, name, sizeof(m->start)));
   PetscCall(VecDuplicate(X0, &m->X));
@@ -245,14 +340,40 @@ PetscErrorCode NMSolveFromState(NMProblem prob, Vec X0, const char *name, NMMini
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool polish, NMMinimum *m)
+/* Minimize the start on the grid `levels` times coarser (NMProblemGetCoarse), then
+   interpolate each level's answer to the next finer grid and minimize again there;
+   levels = 0 is a direct solve. The iterations reported are the finest level's; the
+   time is that of all levels. */
+static PetscErrorCode solve_one(NMProblem prob, const NMStart *start, PetscBool polish, PetscInt levels, NMMinimum *m)
 {
+  NMProblem *chain;
+  PetscReal  coarse_time = 0.0;
+
   PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(levels + 1, &chain));
+  chain[0] = prob;
+  for (PetscInt l = 1; l <= levels; l++) PetscCall(NMProblemGetCoarse(chain[l - 1], &chain[l]));
   PetscCall(PetscMemzero(m, sizeof(*m)));
   PetscCall(NMStartName(start, m->start, sizeof(m->start)));
-  PetscCall(DMCreateGlobalVector(prob->da, &m->X));
-  PetscCall(NMStartFill(prob, start, m->X));
-  PetscCall(minimize(prob, polish, m));
+  PetscCall(DMCreateGlobalVector(chain[levels]->da, &m->X));
+  PetscCall(NMStartFill(chain[levels], start, m->X));
+  for (PetscInt l = levels; l >= 0; l--) {
+    if (l < levels) {
+      Vec fine;
+      PetscCall(DMCreateGlobalVector(chain[l]->da, &fine));
+      PetscCall(MatInterpolate(chain[l + 1]->interpolation, m->X, fine));
+      PetscCall(VecDestroy(&m->X));
+      m->X = fine;
+      PetscCall(NMProblemProject(chain[l], m->X));
+      coarse_time += m->solve_time;
+      m->solve_time = 0.0;
+      m->iterations = 0;
+      m->polished   = PETSC_FALSE;
+    }
+    PetscCall(minimize(chain[l], polish, m));
+  }
+  m->solve_time += coarse_time;
+  PetscCall(PetscFree(chain));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -296,8 +417,10 @@ static PetscErrorCode keep_distinct(NMMinimum *list, PetscInt *count, NMMinimum 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check, PetscBool *escape)
+static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check, PetscBool *escape, PetscBool *reduce)
 {
+  PetscBool reduce_phase = PETSC_TRUE;
+
   PetscFunctionBeginUser;
   *polish = PETSC_TRUE;
   *check  = PETSC_TRUE;
@@ -306,7 +429,34 @@ static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool
   PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", *polish, polish, NULL));
   PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", *check, check, NULL));
   PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", *escape, escape, NULL));
+  PetscCall(PetscOptionsBool("-solve_reduce_phase", "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)", "", reduce_phase, &reduce_phase, NULL));
   PetscOptionsEnd();
+  if (reduce) *reduce = reduce_phase;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -grid_sequence k: solve every start first on the grid 2^k times coarser;
+   -solve_reuse_tao: one TAO object per role for every start (false: a new one each). */
+static PetscErrorCode grid_sequence_option(NMProblem prob, PetscInt *levels, PetscBool *reuse)
+{
+  PetscBool reuse_tao = PETSC_TRUE;
+
+  PetscFunctionBeginUser;
+  *levels = 0;
+  PetscOptionsBegin(prob->comm, NULL, "nemamorph solve: grid sequencing and set-up", "");
+  PetscCall(PetscOptionsInt("-grid_sequence", "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)", "", *levels, levels, NULL));
+  PetscCall(PetscOptionsBool("-solve_reuse_tao", "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start", "", reuse_tao, &reuse_tao, NULL));
+  PetscOptionsEnd();
+  if (reuse) *reuse = reuse_tao;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The levels of -grid_sequence must fit the finest grid of the solve. */
+static PetscErrorCode check_grid_sequence(NMProblem prob, PetscInt levels)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(levels >= 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence: the number of coarser levels must be >= 0 (got %" PetscInt_FMT ")", levels);
+  PetscCheck(levels < 30 && prob->params.n % ((PetscInt)1 << levels) == 0 && prob->params.n >> levels >= 4, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " with at least 4 cells on the coarsest grid", levels, prob->params.n, levels);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -421,25 +571,22 @@ static PetscErrorCode separate_saddles(NMProblem prob, PetscBool polish, PetscBo
 */
 PetscErrorCode NMSolveOptionsView(NMProblem prob)
 {
-  NMStart *starts;
-  PetscInt nstarts;
-  Tao      tao;
-  Vec      X;
-
-  PetscFunctionBeginUser;
-  PetscBool          polish, check, escape;
+  NMStart           *starts;
+  PetscInt           nstarts;
+  NMTaoSolver       *solver;
+  PetscInt           levels;
+  PetscBool          polish, check, escape, reduce;
   NMStabilityOptions sopt;
 
+  PetscFunctionBeginUser;
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
-  PetscCall(solve_options(prob, &polish, &check, &escape));
+  PetscCall(solve_options(prob, &polish, &check, &escape, &reduce));
+  PetscCall(grid_sequence_option(prob, &levels, NULL));
+  PetscCall(check_grid_sequence(prob, levels));
   PetscCall(NMStabilityOptionsFromOptions(prob->comm, &sopt));
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
-  PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &tao));
-  PetscCall(TaoDestroy(&tao));
-  PetscCall(create_tao(prob, X, "polish_", TAOBNLS, NULL, &tao));
-  PetscCall(TaoDestroy(&tao));
-  PetscCall(VecDestroy(&X));
+  PetscCall(get_solver(prob, NM_ROLE_PRIMARY, &solver));
+  PetscCall(get_solver(prob, NM_ROLE_POLISH, &solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -451,12 +598,12 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
 */
 PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
 {
-  NMStart  *starts;
-  PetscReal t0, t1;
-  Tao       probe;
-  Vec       X;
-  TaoType   type;
-  PetscBool check, escape;
+  NMStart     *starts;
+  PetscReal    t0, t1;
+  NMTaoSolver *primary;
+  TaoType      type;
+  PetscBool    check, escape;
+  PetscInt     levels;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(res, sizeof(*res)));
@@ -464,17 +611,16 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   /* every start, and two escapes from each saddle, can add one entry */
   PetscCall(PetscMalloc3(3 * res->nstarts, &res->minima, 3 * res->nstarts, &res->failed, 3 * res->nstarts, &res->saddles));
   /* the TAO type the options select, for the summary */
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
-  PetscCall(create_tao(prob, X, NULL, TAOBLMVM, NULL, &probe));
-  PetscCall(TaoGetType(probe, &type));
+  PetscCall(get_solver(prob, NM_ROLE_PRIMARY, &primary));
+  PetscCall(TaoGetType(primary->tao, &type));
   PetscCall(PetscStrncpy(res->tao_type, type, sizeof(res->tao_type)));
-  PetscCall(TaoDestroy(&probe));
-  PetscCall(solve_options(prob, &res->polish, &check, &escape));
-  PetscCall(VecDestroy(&X));
+  PetscCall(solve_options(prob, &res->polish, &check, &escape, NULL));
+  PetscCall(grid_sequence_option(prob, &levels, NULL));
+  PetscCall(check_grid_sequence(prob, levels));
   PetscCall(PetscTime(&t0));
   for (PetscInt s = 0; s < res->nstarts; s++) {
     NMMinimum m;
-    PetscCall(solve_one(prob, &starts[s], res->polish, &m));
+    PetscCall(solve_one(prob, &starts[s], res->polish, levels, &m));
     PetscBool kept;
     if (m.converged) PetscCall(keep_distinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
