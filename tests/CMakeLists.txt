@@ -51,3 +51,6 @@ add_subdirectory(sweep)
 
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
+
+add_test(NAME solver_paths COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solver_paths.py ${NM_EXE})
+set_tests_properties(solver_paths PROPERTIES LABELS "solve" TIMEOUT 300)
