@@ -1,6 +1,7 @@
 /* nemamorph: command dispatch, one-line messages for user errors. */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -101,11 +102,28 @@ static PetscErrorCode run(int argc, char **argv)
   SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold, analytic", name);
 }
 
+/* Open MPI's start-up of a process not launched by mpiexec (a singleton) spawns a
+   daemon and probes every network transport: 0.4-0.7 s of a 0.8 s serial run on this
+   machine. A singleton talks only to itself, so unless the user set them, ask for no
+   daemon and the shared-memory/self transports (0.16 s; docs/benchmarks.md,
+   "Start-up"). Under mpiexec (OMPI_COMM_WORLD_SIZE, PMI or PMIx set) nothing changes;
+   other MPI implementations ignore these variables. */
+static void singleton_mpi_defaults(void)
+{
+  static const char *const launched[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "SLURM_PROCID"};
+  for (size_t k = 0; k < sizeof(launched) / sizeof(launched[0]); k++)
+    if (getenv(launched[k])) return;
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+  setenv("OMPI_MCA_pml", "ob1", 0);
+  setenv("OMPI_MCA_btl", "self,vader", 0);
+}
+
 int main(int argc, char **argv)
 {
   PetscErrorCode code;
 
   if (check_options_files(argc, argv)) return 1;
+  singleton_mpi_defaults();
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(error_handler, NULL));
   code = run(argc, argv);
