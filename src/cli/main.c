@@ -107,10 +107,14 @@ static PetscErrorCode run(int argc, char **argv)
    machine. A singleton talks only to itself, so unless the user set them, ask for no
    daemon and the shared-memory/self transports (0.16 s; docs/benchmarks.md,
    "Start-up"). Under mpiexec (OMPI_COMM_WORLD_SIZE, PMI or PMIx set) nothing changes;
-   other MPI implementations ignore these variables. */
+   other MPI implementations ignore these variables; NEMAMORPH_MPI_DEFAULTS=0 turns
+   this off. */
 static void singleton_mpi_defaults(void)
 {
   static const char *const launched[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "SLURM_PROCID"};
+  const char              *mine       = getenv("NEMAMORPH_MPI_DEFAULTS");
+
+  if (mine && strcmp(mine, "0") == 0) return;
   for (size_t k = 0; k < sizeof(launched) / sizeof(launched[0]); k++)
     if (getenv(launched[k])) return;
   setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
