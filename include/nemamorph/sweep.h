@@ -19,8 +19,15 @@ PETSC_EXTERN const char *const NMSweepParams[];
 typedef enum { NM_SWEEP_STARTS_FULL, NM_SWEEP_STARTS_FIRST } NMSweepStarts;
 PETSC_EXTERN const char *const NMSweepStartModes[];
 
+/* How every point is evaluated (-sweep_solve): solved numerically (multi-start and
+   continuation), or only the paper's closed forms (src/analytic) at the scene's core
+   radius, or in the limit Delta -> 0 (SI Section 2.4: the tension drops out). */
+typedef enum { NM_SWEEP_SOLVE_NUMERIC, NM_SWEEP_SOLVE_ANALYTIC, NM_SWEEP_SOLVE_ANALYTIC_DELTA0 } NMSweepSolve;
+PETSC_EXTERN const char *const NMSweepSolveModes[];
+
 /* What a sweep covers and how each point is solved (-sweep_* options). */
 typedef struct {
+  NMSweepSolve  solve;
   NMSweepSpace  space;
   NMSweepParam  param, param2;
   PetscReal     range[2], range2[2];
@@ -35,6 +42,11 @@ typedef struct {
 /* The values stored per point, in this order (NMSweepValueNames). */
 enum { NM_SWEEP_V_K1, NM_SWEEP_V_K2, NM_SWEEP_V_K3, NM_SWEEP_V_KB, NM_SWEEP_V_SIGMA, NM_SWEEP_V_PHASE, NM_SWEEP_V_PHASE_EDGE, NM_SWEEP_V_CORE_RADIUS, NM_SWEEP_V_SLOPE, NM_SWEEP_NVALUES };
 PETSC_EXTERN const char *const NMSweepValueNames[];
+
+/* The closed forms recorded per point in every sweep file (NMSweepAnalyticValues),
+   in this order (NMSweepAnalyticNames; docs/sweep.md). */
+enum { NM_SWEEP_A_PHASE, NM_SWEEP_A_CONE_SLOPE2, NM_SWEEP_A_CONE_HEIGHT, NM_SWEEP_A_EQ5_MARGIN, NM_SWEEP_A_EQ6_MARGIN, NM_SWEEP_A_STABILITY_MARGIN, NM_SWEEP_NANALYTIC };
+PETSC_EXTERN const char *const NMSweepAnalyticNames[];
 
 /* The points of a sweep, stored row after row: point p of row r is row_start[r] + p.
    Every rank builds the same grid from the same options. */
@@ -88,6 +100,7 @@ PETSC_EXTERN PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm, const NMParams *
 PETSC_EXTERN PetscErrorCode NMSweepGridCreate(MPI_Comm, const NMSweepSpec *, const NMParams *, NMSweepGrid *);
 PETSC_EXTERN PetscErrorCode NMSweepGridDestroy(NMSweepGrid *);
 PETSC_EXTERN PetscErrorCode NMSweepFlatPhase(const NMParams *, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMSweepAnalyticValues(const NMParams *, PetscBool delta0, PetscReal values[]);
 
 /* Solve the points [first, first + count) of the grid (one segment of a row) in order
    with continuation, on PETSC_COMM_SELF; `poll` (may be NULL) is called after every
@@ -103,6 +116,7 @@ PETSC_EXTERN PetscErrorCode NMSweepRecordParse(const char *line, NMSweepRecord *
 /* The whole sweep over the ranks of comm; rank 0 gathers, journals and writes. */
 PETSC_EXTERN PetscErrorCode NMSweepRun(MPI_Comm, const NMSweepSpec *, const NMSweepGrid *, const NMParams *, const NMSweepRunOptions *, NMSweepRecord **records, NMSweepSummary *);
 PETSC_EXTERN PetscErrorCode NMSweepRecordsDestroy(PetscInt, NMSweepRecord **);
+/* records may be NULL (an analytic sweep): the file then holds the points and the closed forms only. */
 PETSC_EXTERN PetscErrorCode NMSweepWriteHDF5(const NMSweepSpec *, const NMSweepGrid *, const NMParams *, const NMSweepRecord *, const char *path);
 
 #endif

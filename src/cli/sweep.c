@@ -1,6 +1,7 @@
 /* nemamorph sweep: a phase diagram, a grid of scenes over one or two parameters,
    solved with multi-start and continuation over the MPI ranks, journaled, written
-   to one HDF5 file (docs/sweep.md). */
+   to one HDF5 file; or, with -sweep_solve analytic, the closed forms of every point
+   only (docs/sweep.md). */
 #include <string.h>
 
 #include "commands.h"
@@ -11,9 +12,9 @@ typedef struct {
   NMSummaryFormat   format;
 } NMSweepCliOptions;
 
-static PetscErrorCode sweep_run_options(MPI_Comm comm, NMSweepCliOptions *opt)
+static PetscErrorCode sweep_run_options(MPI_Comm comm, const NMSweepSpec *spec, NMSweepCliOptions *opt)
 {
-  PetscBool set_output, set_journal;
+  PetscBool set_output, set_journal, set_resume, set_overwrite;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(opt, sizeof(*opt)));
@@ -22,11 +23,17 @@ static PetscErrorCode sweep_run_options(MPI_Comm comm, NMSweepCliOptions *opt)
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: output, journal and progress", "");
   PetscCall(PetscOptionsString("-sweep_output", "HDF5 file of the sweep (written atomically at the end)", "", opt->run.output, opt->run.output, sizeof(opt->run.output), &set_output));
   PetscCall(PetscOptionsString("-sweep_journal", "Journal of finished points, one JSON line each (default: the output name + .journal)", "", opt->run.journal, opt->run.journal, sizeof(opt->run.journal), &set_journal));
-  PetscCall(PetscOptionsBool("-sweep_resume", "Continue an interrupted sweep from its journal: finished rows are kept, the others solved", "", opt->run.resume, &opt->run.resume, NULL));
-  PetscCall(PetscOptionsBool("-sweep_overwrite", "Discard an existing journal of an unfinished sweep and start over", "", opt->run.overwrite, &opt->run.overwrite, NULL));
+  PetscCall(PetscOptionsBool("-sweep_resume", "Continue an interrupted sweep from its journal: finished rows are kept, the others solved", "", opt->run.resume, &opt->run.resume, &set_resume));
+  PetscCall(PetscOptionsBool("-sweep_overwrite", "Discard an existing journal of an unfinished sweep and start over", "", opt->run.overwrite, &opt->run.overwrite, &set_overwrite));
   PetscCall(PetscOptionsBool("-sweep_quiet", "No progress on stderr", "", opt->run.quiet, &opt->run.quiet, NULL));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a few lines) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
   PetscOptionsEnd();
+  if (spec->solve != NM_SWEEP_SOLVE_NUMERIC) {
+    /* an analytic sweep takes milliseconds and writes no journal */
+    PetscCheck(!set_journal, comm, PETSC_ERR_USER_INPUT, "Option -sweep_journal is only meaningful with -sweep_solve numeric (an analytic sweep keeps no journal)");
+    PetscCheck(!set_resume, comm, PETSC_ERR_USER_INPUT, "Option -sweep_resume is only meaningful with -sweep_solve numeric (an analytic sweep keeps no journal)");
+    PetscCheck(!set_overwrite, comm, PETSC_ERR_USER_INPUT, "Option -sweep_overwrite is only meaningful with -sweep_solve numeric (an analytic sweep keeps no journal)");
+  }
   PetscCheck(opt->run.output[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_output needs a file name");
   PetscCheck(!set_journal || opt->run.journal[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_journal needs a file name");
   PetscCheck(!(opt->run.resume && opt->run.overwrite), comm, PETSC_ERR_USER_INPUT, "Option -sweep_overwrite contradicts -sweep_resume: give one of them");
@@ -117,6 +124,64 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The closed forms of every point into the file, on rank 0 (no solver, no journal). */
+static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt, const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *params)
+{
+  PetscMPIInt rank, size;
+  PetscReal   t0, t1, *cone;
+  PetscInt    ncone = 0, nfinite = 0;
+  PetscReal   lo = PETSC_MAX_REAL, hi = -PETSC_MAX_REAL;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(PetscTime(&t0));
+  {
+    /* rank 0 writes; its failure is every rank's error (no rank waits forever) */
+    int err = 0;
+    if (rank == 0) {
+      PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+      err = (int)NMSweepWriteHDF5(spec, grid, params, NULL, opt->run.output);
+      PetscCall(PetscPopErrorHandler());
+    }
+    PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+    PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Option -sweep_output: cannot write %s", opt->run.output);
+  }
+  PetscCall(PetscTime(&t1));
+  if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscMalloc1(NM_SWEEP_NANALYTIC, &cone));
+  for (PetscInt k = 0; k < grid->npoints; k++) {
+    PetscCall(NMSweepAnalyticValues(&grid->params[k], (PetscBool)(spec->solve == NM_SWEEP_SOLVE_ANALYTIC_DELTA0), cone));
+    if (cone[NM_SWEEP_A_CONE_SLOPE2] > 0) ncone++;
+    if (!PetscIsInfOrNanReal(cone[NM_SWEEP_A_CONE_HEIGHT])) nfinite++, lo = PetscMin(lo, cone[NM_SWEEP_A_CONE_HEIGHT]), hi = PetscMax(hi, cone[NM_SWEEP_A_CONE_HEIGHT]);
+  }
+  PetscCall(PetscFree(cone));
+  if (opt->format == NM_SUMMARY_JSON) {
+    NMJson js;
+    nm_json_begin(&js, PETSC_STDOUT);
+    nm_json_string(&js, "command", "sweep");
+    nm_json_string(&js, "solve", NMSweepSolveModes[spec->solve]);
+    nm_json_string(&js, "space", NMSweepSpaces[spec->space]);
+    nm_json_string(&js, "description", grid->description);
+    nm_json_int(&js, "points", (long)grid->npoints);
+    nm_json_int(&js, "rows", (long)grid->nrows);
+    nm_json_int(&js, "ranks", (long)size);
+    nm_json_int(&js, "cone_points", (long)ncone);
+    nm_json_real(&js, "cone_height_min", lo <= hi ? lo : NAN);
+    nm_json_real(&js, "cone_height_max", lo <= hi ? hi : NAN);
+    nm_json_real(&js, "wall_time", t1 - t0);
+    nm_json_string(&js, "output", opt->run.output);
+    PetscCall(NMParamsJson(params, &js));
+    nm_json_end(&js);
+  } else {
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "nemamorph sweep (%s, closed forms only): %s\n", NMSweepSolveModes[spec->solve], grid->description));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  %" PetscInt_FMT " points in %.3f s: SI eq:m2SI > 0 (a cone) at %" PetscInt_FMT "; cone height in [%g, %g] over the %" PetscInt_FMT " finite values\n", grid->npoints, (double)(t1 - t0), ncone, lo <= hi ? (double)lo : NAN,
+                          lo <= hi ? (double)hi : NAN, nfinite));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  output %s\n", opt->run.output));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMCommandSweep - read the scene and the sweep, solve every point over the ranks,
   write the HDF5 file and print the summary. With -help it lists the options.
@@ -135,7 +200,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(comm, &params));
   PetscCall(NMSweepSpecSetFromOptions(comm, &params, &spec));
-  PetscCall(sweep_run_options(comm, &opt));
+  PetscCall(sweep_run_options(comm, &spec, &opt));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
     NMProblem prob;
@@ -146,6 +211,11 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   }
   PetscCall(NMOutputCheckWritable(comm, "-sweep_output", opt.run.output));
   PetscCall(NMSweepGridCreate(comm, &spec, &params, &grid));
+  if (spec.solve != NM_SWEEP_SOLVE_NUMERIC) {
+    PetscCall(analytic_sweep(comm, &opt, &spec, &grid, &params));
+    PetscCall(NMSweepGridDestroy(&grid));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   {
     /* the solve options are read now, once, so that a bad one fails before any point */
     NMProblem prob;

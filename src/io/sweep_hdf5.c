@@ -111,10 +111,13 @@ static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const
   PetscCall(write_int_attr(viewer, "/", "nrows", grid->nrows));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis0", PETSC_STRING, grid->axis_names[0]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis1", PETSC_STRING, grid->axis_names[1]));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "starts", PETSC_STRING, NMSweepStartModes[s->starts]));
-  PetscCall(write_int_attr(viewer, "/", "flat_stability", s->flat_stability));
-  PetscCall(write_int_attr(viewer, "/", "segment", s->segment));
-  PetscCall(write_int_attr(viewer, "/", "reverse", s->reverse));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "solve", PETSC_STRING, NMSweepSolveModes[s->solve]));
+  if (s->solve == NM_SWEEP_SOLVE_NUMERIC) {
+    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "starts", PETSC_STRING, NMSweepStartModes[s->starts]));
+    PetscCall(write_int_attr(viewer, "/", "flat_stability", s->flat_stability));
+    PetscCall(write_int_attr(viewer, "/", "segment", s->segment));
+    PetscCall(write_int_attr(viewer, "/", "reverse", s->reverse));
+  }
   switch (s->space) {
   case NM_SWEEP_LINE:
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "param", PETSC_STRING, NMSweepParams[s->param]));
@@ -188,8 +191,9 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
   PetscFunctionBeginUser;
   PetscCall(write_spec(viewer, spec, grid));
   PetscCall(NMParamsWriteHDF5(viewer, base));
-  for (PetscInt k = 0; k < np; k++)
-    nmin += rec[k].nminima;
+  if (rec)
+    for (PetscInt k = 0; k < np; k++)
+      nmin += rec[k].nminima;
   PetscCall(PetscMalloc3(np + 1, &buf, PetscMax(np, grid->nrows) + 1, &ibuf, PetscMax(np, nmin) + 1, &states));
   /* /sweep: one entry per point */
   for (int a = 0; a < 2; a++) {
@@ -202,18 +206,40 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
       buf[k] = grid->values[k * NM_SWEEP_NVALUES + v];
     PetscCall(write_reals(viewer, "/sweep", NMSweepValueNames[v], buf, np));
   }
-  for (PetscInt k = 0; k < np; k++)
-    ibuf[k] = rec[k].row;
+  /* the row of every point and its position along the row, from the grid (a
+     numeric record carries the same numbers) */
+  for (PetscInt r = 0; r < grid->nrows; r++)
+    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++)
+      ibuf[k] = r;
   PetscCall(write_ints(viewer, "/sweep", "row", ibuf, np));
-  for (PetscInt k = 0; k < np; k++)
-    ibuf[k] = rec[k].pos;
+  for (PetscInt r = 0; r < grid->nrows; r++)
+    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++)
+      ibuf[k] = k - grid->row_start[r];
   PetscCall(write_ints(viewer, "/sweep", "pos", ibuf, np));
-  for (PetscInt k = 0; k < np; k++)
-    ibuf[k] = rec[k].nminima;
-  PetscCall(write_ints(viewer, "/sweep", "nminima", ibuf, np));
   for (PetscInt r = 0; r <= grid->nrows; r++)
     ibuf[r] = grid->row_start[r];
   PetscCall(write_ints(viewer, "/sweep", "row_start", ibuf, grid->nrows + 1));
+  /* the closed forms at every point (at the scene's core radius; in the limit
+     Delta -> 0 for -sweep_solve analytic_delta0) */
+  {
+    PetscReal *av;
+    PetscCall(PetscMalloc1(NM_SWEEP_NANALYTIC * (size_t)np + 1, &av));
+    for (PetscInt k = 0; k < np; k++)
+      PetscCall(NMSweepAnalyticValues(&grid->params[k], (PetscBool)(spec->solve == NM_SWEEP_SOLVE_ANALYTIC_DELTA0), &av[NM_SWEEP_NANALYTIC * k]));
+    for (int a = 0; a < NM_SWEEP_NANALYTIC; a++) {
+      for (PetscInt k = 0; k < np; k++)
+        buf[k] = av[NM_SWEEP_NANALYTIC * k + a];
+      PetscCall(write_reals(viewer, "/sweep", NMSweepAnalyticNames[a], buf, np));
+    }
+    PetscCall(PetscFree(av));
+  }
+  if (!rec) { /* an analytic sweep: no answers, no minima */
+    PetscCall(PetscFree3(buf, ibuf, states));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  for (PetscInt k = 0; k < np; k++)
+    ibuf[k] = rec[k].nminima;
+  PetscCall(write_ints(viewer, "/sweep", "nminima", ibuf, np));
   for (PetscInt k = 0; k < np; k++)
     buf[k] = rec[k].lambda_min_shape;
   PetscCall(write_reals(viewer, "/sweep", "lambda_min_shape", buf, np));

@@ -30,12 +30,13 @@ def run(argv, cwd=None, env=None):
 
 
 def read_sweep(path):
-    """Every dataset of /sweep and /minima, and the root attributes, as numpy arrays."""
+    """Every dataset of /sweep and /minima (an analytic sweep has no /minima), and the
+    root attributes, as numpy arrays."""
     import h5py
     out = {}
     with h5py.File(path, "r") as f:
         for g in ("sweep", "minima"):
-            for k in f[g].keys():
+            for k in (f[g].keys() if g in f else []):
                 out[g + "/" + k] = f[g][k][()]
         attrs = {k: f.attrs[k] for k in f.attrs.keys()}
     return out, attrs
