@@ -242,7 +242,7 @@ def zero_paths(sw, field, keep=None, level=0.0):
     if ok.sum() < 3:
         return []
     tri = triangulation(sw, ok)
-    if np.all(tri.mask) if tri.mask is not None else False:
+    if tri.mask is not None and np.all(tri.mask):
         return []
     ff = np.where(ok, f, 0.0)
     fmin, fmax = np.min(ff[ok]), np.max(ff[ok])
@@ -373,6 +373,22 @@ def ternary_frame(ax, space, S, room=0.12):
     ax.axis("off")
 
 
+PI_TICKS = ([0, math.pi / 8, math.pi / 4, 3 * math.pi / 8, math.pi / 2], ["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
+
+
+def rect_frame(ax, sw):
+    """Rectangular axes of a ratio sweep: k1/(k1+k3) across, the second parameter up
+    (ticks at multiples of pi/8 for a phase), limited to the grid."""
+    x, y = sw.values("axis0"), sw.values("axis1")
+    ax.set_xlabel(AXIS_TEX.get(sw.attrs["axis0"], sw.attrs["axis0"]))
+    ax.set_ylabel(AXIS_TEX.get(sw.attrs["axis1"], sw.attrs["axis1"]))
+    if sw.attrs["axis1"] in ("phase", "phase_edge"):
+        ax.set_yticks(PI_TICKS[0])
+        ax.set_yticklabels(PI_TICKS[1])
+    ax.set_xlim(float(np.min(x)), float(np.max(x)))
+    ax.set_ylim(float(np.min(y)), float(np.max(y)))
+
+
 def color_limits(values, vlim, quantity):
     """--vmin/--vmax when given; [0, pi/2] for phases; else the data range, the top clipped
     at the 98th percentile when a few points (a kB = 0 corner, where the cone is
@@ -414,7 +430,6 @@ def point_report(sw, mask, what):
 
 def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
     """A colour panel of a 2-D sweep, its lines and stars; returns the legend handles."""
-    import matplotlib.pyplot as plt  # noqa: F401
     from matplotlib.lines import Line2D
     if quantity not in sw.d:
         avail = [q for q in NUMERIC_QUANTITIES + ANALYTIC_QUANTITIES if q in sw.d]
@@ -436,16 +451,10 @@ def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
     cb = fig.colorbar(pc, ax=ax, shrink=0.8, pad=0.02)
     cb.set_label(quantity_label(sw, quantity, clipped), fontsize=9)
     if quantity in ANGLE_QUANTITIES:
-        cb.set_ticks([0, math.pi / 8, math.pi / 4, 3 * math.pi / 8, math.pi / 2])
-        cb.set_ticklabels(["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
+        cb.set_ticks(PI_TICKS[0])
+        cb.set_ticklabels(PI_TICKS[1])
     if not tern:
-        ax.set_xlabel(AXIS_TEX.get(sw.attrs["axis0"], sw.attrs["axis0"]))
-        ax.set_ylabel(AXIS_TEX.get(sw.attrs["axis1"], sw.attrs["axis1"]))
-        if sw.attrs["axis1"] in ("phase", "phase_edge"):
-            ax.set_yticks([0, math.pi / 8, math.pi / 4, 3 * math.pi / 8, math.pi / 2])
-            ax.set_yticklabels(["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
-        ax.set_xlim(float(np.min(x)), float(np.max(x)))
-        ax.set_ylim(float(np.min(y)), float(np.max(y)))
+        rect_frame(ax, sw)
     pinfo = {"file": sw.path, "layout": "ternary" if tern else "rect", "lines": {}, "stars": [], "points": int(len(q)),
              "not_converged": int((~conv).sum()), "saddles": int((conv & ~stable).sum())}
     if opts.lines:
@@ -499,8 +508,7 @@ def draw_states(ax, sw):
     if sw.space in ("simplex", "triangle"):
         ternary_frame(ax, sw.space, S)
     else:
-        ax.set_xlabel(AXIS_TEX.get(sw.attrs["axis0"], sw.attrs["axis0"]))
-        ax.set_ylabel(AXIS_TEX.get(sw.attrs["axis1"], sw.attrs["axis1"]))
+        rect_frame(ax, sw)
     ax.legend(fontsize=6, loc="upper right", markerscale=1.2, title="state of the answer", title_fontsize=7)
 
 
@@ -585,14 +593,7 @@ def draw_boundaries(fig, ax, sweeps, info):
     if ref.space in ("simplex", "triangle"):
         ternary_frame(ax, ref.space, S)
     else:
-        x, y = ref.values("axis0"), ref.values("axis1")
-        ax.set_xlim(float(np.min(x)), float(np.max(x)))
-        ax.set_ylim(float(np.min(y)), float(np.max(y)))
-        ax.set_xlabel(AXIS_TEX.get(ref.attrs["axis0"], ref.attrs["axis0"]))
-        ax.set_ylabel(AXIS_TEX.get(ref.attrs["axis1"], ref.attrs["axis1"]))
-        if ref.attrs["axis1"] in ("phase", "phase_edge"):
-            ax.set_yticks([0, math.pi / 8, math.pi / 4, 3 * math.pi / 8, math.pi / 2])
-            ax.set_yticklabels(["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
+        rect_frame(ax, ref)
         ax.grid(alpha=0.3)
     if handles:
         ax.legend(handles=handles, fontsize=7, loc="upper right")

@@ -10,7 +10,8 @@ a 3 x 3 ratio over the prescribed phase (the Fig. 1c scene). Analytic sweeps
 (-sweep_solve analytic, milliseconds): the same spaces on fine grids, and the simplex at
 two core radii and in the limit Delta -> 0 for the Fig. S3 boundaries.
 
-Every PNG must exist, have the requested size, and not be blank. The layouts (ternary
+Every PNG must exist, have the requested size, and not be blank (two cases run the
+script as a separate headless process, the others call its main() in this process). The layouts (ternary
 for simplex and triangle, rectangular for ratio, curves for lines, boundaries) and the
 lines and stars each panel draws are checked through plot_phase.render's report, and
 the lines' positions against closed forms worked here:
@@ -79,6 +80,19 @@ def check_png(chk, png, size, tag):
         chk.check(ncolors > 20, "%s: the picture is not blank (%d colours)" % (tag, ncolors))
 
 
+def call_main(module, argv):
+    """plot_phase.main(argv) in this process: (exit status, stdout, stderr)."""
+    import contextlib
+    import io
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = module.main(argv)
+        except SystemExit as e:  # argparse
+            rc = e.code
+    return rc, out.getvalue(), err.getvalue()
+
+
 def vertices(info, key):
     import numpy as np
     paths = info["lines"].get(key, [])
@@ -121,9 +135,13 @@ def main():
                  ("fig4a_like", [h5.get("line", "") + "," + h5.get("line2", "")], (700, 500), []),
                  ("S1_like", [h5.get("a_triangle", ""), h5.get("a_ratio", ""), h5.get("a_simplex", "")], (2100, 600), []),
                  ("S3_like", ["--boundaries", ",".join(h5.get(k, "") for k in ("a_simplex", "a_simplex_1e-4", "a_simplex_0"))], (700, 600), [])]
-        for tag, files, size, extra in cases:
+        sys.path.insert(0, os.path.dirname(PLOT))
+        import plot_phase
+        for k, (tag, files, size, extra) in enumerate(cases):
             png = os.path.join(d, tag + ".png")
-            rc, so, se = run([PY, PLOT] + files + ["-o", png, "--size", "%dx%d" % size] + extra, env=env)
+            argv = files + ["-o", png, "--size", "%dx%d" % size] + extra
+            # two through a separate headless process, the rest through the same main() in this one
+            rc, so, se = run([PY, PLOT] + argv, env=env) if k in (1, 8) else call_main(plot_phase, argv)
             if chk.check(rc == 0, "plot_phase.py %s exits 0 (rc %d): %s" % (tag, rc, se[-1000:])):
                 check_png(chk, png, size, tag)
                 counts = re.findall(r"(\d+) points, (\d+) converged", so)
@@ -136,9 +154,7 @@ def main():
             check_png(chk, png, (1400, 600), "two panels, default size")
 
         # what each panel draws, from the script's own report
-        sys.path.insert(0, os.path.dirname(PLOT))
         import numpy as np
-        import plot_phase
         out = os.path.join(d, "r.png")
         if "simplex" in h5 and "a_simplex" in h5:
             info, report = plot_phase.render([[h5["simplex"]]], out, lines_path=h5["a_simplex"])
@@ -205,8 +221,8 @@ def main():
                     ([h5.get("a_simplex", "") + "," + h5.get("a_simplex_1e-4", "")], "--boundaries"),
                     ([h5.get("a_simplex", ""), "--states"], "without states"),
                     ([h5.get("simplex", ""), "--size", "big"], "--size")]
-        for argv, what in refusals:
-            rc, so, se = run([PY, PLOT] + argv + ["-o", bad], env=env)
+        for k, (argv, what) in enumerate(refusals):
+            rc, so, se = run([PY, PLOT] + argv + ["-o", bad], env=env) if k == 1 else call_main(plot_phase, argv + ["-o", bad])
             lines = [l for l in se.splitlines() if l.strip()]
             chk.check(rc == 2 and len(lines) == 1 and what in lines[0], "%s: one line with %r, exit 2 (rc %d): %r" % (" ".join(argv)[-80:], what, rc, se[-300:]))
             chk.check(not os.path.exists(bad), "%s: no picture written" % what)
