@@ -1,7 +1,7 @@
 /* The TAO type nmanneal (the paper's simulated annealing, src/solve/anneal.c) on the
    Fig. 1d scene (kB = sigma = 0.1, k1 = k3 = 0.5, k2 = 0, prescribed phase 0) at
-   n = 50, from a cone start: it ends within 1e-3 (relative) of the energy bnls finds
-   with the exact Hessian, without a single gradient evaluation and without moving
+   n = 50, from a cone start: it ends within 1e-3 (relative) of the energy blmvm and
+   bnls (exact Hessian) find (they agree to 1e-9), without a single gradient evaluation and without moving
    the fixed values; the same seed gives a bit-identical energy and state, another
    seed a different state. The annealing runs with its default settings; extra
    options (e.g. -tao_nmanneal_steps 20, to see the accuracy check fail) are honoured,
@@ -118,7 +118,7 @@ int main(int argc, char **argv)
 {
   NMParams  p;
   NMProblem prob;
-  Run       ref, sa, again, other;
+  Run       ref, lmvm, sa, again, other;
   PetscInt  seed = 0; /* the default seed; -test_seed to try another */
   char      what[160];
 
@@ -142,7 +142,12 @@ int main(int argc, char **argv)
   PetscCall(run(prob, TAOBNLS, -1, &ref));
   nm_check(ref.reason > 0, "bnls (exact Hessian) converges from the cone start", (double)ref.reason, 1);
 
+  PetscCall(run(prob, TAOBLMVM, -1, &lmvm));
+  nm_check_rel("blmvm reaches the minimum bnls finds (1e-9 relative)", lmvm.energy, ref.energy, 1e-9);
+
   PetscCall(run(prob, "nmanneal", seed, &sa));
+  PetscCall(PetscSNPrintf(what, sizeof(what), "nmanneal (seed %" PetscInt_FMT ") energy within 1e-3 relative of blmvm", seed));
+  nm_check_rel(what, sa.energy, lmvm.energy, 1e-3);
   nm_check(sa.reason == TAO_CONVERGED_USER, "nmanneal stops on its temperature rule (TAO_CONVERGED_USER)", (double)sa.reason, (double)TAO_CONVERGED_USER);
   PetscCall(PetscSNPrintf(what, sizeof(what), "nmanneal (seed %" PetscInt_FMT ") energy within 1e-3 relative of bnls", seed));
   nm_check_rel(what, sa.energy, ref.energy, 1e-3);
@@ -159,6 +164,7 @@ int main(int argc, char **argv)
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# time: bnls %.4f s, nmanneal %.3f s (ratio %.0f)\n", ref.time, sa.time, sa.time / ref.time));
 
   PetscCall(VecDestroy(&ref.X));
+  PetscCall(VecDestroy(&lmvm.X));
   PetscCall(VecDestroy(&sa.X));
   PetscCall(VecDestroy(&again.X));
   PetscCall(VecDestroy(&other.X));

@@ -79,32 +79,20 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* An option's default, in the database unless the user gave it: for options read
-   during TaoSolve (the sub-solvers of block Jacobi are made at PCSetUp). */
-static PetscErrorCode default_option(const char *prefix, const char *name, const char *value)
-{
-  char      option[256];
-  PetscBool set;
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(option, sizeof(option), "-%s%s", prefix ? prefix : "", name));
-  PetscCall(PetscOptionsHasName(NULL, NULL, option, &set));
-  if (!set) PetscCall(PetscOptionsSetValue(NULL, option, value));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* Newton types solve with the exact, block-tridiagonal Hessian: a direct factorization
    is O(n) there, where TAO's default LMVM preconditioner needs a growing number of
    Krylov iterations (docs/benchmarks.md). The DMDA's node order makes the Hessian a
    band of half-width 3, which LU without reordering fills only inside the band (7
    entries a row for 6): natural ordering and a fill estimate to match (nested
    dissection, PETSc's default, doubles the factor's memory at n = 1e6). On several
-   ranks: block Jacobi with that LU on each rank's block; in 1-D the preconditioned
-   operator is the identity plus a rank-6 term per interface, so the Krylov method
-   converges in a few iterations (4 at n = 1e5 on 2 ranks), without the symbolic
-   analysis that made MUMPS 3 times slower there. Kept unless the user chose a
-   preconditioner (-tao_bnk_pc_type, -tao_nls_pc_type, ...); the user's factor and
-   sub-solver options apply. */
+   ranks: block Jacobi with its default ILU(0) on each rank's block, which is that same
+   exact LU (every row's nonzeros are contiguous, from node i-1 to node i+1, so
+   elimination fills nothing outside the pattern); in 1-D the preconditioned operator
+   is the identity plus a rank-6 term per interface, so the Krylov method converges in
+   a few iterations (4 at n = 1e5 on 2 ranks), without the symbolic analysis that made
+   MUMPS 3 times slower there. Kept unless the user chose a preconditioner
+   (-tao_bnk_pc_type, -tao_nls_pc_type, ...); the user's factor and sub-solver
+   options apply. */
 static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
 {
   static const char *const newton[] = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
@@ -129,12 +117,8 @@ static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
   if (user_pc) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCallMPI(MPI_Comm_size(PetscObjectComm((PetscObject)tao), &size));
-  if (size > 1) {
-    PetscCall(default_option(kspprefix, "sub_pc_type", "lu"));
-    PetscCall(default_option(kspprefix, "sub_pc_factor_mat_ordering_type", "natural"));
-    PetscCall(default_option(kspprefix, "sub_pc_factor_fill", "1.25"));
-    PetscCall(PCSetType(pc, PCBJACOBI));
-  } else {
+  if (size > 1) PetscCall(PCSetType(pc, PCBJACOBI));
+  else {
     PetscCall(PCSetType(pc, PCLU));
     PetscCall(PCFactorSetMatOrderingType(pc, MATORDERINGNATURAL));
     PetscCall(PCFactorSetFill(pc, 1.25));
