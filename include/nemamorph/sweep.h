@@ -14,9 +14,10 @@ PETSC_EXTERN const char *const NMSweepSpaces[];
 typedef enum { NM_SWEEP_K1, NM_SWEEP_K2, NM_SWEEP_K3, NM_SWEEP_KB, NM_SWEEP_SIGMA, NM_SWEEP_PHASE, NM_SWEEP_PHASE_EDGE, NM_SWEEP_CORE_RADIUS, NM_SWEEP_SLOPE, NM_SWEEP_K } NMSweepParam;
 PETSC_EXTERN const char *const NMSweepParams[];
 
-/* Where the multi-start runs: at every point, or at each row's first point only (and
-   wherever continuation does not end on a stable minimum). */
-typedef enum { NM_SWEEP_STARTS_FULL, NM_SWEEP_STARTS_FIRST } NMSweepStarts;
+/* Where the multi-start runs: at every point; or at each row's first point only (and
+   wherever continuation does not end on a stable minimum), continuing the answer
+   (first) or every branch found (track). */
+typedef enum { NM_SWEEP_STARTS_FULL, NM_SWEEP_STARTS_FIRST, NM_SWEEP_STARTS_TRACK } NMSweepStarts;
 PETSC_EXTERN const char *const NMSweepStartModes[];
 
 /* What a sweep covers and how each point is solved (-sweep_* options). */
@@ -29,6 +30,7 @@ typedef struct {
   PetscInt      segment; /* split rows into segments of at most this many points (0: whole rows) */
   PetscBool     reverse; /* run every row from its last point to its first */
   NMSweepStarts starts;
+  PetscInt      branches; /* track: continue at most this many lowest minima of a neighbour (0: all) */
   PetscBool     flat_stability;
 } NMSweepSpec;
 

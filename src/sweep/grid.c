@@ -9,7 +9,7 @@
 
 const char *const NMSweepSpaces[]     = {"line", "ratio", "simplex", "triangle", "NMSweepSpace", "NM_SWEEP_", NULL};
 const char *const NMSweepParams[]     = {"k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope", "k", "NMSweepParam", "NM_SWEEP_", NULL};
-const char *const NMSweepStartModes[] = {"full", "first", "NMSweepStarts", "NM_SWEEP_STARTS_", NULL};
+const char *const NMSweepStartModes[] = {"full", "first", "track", "NMSweepStarts", "NM_SWEEP_STARTS_", NULL};
 const char *const NMSweepValueNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope", NULL};
 
 /* Limits on the size of a sweep. */
@@ -84,7 +84,7 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   static const char *const reals[] = {"-sweep_step", "-sweep_sum", NULL};
   static const char *const ints[]  = {"-sweep_points", "-sweep_points2", "-sweep_segment", NULL};
   PetscInt                 nrange = 2, nrange2 = 2;
-  PetscBool                set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum;
+  PetscBool                set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -106,6 +106,7 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   s->sum            = NAN;
   s->segment        = 0;
   s->starts         = NM_SWEEP_STARTS_FULL;
+  s->branches       = 0;
   s->flat_stability = PETSC_TRUE;
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: parameter space", "");
   PetscCall(PetscOptionsEnum("-sweep_space", "Parameter space: line (one parameter), ratio (k1/(k1+k3) x a second parameter), simplex (k1+k2+k3 = sum), triangle (k+kB+sigma = sum, k1=k2=k3=k/3)", "", NMSweepSpaces, (PetscEnum)s->space,
@@ -122,7 +123,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(PetscOptionsBool("-sweep_reverse", "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start", "", s->reverse, &s->reverse, NULL));
   PetscCall(PetscOptionsInt("-sweep_segment", "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks", "", s->segment, &s->segment, NULL));
   PetscCall(
-      PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full) or at each row's first point only (first; also where continuation finds no stable minimum)", "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
+      PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
+  PetscCall(PetscOptionsInt("-sweep_branches", "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)", "", s->branches, &s->branches, &set_branches));
   PetscCall(PetscOptionsBool("-sweep_flat_stability", "Record the flat state's lowest shape eigenvalue at every point", "", s->flat_stability, &s->flat_stability, NULL));
   PetscOptionsEnd();
 
@@ -141,6 +143,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCheck(s->points >= 1 && s->points <= NM_SWEEP_MAX_POINTS, comm, PETSC_ERR_USER_INPUT, "Option -sweep_points must lie in [1, %d] (got %" PetscInt_FMT ")", NM_SWEEP_MAX_POINTS, s->points);
   PetscCheck(s->points2 >= 1 && s->points2 <= NM_SWEEP_MAX_POINTS, comm, PETSC_ERR_USER_INPUT, "Option -sweep_points2 must lie in [1, %d] (got %" PetscInt_FMT ")", NM_SWEEP_MAX_POINTS, s->points2);
   PetscCheck(s->segment >= 0, comm, PETSC_ERR_USER_INPUT, "Option -sweep_segment must be >= 0 (got %" PetscInt_FMT ")", s->segment);
+  PetscCheck(!set_branches || s->starts == NM_SWEEP_STARTS_TRACK, comm, PETSC_ERR_USER_INPUT, "Option -sweep_branches is only meaningful with -sweep_starts track");
+  PetscCheck(s->branches >= 0, comm, PETSC_ERR_USER_INPUT, "Option -sweep_branches must be >= 0 (got %" PetscInt_FMT ")", s->branches);
   if (line) {
     PetscCall(check_param_applies(comm, "-sweep_param", s->param, base));
     PetscCall(check_range(comm, "-sweep_range", s->param, s->range, s->points));

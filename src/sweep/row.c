@@ -14,10 +14,13 @@
 #define NM_SWEEP_SAME_ENERGY_RTOL 1e-7
 #define NM_SWEEP_SAME_FIELD_ATOL 1e-3
 
-/* A state with its nodal values (2 (n + 1) reals, the DMDA layout). */
+/* A state with its nodal values (2 (n + 1) reals, the DMDA layout); `forward`: it was
+   first found by forward continuation from the previous point (track mode does not
+   continue it back there, where it came from). */
 typedef struct {
   NMSweepState info;
   PetscScalar *x;
+  PetscBool    forward;
 } Candidate;
 
 /* The kinds of fallback answers when no stable minimum was found, best first; an
@@ -107,6 +110,7 @@ static PetscErrorCode offer(Point *pt, const NMMinimum *m, PetscInt size, int ki
   PetscFunctionBeginUser;
   *index = -1;
   PetscCall(candidate_from(m, size, &c));
+  PetscCall(PetscStrcmp(m->start, "forward", &c.forward));
   if (kind == KIND_MINIMUM)
     PetscCall(add_minimum(pt, &c, size, index));
   else
@@ -185,8 +189,44 @@ static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Minimize at prob from the state x of a neighbour; *index: the minimum it gave, or -1. */
-static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const char *name, Point *pt, PetscInt size, PetscInt *index)
+/* Track mode: a continued branch that ends on a saddle (a flat state carried past its
+   threshold stays on it, being stationary) is left along its unstable mode, both ways,
+   by NM_SWEEP_ESCAPE_STEP rad in the max norm, and minimized again: this follows the
+   branch that bifurcates there. (The same step as solve's saddle escapes.) */
+#define NM_SWEEP_ESCAPE_STEP 0.05
+
+static PetscErrorCode escape_continued(NMProblem prob, const NMMinimum *saddle, const char *name, Point *pt, PetscInt size)
+{
+  NMStabilityOptions opt;
+  NMSpectrum         spec;
+  PetscReal          vmax = 0.0;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMStabilityOptionsFromOptions(PETSC_COMM_SELF, &opt));
+  opt.nev = 1;
+  PetscCall(NMSpectrumCompute(prob, saddle->X, &opt, &spec));
+  if (spec.nconv > 0 && spec.lambda_min < 0.0) PetscCall(VecNorm(spec.modes[0], NORM_INFINITY, &vmax));
+  for (PetscInt sign = 1; vmax > 0.0 && sign >= -1; sign -= 2) {
+    NMMinimum m;
+    Vec       X0;
+    char      start[64];
+    PetscInt  index;
+
+    PetscCall(VecDuplicate(saddle->X, &X0));
+    PetscCall(VecWAXPY(X0, sign * NM_SWEEP_ESCAPE_STEP / vmax, spec.modes[0], saddle->X));
+    PetscCall(PetscSNPrintf(start, sizeof(start), "escape%c %s", sign > 0 ? '+' : '-', name));
+    PetscCall(NMSolveFromState(prob, X0, start, &m));
+    PetscCall(offer(pt, &m, size, kind_of(&m), &index));
+    PetscCall(VecDestroy(&m.X));
+    PetscCall(VecDestroy(&X0));
+  }
+  PetscCall(NMSpectrumDestroy(&spec));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Minimize at prob from the state x of a neighbour; *index: the minimum it gave, or -1.
+   With `escape`, a saddle reached is left along its unstable mode. */
+static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
 {
   NMMinimum    m;
   Vec          X0;
@@ -199,6 +239,7 @@ static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const 
   PetscCall(VecRestoreArray(X0, &a));
   PetscCall(NMSolveFromState(prob, X0, name, &m));
   PetscCall(offer(pt, &m, size, kind_of(&m), index));
+  if (escape && kind_of(&m) == KIND_SADDLE) PetscCall(escape_continued(prob, &m, name, pt, size));
   PetscCall(VecDestroy(&m.X));
   PetscCall(VecDestroy(&X0));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -207,7 +248,7 @@ static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const 
 /* One multi-start (x NULL) or one continuation from x, on a problem of its own, with
    a PETSc error caught and filed as an error candidate (the objects of the broken
    solve are leaked). *index: the minimum found, or -1. */
-static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, const char *name, Point *pt, PetscInt size, PetscInt *index)
+static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
 {
   NMProblem      prob = NULL;
   PetscErrorCode ierr;
@@ -217,10 +258,42 @@ static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, con
   trap_message[0] = '\0';
   PetscCall(PetscPushErrorHandler(trap_handler, NULL));
   ierr = NMProblemCreate(PETSC_COMM_SELF, p, &prob);
-  if (!ierr) ierr = x ? continue_from(prob, x, name, pt, size, index) : multistart(prob, pt, size);
+  if (!ierr) ierr = x ? continue_from(prob, x, name, escape, pt, size, index) : multistart(prob, pt, size);
   if (!ierr) ierr = NMProblemDestroy(&prob);
   PetscCall(PetscPopErrorHandler());
   if (ierr) PetscCall(offer_error(pt, ierr));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Track mode: continue every branch of a neighbour, its `branches` lowest stable
+   minima (all of them when branches is 0), skipping those marked `forward` when
+   going backward (they came from this point). */
+static PetscErrorCode continue_branches(const NMSweepSpec *spec, const NMParams *p, const Point *from, const char *name, Point *pt, PetscInt size)
+{
+  PetscInt *order, nbranch = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(from->nmin + 1, &order));
+  for (PetscInt k = 0; k < from->nmin; k++) {
+    PetscInt j = nbranch++;
+    /* insertion by energy; equal energies keep the order found, so the run is deterministic */
+    while (j > 0 && from->min[order[j - 1]].info.energy > from->min[k].info.energy) {
+      order[j] = order[j - 1];
+      j--;
+    }
+    order[j] = k;
+  }
+  if (spec->branches > 0) nbranch = PetscMin(nbranch, spec->branches);
+  for (PetscInt b = 0; b < nbranch; b++) {
+    const Candidate *c = &from->min[order[b]];
+    PetscInt         index;
+    PetscBool        backward;
+
+    PetscCall(PetscStrcmp(name, "backward", &backward));
+    if (backward && c->forward) continue;
+    PetscCall(solve_guarded(p, c->x, name, PETSC_TRUE, pt, size, &index));
+  }
+  PetscCall(PetscFree(order));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -321,12 +394,15 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     Point          *pt    = &pts[i];
 
     PetscCall(PetscTime(&t0));
-    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(p, NULL, NULL, pt, size, &index));
-    if (i > 0) {
+    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+    if (i > 0 && spec->starts == NM_SWEEP_STARTS_TRACK) {
+      PetscCall(continue_branches(spec, p, &pts[i - 1], "forward", pt, size));
+      if (pt->nmin == 0) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+    } else if (i > 0) {
       const PetscScalar *prev = continuation_state(&pts[i - 1]);
       index                   = -1;
-      if (prev) PetscCall(solve_guarded(p, prev, "forward", pt, size, &index));
-      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(p, NULL, NULL, pt, size, &index));
+      if (prev) PetscCall(solve_guarded(p, prev, "forward", PETSC_FALSE, pt, size, &index));
+      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     }
     pt->best = lowest(pt);
     PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
@@ -343,8 +419,13 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
 
     if (!next) continue;
     PetscCall(PetscTime(&t0));
-    PetscCall(solve_guarded(&grid->params[first + i], next, "backward", pt, size, &index));
-    if (index >= 0 && (pt->best < 0 || pt->min[index].info.energy < pt->min[pt->best].info.energy)) pt->best = index;
+    if (spec->starts == NM_SWEEP_STARTS_TRACK) {
+      PetscCall(continue_branches(spec, &grid->params[first + i], &pts[i + 1], "backward", pt, size));
+      pt->best = lowest(pt);
+    } else {
+      PetscCall(solve_guarded(&grid->params[first + i], next, "backward", PETSC_FALSE, pt, size, &index));
+      if (index >= 0 && (pt->best < 0 || pt->min[index].info.energy < pt->min[pt->best].info.energy)) pt->best = index;
+    }
     PetscCall(PetscTime(&t1));
     pt->time += t1 - t0;
     if (poll) PetscCall(poll(ctx, PETSC_FALSE));

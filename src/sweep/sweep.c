@@ -106,7 +106,7 @@ static PetscErrorCode fingerprint(const NMSweepSpec *spec, const NMSweepGrid *gr
     h                    = fnv1a(h, &p->gauge_margin, sizeof(p->gauge_margin));
   }
   {
-    const long e[3] = {(long)spec->starts, (long)spec->flat_stability, (long)spec->reverse};
+    const long e[4] = {(long)spec->starts, (long)spec->flat_stability, (long)spec->reverse, (long)spec->branches};
     h               = fnv1a(h, e, sizeof(e));
   }
   snprintf(out, 17, "%016llx", h);
