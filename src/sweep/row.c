@@ -297,6 +297,28 @@ static PetscErrorCode continue_branches(const NMSweepSpec *spec, const NMParams 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Track mode: where the flat state loses (or regains) shape stability between two
+   neighbours, the branch born at that threshold need not be among the continued ones
+   (the neighbour's answer may be another flat state of a degenerate family): continue
+   from the flat state itself, exact and stationary at every point, so that its saddle
+   escape follows the new branch. */
+static PetscErrorCode seed_flat_at_crossing(const NMSweepSpec *spec, const NMParams *p, const Point *neighbour, Point *pt, PetscInt size)
+{
+  PetscScalar *x;
+  PetscReal    phase;
+  PetscInt     index;
+
+  PetscFunctionBeginUser;
+  if (spec->starts != NM_SWEEP_STARTS_TRACK || PetscIsInfOrNanReal(pt->lambda_shape) || PetscIsInfOrNanReal(neighbour->lambda_shape)) PetscFunctionReturn(PETSC_SUCCESS);
+  if ((pt->lambda_shape < 0.0) == (neighbour->lambda_shape < 0.0)) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMSweepFlatPhase(p, &phase));
+  PetscCall(PetscMalloc1(size, &x));
+  for (PetscInt k = 0; k < size; k += 2) x[k] = 0.0, x[k + 1] = phase; /* (phi, psi) per node */
+  PetscCall(solve_guarded(p, x, "flat seed", PETSC_TRUE, pt, size, &index));
+  PetscCall(PetscFree(x));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode flat_eigenvalue(const NMSweepSpec *spec, const NMParams *p, PetscReal *lambda)
 {
   NMParams       flat = *p;
@@ -394,9 +416,11 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     Point          *pt    = &pts[i];
 
     PetscCall(PetscTime(&t0));
+    PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
     if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     if (i > 0 && spec->starts == NM_SWEEP_STARTS_TRACK) {
       PetscCall(continue_branches(spec, p, &pts[i - 1], "forward", pt, size));
+      PetscCall(seed_flat_at_crossing(spec, p, &pts[i - 1], pt, size));
       if (pt->nmin == 0) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     } else if (i > 0) {
       const PetscScalar *prev = continuation_state(&pts[i - 1]);
@@ -405,7 +429,6 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
       if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     }
     pt->best = lowest(pt);
-    PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
     PetscCall(PetscTime(&t1));
     pt->time += t1 - t0;
     if (poll) PetscCall(poll(ctx, PETSC_TRUE));
@@ -421,6 +444,7 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     PetscCall(PetscTime(&t0));
     if (spec->starts == NM_SWEEP_STARTS_TRACK) {
       PetscCall(continue_branches(spec, &grid->params[first + i], &pts[i + 1], "backward", pt, size));
+      PetscCall(seed_flat_at_crossing(spec, &grid->params[first + i], &pts[i + 1], pt, size));
       pt->best = lowest(pt);
     } else {
       PetscCall(solve_guarded(&grid->params[first + i], next, "backward", PETSC_FALSE, pt, size, &index));

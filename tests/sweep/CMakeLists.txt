@@ -20,11 +20,12 @@ set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_inpu
 
 if(NM_MPIEXEC)
   add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})
-  list(APPEND _sweep_tests sweep_ranks)
+  add_test(NAME sweep_track COMMAND ${NM_PYTHON} ${_sweep}/track_vs_full.py ${NM_EXE} ${NM_MPIEXEC})
+  list(APPEND _sweep_tests sweep_ranks sweep_track)
   # runs 2 ranks (and 3, oversubscribed) on 2 cores: keep other tests off the machine meanwhile
-  set_tests_properties(sweep_ranks PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties(sweep_ranks sweep_track PROPERTIES RUN_SERIAL TRUE)
 else()
-  message(STATUS "nemamorph: no mpiexec, sweep_ranks not registered")
+  message(STATUS "nemamorph: no mpiexec, sweep_ranks and sweep_track not registered")
 endif()
 
 set_tests_properties(${_sweep_tests} PROPERTIES LABELS "sweep" TIMEOUT 180 ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")

@@ -35,6 +35,8 @@ CASES = [
     (["-sweep_param2", "phase"], "-sweep_param2"),                # not with a line
     (["-sweep_segment", "-1"], "-sweep_segment"),
     (["-sweep_starts", "some"], "-sweep_starts"),
+    (["-sweep_branches", "2"], "-sweep_branches"),                # only with -sweep_starts track
+    (["-sweep_starts", "track", "-sweep_branches", "-1"], "-sweep_branches"),
     (["-sweep_resume", "-sweep_overwrite"], "-sweep_overwrite"),
     (["-sweep_output", "/nonexistent-dir/x.h5"], "-sweep_output"),
     (["-sweep_journal", "/nonexistent-dir/x.journal"], "-sweep_journal"),
