@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Benchmark (not a test): the Fig. 2a-b sweep of options/fig2ab.opts (simplex step 0.02,
 # 1326 points) at n = 200 on 1 and 2 MPI ranks, R repetitions interleaved (default 3).
-# Times: the sweep's JSON wall_time (grid set-up to file written) and the wall time of
-# the whole mpiexec command (start-up included); medians, and the speed-up 1 -> 2 ranks.
+# Times: the sweep's JSON wall_time (grid set-up to file written), the wall time of the
+# whole mpiexec command (start-up included) and its CPU time (user + system of all
+# ranks, GNU time); medians, and the speed-up 1 -> 2 ranks. CPU / command time is the
+# number of cores the run obtained: below the number of ranks when other processes
+# compete for the 2 cores.
 # The load average (uptime) is recorded before and after every run: the machine is
 # shared, and a loaded run is slower.
 # Usage: bench/bench_sweep.sh [-r R] [-- extra nemamorph options]; NEMAMORPH overrides
@@ -26,13 +29,14 @@ for ((k = 1; k <= repeats; k++)); do
   for p in 1 2; do
     before=$(load)
     t0=$(date +%s.%N)
-    "$mpiexec" --allow-run-as-root --oversubscribe -n "$p" "$exe" sweep -options_file options/fig2ab.opts -n 200 "$@" \
+    /usr/bin/time -f "%U %S" -o "$out/cpu" "$mpiexec" --allow-run-as-root --oversubscribe -n "$p" "$exe" sweep -options_file options/fig2ab.opts -n 200 "$@" \
       -sweep_output "$out/fig2a.h5" -sweep_overwrite -sweep_quiet -summary_format json > "$out/run.json"
     t1=$(date +%s.%N)
-    /usr/bin/python3 - "$out/run.json" "$p" "$before" "$(load)" "$t0" "$t1" >> "$out/runs.jsonl" <<'PY'
+    /usr/bin/python3 - "$out/run.json" "$p" "$before" "$(load)" "$t0" "$t1" "$out/cpu" >> "$out/runs.jsonl" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
-print(json.dumps({"ranks": int(sys.argv[2]), "wall_time": d["wall_time"], "command_time": float(sys.argv[6]) - float(sys.argv[5]),
+cpu = sum(float(x) for x in open(sys.argv[7]).read().split()[-2:])
+print(json.dumps({"ranks": int(sys.argv[2]), "wall_time": d["wall_time"], "command_time": float(sys.argv[6]) - float(sys.argv[5]), "cpu_time": cpu,
                   "load_before": float(sys.argv[3]), "load_after": float(sys.argv[4]), "points": d["points"], "stable": d["stable"],
                   "failed": d["failed"], "errors": d["errors"], "starts": d["starts"], "states": d["states"]}))
 PY
@@ -46,15 +50,16 @@ done
   /usr/bin/python3 - "$out/runs.jsonl" <<'PY'
 import json, statistics, sys
 runs = [json.loads(l) for l in open(sys.argv[1])]
-print("| ranks | runs | median wall_time (s) | min-max (s) | median command time (s) | load average before/after each run | points | stable minima | not converged | errors |")
-print("|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|")
+print("| ranks | runs | median wall_time (s) | min-max (s) | median command time (s) | median CPU time, all ranks (s) | cores obtained (CPU / command time) | load average before/after each run | points | stable minima | not converged | errors |")
+print("|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|")
 med = {}
 for p in (1, 2):
     r = [x for x in runs if x["ranks"] == p]
     w = [x["wall_time"] for x in r]
     med[p] = statistics.median(w)
     loads = ", ".join("%.2f/%.2f" % (x["load_before"], x["load_after"]) for x in r)
-    print("| %d | %d | %.1f | %.1f-%.1f | %.1f | %s | %d | %d | %d | %d |" % (p, len(r), med[p], min(w), max(w), statistics.median(x["command_time"] for x in r), loads,
+    print("| %d | %d | %.1f | %.1f-%.1f | %.1f | %.1f | %.2f | %s | %d | %d | %d | %d |" % (p, len(r), med[p], min(w), max(w), statistics.median(x["command_time"] for x in r),
+                                                                                statistics.median(x["cpu_time"] for x in r), statistics.median(x["cpu_time"] / x["command_time"] for x in r), loads,
                                                                          r[0]["points"], r[0]["stable"], r[0]["failed"], r[0]["errors"]))
 print()
 print("Speed-up 1 -> 2 ranks (ratio of the median wall_time): %.2f. starts mode: %s. Answers of the last run: %s."
