@@ -85,7 +85,6 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   static const char *const ints[]  = {"-sweep_points", "-sweep_points2", "-sweep_segment", NULL};
   PetscInt                 nrange = 2, nrange2 = 2;
   PetscBool                set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
-  PetscBool                set_reverse, set_segment, set_starts, set_flat;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -124,21 +123,20 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(PetscOptionsInt("-sweep_points2", "Points along the second axis of a ratio sweep (ends included); one row each", "", s->points2, &s->points2, &set_points2));
   PetscCall(PetscOptionsReal("-sweep_step", "Grid step of simplex and triangle sweeps; 1/step must be an integer (0.02: 1326 points)", "", s->step, &s->step, &set_step));
   PetscCall(PetscOptionsReal("-sweep_sum", "The fixed sum: k1+k3 for ratio (default: the scene's), k1+k2+k3 for simplex and k+kB+sigma for triangle (default 1)", "", s->sum, &s->sum, &set_sum));
-  PetscCall(PetscOptionsBool("-sweep_reverse", "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start", "", s->reverse, &s->reverse, &set_reverse));
-  PetscCall(PetscOptionsInt("-sweep_segment", "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks", "", s->segment, &s->segment, &set_segment));
+  PetscCall(PetscOptionsBool("-sweep_reverse", "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start", "", s->reverse, &s->reverse, NULL));
+  PetscCall(PetscOptionsInt("-sweep_segment", "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks", "", s->segment, &s->segment, NULL));
   PetscCall(
-      PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, &set_starts));
+      PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
   PetscCall(PetscOptionsInt("-sweep_branches", "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)", "", s->branches, &s->branches, &set_branches));
-  PetscCall(PetscOptionsBool("-sweep_flat_stability", "Record the flat state's lowest shape eigenvalue at every point", "", s->flat_stability, &s->flat_stability, &set_flat));
+  PetscCall(PetscOptionsBool("-sweep_flat_stability", "Record the flat state's lowest shape eigenvalue at every point", "", s->flat_stability, &s->flat_stability, NULL));
   PetscOptionsEnd();
 
   const PetscBool line = (PetscBool)(s->space == NM_SWEEP_LINE), ratio = (PetscBool)(s->space == NM_SWEEP_RATIO);
   const PetscBool tri = (PetscBool)(s->space == NM_SWEEP_SIMPLEX || s->space == NM_SWEEP_TRIANGLE);
-  const PetscBool numeric = (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC);
-  PetscCall(check_requires(comm, "-sweep_starts", set_starts, numeric, "-sweep_solve numeric (an analytic sweep solves nothing)"));
-  PetscCall(check_requires(comm, "-sweep_reverse", set_reverse, numeric, "-sweep_solve numeric (an analytic sweep solves nothing)"));
-  PetscCall(check_requires(comm, "-sweep_segment", set_segment, numeric, "-sweep_solve numeric (an analytic sweep solves nothing)"));
-  PetscCall(check_requires(comm, "-sweep_flat_stability", set_flat, numeric, "-sweep_solve numeric (an analytic sweep solves nothing)"));
+  /* an analytic sweep ignores the options of the solves and their continuation
+     (-sweep_starts, -sweep_reverse, ..., -tao_*), as the numeric panel's options file
+     it reuses carries them (scripts/figures.sh); its journal options are refused
+     (src/cli/sweep.c) */
   PetscCall(check_requires(comm, "-sweep_param", set_param, line, "-sweep_space line (ratio sweeps k1/(k1+k3) and -sweep_param2)"));
   PetscCall(check_requires(comm, "-sweep_range", set_range, (PetscBool)(line || ratio), "-sweep_space line or ratio"));
   PetscCall(check_requires(comm, "-sweep_points", set_points, (PetscBool)(line || ratio), "-sweep_space line or ratio"));

@@ -40,13 +40,9 @@ CASES = [
     (["-sweep_resume", "-sweep_overwrite"], "-sweep_overwrite"),
     (["-sweep_output", "/nonexistent-dir/x.h5"], "-sweep_output"),
     (["-sweep_journal", "/nonexistent-dir/x.journal"], "-sweep_journal"),
-    # -sweep_solve: an unknown mode; an analytic sweep solves nothing and keeps no
-    # journal, so the options of the solver's continuation and of the journal are refused
+    # -sweep_solve: an unknown mode; an analytic sweep keeps no journal, so the journal
+    # options are refused (the options of the solves are ignored: docs/sweep.md)
     (["-sweep_solve", "exact"], "-sweep_solve"),
-    (["-sweep_solve", "analytic", "-sweep_starts", "first"], "-sweep_starts"),
-    (["-sweep_solve", "analytic", "-sweep_reverse"], "-sweep_reverse"),
-    (["-sweep_solve", "analytic", "-sweep_segment", "2"], "-sweep_segment"),
-    (["-sweep_solve", "analytic", "-sweep_flat_stability", "0"], "-sweep_flat_stability"),
     (["-sweep_solve", "analytic", "-sweep_resume"], "-sweep_resume"),
     (["-sweep_solve", "analytic_delta0", "-sweep_journal", "x.journal"], "-sweep_journal"),
     (["-sweep_solve", "analytic", "-sweep_overwrite"], "-sweep_overwrite"),
