@@ -148,6 +148,7 @@ PETSC_EXTERN PetscErrorCode NMSolveOptionsView(NMProblem);
 PETSC_EXTERN PetscErrorCode NMSolveFromState(NMProblem, Vec, const char *, NMMinimum *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMTaoSolverDestroy(struct _n_NMTaoSolver **);
+PETSC_EXTERN PetscErrorCode NMSaddleEscapeStart(Vec, Vec, PetscInt, Vec, PetscBool *);
 PETSC_EXTERN PetscErrorCode NMLabelState(const NMProfile *, char *, size_t);
 
 #endif

@@ -512,22 +512,38 @@ static PetscErrorCode reflect_into_bounds(NMProblem prob, Vec X)
    both ways, and minimize again; new stable states join the minima, new saddles the saddles. */
 #define NM_ESCAPE_STEP 0.05
 
-static PetscErrorCode escape_saddle(NMProblem prob, PetscBool polish, const NMMinimum *saddle, Vec mode, NMSolveResult *res)
+/*
+  NMSaddleEscapeStart - the start X0 one step of NM_ESCAPE_STEP rad (max norm) from the
+  saddle X along its unstable mode, forward (sign 1) or backward (-1); *ok is false
+  (X0 untouched) when the mode is zero. Used by solve's escapes and the sweep's track mode.
+*/
+PetscErrorCode NMSaddleEscapeStart(Vec X, Vec mode, PetscInt sign, Vec X0, PetscBool *ok)
 {
   PetscReal vmax;
 
   PetscFunctionBeginUser;
   PetscCall(VecNorm(mode, NORM_INFINITY, &vmax));
-  if (vmax == 0.0) PetscFunctionReturn(PETSC_SUCCESS);
+  *ok = (PetscBool)(vmax > 0.0);
+  if (*ok) PetscCall(VecWAXPY(X0, sign * NM_ESCAPE_STEP / vmax, mode, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode escape_saddle(NMProblem prob, PetscBool polish, const NMMinimum *saddle, Vec mode, NMSolveResult *res)
+{
+  PetscFunctionBeginUser;
   for (PetscInt sign = 1; sign >= -1; sign -= 2) {
     NMMinimum m;
     Vec       next_mode;
-    PetscBool kept;
+    PetscBool kept, ok;
 
     PetscCall(PetscMemzero(&m, sizeof(m)));
     PetscCall(PetscSNPrintf(m.start, sizeof(m.start), "escape%c from %s", sign > 0 ? '+' : '-', saddle->start));
     PetscCall(VecDuplicate(saddle->X, &m.X));
-    PetscCall(VecWAXPY(m.X, sign * NM_ESCAPE_STEP / vmax, mode, saddle->X));
+    PetscCall(NMSaddleEscapeStart(saddle->X, mode, sign, m.X, &ok));
+    if (!ok) {
+      PetscCall(VecDestroy(&m.X));
+      break;
+    }
     PetscCall(reflect_into_bounds(prob, m.X));
     PetscCall(minimize(prob, polish, &m));
     if (!m.converged) {

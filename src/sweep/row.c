@@ -191,29 +191,32 @@ static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
 
 /* Track mode: a continued branch that ends on a saddle (a flat state carried past its
    threshold stays on it, being stationary) is left along its unstable mode, both ways,
-   by NM_SWEEP_ESCAPE_STEP rad in the max norm, and minimized again: this follows the
-   branch that bifurcates there. (The same step as solve's saddle escapes.) */
-#define NM_SWEEP_ESCAPE_STEP 0.05
+   by solve's escape step (NMSaddleEscapeStart), and minimized again: this follows the
+   branch that bifurcates there. */
 
 static PetscErrorCode escape_continued(NMProblem prob, const NMMinimum *saddle, const char *name, Point *pt, PetscInt size)
 {
   NMStabilityOptions opt;
   NMSpectrum         spec;
-  PetscReal          vmax = 0.0;
+  PetscBool          ok = PETSC_FALSE;
 
   PetscFunctionBeginUser;
   PetscCall(NMStabilityOptionsFromOptions(PETSC_COMM_SELF, &opt));
   opt.nev = 1;
   PetscCall(NMSpectrumCompute(prob, saddle->X, &opt, &spec));
-  if (spec.nconv > 0 && spec.lambda_min < 0.0) PetscCall(VecNorm(spec.modes[0], NORM_INFINITY, &vmax));
-  for (PetscInt sign = 1; vmax > 0.0 && sign >= -1; sign -= 2) {
+  ok = (PetscBool)(spec.nconv > 0 && spec.lambda_min < 0.0);
+  for (PetscInt sign = 1; ok && sign >= -1; sign -= 2) {
     NMMinimum m;
     Vec       X0;
     char      start[64];
     PetscInt  index;
 
     PetscCall(VecDuplicate(saddle->X, &X0));
-    PetscCall(VecWAXPY(X0, sign * NM_SWEEP_ESCAPE_STEP / vmax, spec.modes[0], saddle->X));
+    PetscCall(NMSaddleEscapeStart(saddle->X, spec.modes[0], sign, X0, &ok));
+    if (!ok) {
+      PetscCall(VecDestroy(&X0));
+      break;
+    }
     PetscCall(PetscSNPrintf(start, sizeof(start), "escape%c %s", sign > 0 ? '+' : '-', name));
     PetscCall(NMSolveFromState(prob, X0, start, &m));
     PetscCall(offer(pt, &m, size, kind_of(&m), &index));
