@@ -9,7 +9,8 @@
 typedef enum { NM_BLOCK_SHAPE, NM_BLOCK_DIRECTOR, NM_BLOCK_MIXED } NMBlock;
 PETSC_EXTERN const char *const NMBlocks[];
 
-typedef enum { NM_STABLE, NM_MARGINAL, NM_UNSTABLE } NMVerdict;
+/* unknown: the spectrum did not converge and what it found does not decide (docs/stability.md) */
+typedef enum { NM_STABLE, NM_MARGINAL, NM_UNSTABLE, NM_UNKNOWN } NMVerdict;
 PETSC_EXTERN const char *const NMVerdicts[];
 
 /* The lowest eigenpairs of a state. Eigenvalues ascending; modes live on the full
@@ -23,6 +24,8 @@ typedef struct {
   PetscReal  coupling_norm;   /* Frobenius norm of the shape-director block of H */
   PetscBool  decoupled;       /* the two blocks were solved separately */
   PetscInt   below_count;     /* eigenvalues below the lowest one found (Sylvester count): 0 when none was missed */
+  PetscInt   failed_blocks;   /* blocks for which SLEPc converged no eigenpair */
+  PetscBool  converged;       /* every block found its lowest eigenpairs: no failed block, nothing missed below */
   PetscReal  marginal_tol;
   NMVerdict  verdict;
   PetscReal  hessian_time, eigen_time; /* seconds: assembly; restriction, SLEPc solves and Sylvester checks */
@@ -42,7 +45,11 @@ PETSC_EXTERN const char *const NMParamNames[];
 
 PETSC_EXTERN PetscErrorCode NMParamsSetValue(NMParams *, NMParamName, PetscReal);
 PETSC_EXTERN PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm, const NMParams *, PetscReal *);
-PETSC_EXTERN PetscErrorCode NMThresholdFind(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscReal *critical, PetscBool *found);
+/* How a threshold search ended (NMThresholdStatuses: converged, no_crossing, eigen_not_converged, max_iterations). */
+typedef enum { NM_THRESHOLD_CONVERGED, NM_THRESHOLD_NO_CROSSING, NM_THRESHOLD_EIGEN_NOT_CONVERGED, NM_THRESHOLD_MAX_ITERATIONS } NMThresholdStatus;
+PETSC_EXTERN const char *const NMThresholdStatuses[];
+
+PETSC_EXTERN PetscErrorCode NMThresholdFind(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status);
 PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, const PetscReal range[2]);
 
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);

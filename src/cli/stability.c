@@ -5,7 +5,7 @@
 typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
 static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
 
-static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state)
+static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state, PetscBool state_converged)
 {
   PetscMPIInt rank;
   NMJson      js;
@@ -17,6 +17,8 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
   nm_json_string(&js, "command", "stability");
   nm_json_string(&js, "stability_state", NMStabilityStates[which]);
   nm_json_string(&js, "state", state);
+  nm_json_bool(&js, "converged", spec->converged && state_converged);
+  nm_json_bool(&js, "state_converged", state_converged);
   nm_json_int(&js, "n", (long)prob->params.n);
   nm_json_string(&js, "grid", NMGridTypes[prob->params.grid]);
   nm_json_real(&js, "core_radius", prob->params.core_radius);
@@ -41,7 +43,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   NMSolveResult      res;
   Vec                X;
   char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "";
-  PetscBool          help, solved = PETSC_FALSE, write_output;
+  PetscBool          help, solved = PETSC_FALSE, write_output, strict = PETSC_FALSE, state_converged = PETSC_TRUE, spectrum_converged;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
@@ -51,6 +53,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(PetscOptionsEnum("-stability_state", "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)", "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
   PetscCall(PetscOptionsString("-output", "Write the eigenvalues and mode shapes to this HDF5 file", "", output, output, sizeof(output), &write_output));
+  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when the spectrum did not converge or the solved state is not converged (after printing and writing it)", "", strict, &strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
@@ -71,20 +74,25 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCheck(m, comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
     PetscCall(VecCopy(m->X, X));
     PetscCall(PetscStrncpy(state, m->state, sizeof(state)));
-    solved = PETSC_TRUE;
+    state_converged = m->converged;
+    solved          = PETSC_TRUE;
   }
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
-  if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state));
+  if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged));
   else {
     PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma, (double)params.moduli.k1,
                           (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
     if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
+    if (!state_converged) PetscCall(PetscPrintf(comm, "  NOT CONVERGED: no start of the solve converged; this is the spectrum of the lowest failed start, not of a stationary state\n"));
     PetscCall(NMSpectrumView(comm, &spec));
   }
   if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, output));
+  spectrum_converged = spec.converged;
   PetscCall(NMSpectrumDestroy(&spec));
   if (solved) PetscCall(NMSolveResultDestroy(&res));
   PetscCall(VecDestroy(&X));
   PetscCall(NMProblemDestroy(&prob));
+  PetscCheck(!strict || state_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the solved state is not converged, so its spectrum is not that of a stationary state (see the report)");
+  PetscCheck(!strict || spectrum_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the eigen-solve did not converge (see the report)");
   PetscFunctionReturn(PETSC_SUCCESS);
 }

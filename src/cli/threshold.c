@@ -13,7 +13,7 @@ typedef struct {
   PetscReal       radii[NM_MAX_RADII];
   PetscInt        nradii;
   char            scan[256];
-  PetscBool       do_scan;
+  PetscBool       do_scan, strict;
   NMSummaryFormat format;
 } NMThresholdOptions;
 
@@ -37,6 +37,7 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCall(PetscOptionsRealArray("-threshold_core_radii", "Core radii to repeat the search for, comma separated (default: -core_radius)", "", opt->radii, &opt->nradii, NULL));
   PetscCall(PetscOptionsString("-threshold_scan", "Scan instead: name:from:to:count, e.g. k1:0:1:41, prints lambda_min along the line", "", opt->scan, opt->scan, sizeof(opt->scan), &opt->do_scan));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)", "", opt->strict, &opt->strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
   PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0], (double)opt->range[1]);
@@ -63,28 +64,47 @@ static PetscReal extrapolate(const PetscReal *radii, const PetscReal *values, Pe
   return (sy - slope * sx) / m;
 }
 
-static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
+/* One line of the human table for a core radius whose search did not converge. */
+static const char *status_phrase(NMThresholdStatus status)
 {
-  PetscReal critical[NM_MAX_RADII], extrapolated;
+  switch (status) {
+  case NM_THRESHOLD_NO_CROSSING:
+    return "no crossing in this range (lambda_min_shape has one sign at both ends)";
+  case NM_THRESHOLD_EIGEN_NOT_CONVERGED:
+    return "NOT CONVERGED: an eigen-solve did not converge";
+  case NM_THRESHOLD_MAX_ITERATIONS:
+    return "NOT CONVERGED: Brent's method did not meet -threshold_tol";
+  default:
+    return "";
+  }
+}
+
+static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
+{
+  PetscReal         critical[NM_MAX_RADII], extrapolated;
+  NMThresholdStatus status[NM_MAX_RADII];
   const PetscReal analytic = NMThresholdAnalytic(params, opt->param, opt->range);
   PetscMPIInt     rank;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  *converged = PETSC_TRUE;
   for (PetscInt k = 0; k < opt->nradii; k++) {
-    NMParams  p = *params;
-    PetscBool found;
+    NMParams p = *params;
     p.core_radius = opt->radii[k];
-    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &found));
+    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &status[k]));
+    if (status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
     if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
   }
-  extrapolated = extrapolate(opt->radii, critical, opt->nradii);
+  extrapolated = *converged ? extrapolate(opt->radii, critical, opt->nradii) : NAN; /* from every radius or none */
   if (opt->format == NM_SUMMARY_JSON) {
     NMJson js;
     if (rank) PetscFunctionReturn(PETSC_SUCCESS);
     nm_json_begin(&js, PETSC_STDOUT);
     nm_json_string(&js, "command", "threshold");
     nm_json_string(&js, "parameter", NMParamNames[opt->param]);
+    nm_json_bool(&js, "converged", *converged);
+    nm_json_string(&js, "status", NMThresholdStatuses[status[0]]);
     nm_json_real(&js, "critical_value", critical[0]);
     nm_json_real(&js, "analytic_value", analytic);
     nm_json_int(&js, "n", (long)params->n);
@@ -101,6 +121,7 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
         nm_json_open(&js, NULL, '{');
         nm_json_real(&js, "core_radius", opt->radii[k]);
         nm_json_real(&js, "critical_value", critical[k]);
+        nm_json_string(&js, "status", NMThresholdStatuses[status[k]]);
         nm_json_close(&js, '}');
       }
       nm_json_close(&js, ']');
@@ -113,10 +134,11 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
   PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase, NMGridTypes[params->grid], params->n));
   PetscCall(PetscPrintf(comm, "  core_radius   critical %-12s\n", NMParamNames[opt->param]));
   for (PetscInt k = 0; k < opt->nradii; k++) {
-    if (PetscIsInfOrNanReal(critical[k])) PetscCall(PetscPrintf(comm, "  %-12.3g  never unstable in this range\n", (double)opt->radii[k]));
+    if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %s\n", (double)opt->radii[k], status_phrase(status[k])));
     else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f\n", (double)opt->radii[k], (double)critical[k]));
   }
-  if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
+  if (opt->nradii > 1 && *converged) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
+  else if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  not extrapolated to Delta -> 0: some core radius has no critical value\n"));
   if (PetscIsInfOrNanReal(analytic)) PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): no crossing in this range\n"));
   else PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): %.10f\n", (double)analytic));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -143,7 +165,7 @@ static PetscErrorCode parse_scan(MPI_Comm comm, const char *spec, NMParamName *p
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
+static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
 {
   NMParamName param = NM_PARAM_K1;
   PetscReal   from = 0, to = 0, *lambda;
@@ -154,17 +176,20 @@ static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMTh
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(parse_scan(comm, opt->scan, &param, &from, &to, &count));
   PetscCall(PetscMalloc1(count, &lambda));
+  *converged = PETSC_TRUE;
   for (PetscInt k = 0; k < count; k++) {
     NMParams p = *params;
     PetscCall(NMParamsSetValue(&p, param, from + (to - from) * k / (count - 1)));
     PetscCall(NMParamsValidate(&p));
     PetscCall(NMFlatShapeEigenvalue(comm, &p, &lambda[k]));
+    if (PetscIsNanReal(lambda[k])) *converged = PETSC_FALSE; /* the eigen-solve did not converge */
   }
   if (opt->format == NM_SUMMARY_JSON && rank == 0) {
     NMJson js;
     nm_json_begin(&js, PETSC_STDOUT);
     nm_json_string(&js, "command", "threshold");
     nm_json_string(&js, "scan", NMParamNames[param]);
+    nm_json_bool(&js, "converged", *converged);
     nm_json_open(&js, "values", '[');
     for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, from + (to - from) * k / (count - 1));
     nm_json_close(&js, ']');
@@ -177,7 +202,11 @@ static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMTh
     nm_json_end(&js);
   } else if (opt->format == NM_SUMMARY_HUMAN) {
     PetscCall(PetscPrintf(comm, "# %-14s lambda_min_shape (flat state, psi = %g)\n", NMParamNames[param], (double)params->phase));
-    for (PetscInt k = 0; k < count; k++) PetscCall(PetscPrintf(comm, "  %-14.8g %+.10e\n", (double)(from + (to - from) * k / (count - 1)), (double)lambda[k]));
+    for (PetscInt k = 0; k < count; k++) {
+      const double value = (double)(from + (to - from) * k / (count - 1));
+      if (PetscIsNanReal(lambda[k])) PetscCall(PetscPrintf(comm, "  %-14.8g NOT CONVERGED (eigen-solve)\n", value));
+      else PetscCall(PetscPrintf(comm, "  %-14.8g %+.10e\n", value, (double)lambda[k]));
+    }
   }
   PetscCall(PetscFree(lambda));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -190,7 +219,7 @@ PetscErrorCode NMCommandThreshold(MPI_Comm comm)
 {
   NMParams           params;
   NMThresholdOptions opt;
-  PetscBool          help;
+  PetscBool          help, converged = PETSC_FALSE;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
@@ -198,7 +227,8 @@ PetscErrorCode NMCommandThreshold(MPI_Comm comm)
   PetscCall(threshold_options(comm, &params, &opt));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) PetscFunctionReturn(PETSC_SUCCESS);
-  if (opt.do_scan) PetscCall(run_scan(comm, &params, &opt));
-  else PetscCall(run_threshold(comm, &params, &opt));
+  if (opt.do_scan) PetscCall(run_scan(comm, &params, &opt, &converged));
+  else PetscCall(run_threshold(comm, &params, &opt, &converged));
+  PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: %s (see the report)", opt.do_scan ? "an eigen-solve of the scan did not converge" : "a critical value was not found");
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -274,6 +274,10 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
     PetscCall(PetscViewerHDF5PopGroup(viewer));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "nconv", PETSC_INT, &nconv));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "verdict", PETSC_STRING, NMVerdicts[spec->verdict]));
+    {
+      const PetscInt converged = spec->converged;
+      PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "converged", PETSC_INT, &converged));
+    }
     PetscCall(write_real_attr(viewer, "/stability", "lambda_min", spec->lambda_min));
     PetscCall(write_real_attr(viewer, "/stability", "coupling_norm", spec->coupling_norm));
   }

@@ -6,7 +6,7 @@
 #include "nemamorph/private/stability.h"
 
 const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
-const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "NMVerdict", "NM_", NULL};
+const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "NMVerdict", "NM_", NULL};
 
 static PetscLogEvent NM_EVENT_EIGEN;
 
@@ -248,29 +248,74 @@ static PetscReal pairs_min(const NMPairs *p)
   return m;
 }
 
-/* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
-   Sylvester count that nothing lies below the lowest found; if something does, move
-   the target down and solve again. */
+/* A lower bound of the eigenvalues of (A, B), B diagonal positive: Gershgorin's
+   discs of B^-1 A (similar to the symmetric B^-1/2 A B^-1/2, so its eigenvalues are
+   real), min_i (a_ii - sum_j!=i |a_ij|) / b_ii. Collective. */
+static PetscErrorCode gershgorin_lower_bound(Mat A, Mat B, PetscReal *bound)
+{
+  PetscInt  start, end;
+  PetscReal local = PETSC_MAX_REAL;
+  Vec       b;
+
+  PetscFunctionBeginUser;
+  PetscCall(MatCreateVecs(B, &b, NULL));
+  PetscCall(MatGetDiagonal(B, b));
+  PetscCall(MatGetOwnershipRange(A, &start, &end));
+  {
+    const PetscScalar *bd;
+    PetscCall(VecGetArrayRead(b, &bd));
+    for (PetscInt i = start; i < end; i++) {
+      PetscInt           ncols;
+      const PetscInt    *cols;
+      const PetscScalar *vals;
+      PetscReal          diag = 0.0, off = 0.0;
+      PetscCall(MatGetRow(A, i, &ncols, &cols, &vals));
+      for (PetscInt k = 0; k < ncols; k++) {
+        if (cols[k] == i) diag = PetscRealPart(vals[k]);
+        else off += PetscAbsScalar(vals[k]);
+      }
+      PetscCall(MatRestoreRow(A, i, &ncols, &cols, &vals));
+      local = PetscMin(local, (diag - off) / PetscRealPart(bd[i - start]));
+    }
+    PetscCall(VecRestoreArrayRead(b, &bd));
+  }
+  PetscCall(VecDestroy(&b));
+  PetscCall(MPIU_Allreduce(&local, bound, 1, MPIU_REAL, MPIU_MIN, PetscObjectComm((PetscObject)A)));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The default first target: below zero, so that a pencil that is singular (at a
    threshold) is never factored at its zero eigenvalue. */
 #define NM_DEFAULT_TARGET -1.0
+/* Solves per block before the eigenvalues are reported as missed. */
+#define NM_MAX_TARGETS 8
 
+/* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
+   Sylvester count that nothing lies below the lowest found. If something does, solve
+   again from a target below the whole spectrum (Gershgorin), then further down.
+   On return *below is the count of eigenvalues missed below the lowest found (0 when
+   none) and pairs->nconv may be 0 (SLEPc converged no pair): the caller reports
+   either as a spectrum that did not converge. */
 static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
 {
   PetscReal target = NM_DEFAULT_TARGET;
 
   PetscFunctionBeginUser;
+  *below = 0;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
-  for (PetscInt attempt = 0; attempt < 8; attempt++) {
+  for (PetscInt attempt = 0; attempt < NM_MAX_TARGETS; attempt++) {
     PetscCall(eps_solve(A, B, nev, target, pairs));
-    PetscCheck(pairs->nconv > 0, PetscObjectComm((PetscObject)A), PETSC_ERR_CONV_FAILED, "SLEPc found no converged eigenpair (target %g); try -eps_ncv or -eps_max_it", (double)target);
+    if (pairs->nconv == 0) PetscFunctionReturn(PETSC_SUCCESS);
     const PetscReal lowest = pairs_min(pairs);
     PetscCall(NMPencilCountBelow(A, B, lowest - 1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), below));
-    if (*below == 0) PetscFunctionReturn(PETSC_SUCCESS);
-    target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
+    if (*below == 0 || attempt == NM_MAX_TARGETS - 1) PetscFunctionReturn(PETSC_SUCCESS);
+    if (attempt == 0) {
+      PetscReal bound;
+      PetscCall(gershgorin_lower_bound(A, B, &bound));
+      target = bound - 1e-2 * PetscMax(1.0, PetscAbsReal(bound));
+    } else target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
     PetscCall(pairs_destroy(pairs));
   }
-  PetscCall(eps_solve(A, B, nev, target, pairs));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -327,6 +372,7 @@ static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, PetscInt nev, Pe
   PetscCall(restricted_pencil(prob->hessian, m, is, &A, &B));
   PetscCall(lowest_pairs(A, B, nev, &pairs, &below));
   spec->below_count += below;
+  if (pairs.nconv == 0) spec->failed_blocks++;
   PetscCall(append_pairs(prob, is, m, &pairs, block, spec));
   PetscCall(pairs_destroy(&pairs));
   PetscCall(MatDestroy(&A));
@@ -371,8 +417,12 @@ static PetscErrorCode finish_spectrum(NMSpectrum *spec, PetscInt nev)
     if (spec->blocks[k] == NM_BLOCK_SHAPE) spec->lambda_min_shape = spec->eigenvalues[k];
     if (spec->blocks[k] == NM_BLOCK_DIRECTOR) spec->lambda_min_director = spec->eigenvalues[k];
   }
-  if (spec->lambda_min > spec->marginal_tol) spec->verdict = NM_STABLE;
-  else if (spec->lambda_min < -spec->marginal_tol) spec->verdict = NM_UNSTABLE;
+  /* A converged negative eigenvalue makes the state unstable even when lower ones were
+     missed; anything else from a spectrum that did not converge decides nothing. */
+  spec->converged = (PetscBool)(spec->failed_blocks == 0 && spec->below_count == 0 && spec->nconv > 0);
+  if (spec->lambda_min < -spec->marginal_tol) spec->verdict = NM_UNSTABLE;
+  else if (!spec->converged) spec->verdict = NM_UNKNOWN;
+  else if (spec->lambda_min > spec->marginal_tol) spec->verdict = NM_STABLE;
   else spec->verdict = NM_MARGINAL;
   for (PetscInt k = nev; k < spec->nconv; k++) PetscCall(VecDestroy(&spec->modes[k]));
   spec->nconv = PetscMin(spec->nconv, nev);

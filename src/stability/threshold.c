@@ -40,7 +40,8 @@ PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
 
 /*
   NMFlatShapeEigenvalue - the lowest eigenvalue of the shape block of the Hessian at the
-  flat state phi = 0, psi = p->phase. Collective.
+  flat state phi = 0, psi = p->phase; NaN when the eigen-solve did not converge (no
+  eigenpair, or eigenvalues missed below the lowest found). Collective.
 */
 PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal *lambda)
 {
@@ -55,7 +56,7 @@ PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal
   PetscCall(NMFlatState(prob, p->phase, X));
   PetscCall(NMSpectrumCompute(prob, X, &opt, &spec));
   PetscCheck(spec.decoupled, comm, PETSC_ERR_PLIB, "The flat state's Hessian couples shape and director (norm %g): the reflection symmetry is broken", (double)spec.coupling_norm);
-  *lambda = spec.lambda_min_shape;
+  *lambda = spec.converged ? spec.lambda_min_shape : NAN;
   PetscCall(NMSpectrumDestroy(&spec));
   PetscCall(VecDestroy(&X));
   PetscCall(NMProblemDestroy(&prob));
@@ -73,27 +74,43 @@ static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, N
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+const char *const NMThresholdStatuses[] = {"converged", "no_crossing", "eigen_not_converged", "max_iterations", "NMThresholdStatus", "NM_THRESHOLD_", NULL};
+
+/* Brent iterations before the search is reported as not converged. */
+#define NM_THRESHOLD_MAX_IT 200
+
 /*
   NMThresholdFind - the value of parameter `which` in [range[0], range[1]] where the
-  flat state's lowest shape eigenvalue is zero, to `tol` (Brent's method). `found` is
-  false when the eigenvalue has the same sign at both ends. Collective.
+  flat state's lowest shape eigenvalue is zero, to `tol` (Brent's method). *status says
+  whether it was found: no_crossing when the eigenvalue has the same sign at both ends,
+  eigen_not_converged when an eigen-solve failed (the search stops there),
+  max_iterations when Brent did not meet tol; *critical is NaN unless converged.
+  Collective.
 */
-PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscReal *critical, PetscBool *found)
+PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status)
 {
   PetscReal a = range[0], b = range[1], fa, fb, c, fc, d, e;
 
   PetscFunctionBeginUser;
-  PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));
-  PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
-  *found    = (PetscBool)(fa * fb <= 0.0);
   *critical = NAN;
-  if (!*found) PetscFunctionReturn(PETSC_SUCCESS);
+  *status   = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
+  PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));
+  if (PetscIsNanReal(fa)) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+  if (PetscIsNanReal(fb)) PetscFunctionReturn(PETSC_SUCCESS);
+  *status = NM_THRESHOLD_NO_CROSSING;
+  if (fa * fb > 0.0) PetscFunctionReturn(PETSC_SUCCESS);
+  *status = NM_THRESHOLD_MAX_ITERATIONS;
   c = a, fc = fa, d = e = b - a;
-  for (PetscInt it = 0; it < 200; it++) {
+  for (PetscInt it = 0; it < NM_THRESHOLD_MAX_IT; it++) {
     if (fb * fc > 0.0) c = a, fc = fa, d = e = b - a;
     if (PetscAbsReal(fc) < PetscAbsReal(fb)) a = b, b = c, c = a, fa = fb, fb = fc, fc = fa;
     const PetscReal m = 0.5 * (c - b), t = 2.0 * PETSC_MACHINE_EPSILON * PetscAbsReal(b) + 0.5 * tol;
-    if (PetscAbsReal(m) <= t || fb == 0.0) break;
+    if (PetscAbsReal(m) <= t || fb == 0.0) {
+      *status   = NM_THRESHOLD_CONVERGED;
+      *critical = b;
+      break;
+    }
     if (PetscAbsReal(e) >= t && PetscAbsReal(fa) > PetscAbsReal(fb)) {
       PetscReal p, q, r, s = fb / fa;
       if (a == c) p = 2.0 * m * s, q = 1.0 - s;
@@ -106,8 +123,11 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
     a = b, fa = fb;
     b += PetscAbsReal(d) > t ? d : (m > 0 ? t : -t);
     PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+    if (PetscIsNanReal(fb)) {
+      *status = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
+      break;
+    }
   }
-  *critical = b;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
