@@ -48,6 +48,7 @@ target_link_libraries(test_label PRIVATE nemamorph)
 add_test(NAME label COMMAND test_label)
 set_tests_properties(label PROPERTIES LABELS "unit" TIMEOUT 60)
 add_subdirectory(sweep)
+add_subdirectory(stress)
 
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)

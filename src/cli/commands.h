@@ -10,4 +10,7 @@ PetscErrorCode NMCommandThreshold(MPI_Comm);
 PetscErrorCode NMCommandAnalytic(MPI_Comm);
 PetscErrorCode NMCommandSweep(MPI_Comm);
 
+int            NMCheckArguments(int, char **);
+PetscErrorCode NMCheckOptionValues(MPI_Comm);
+
 #endif

@@ -27,36 +27,48 @@ static PetscBool is_user_error(PetscErrorCode code)
   return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_NOT_CONVERGED || code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
 }
 
+/* PETSc's messages for a number that does not parse ("Input string abc has no numeric
+   value") and for an unknown type ("Unable to find requested Tao type bogus") do not say
+   which option carried the value: find the option whose value it is, as "Option -name: "
+   (empty when there is none or the message is another one). */
+static void option_with_value(const char *message, char *out, size_t size)
+{
+  static const char number[] = "Input string ";
+  const char       *value = NULL, *end = NULL;
+  char             *all = NULL, *save = NULL, *prev = NULL;
+
+  out[0] = '\0';
+  if (!strncmp(message, number, sizeof(number) - 1)) {
+    value = message + sizeof(number) - 1;
+    end   = strstr(value, " has no ");
+  } else if (strstr(message, " type ")) { /* "Unable to find requested Tao type X", "Unknown EPS type given: X" */
+    value = strrchr(message, ' ') + 1;
+    end   = value + strlen(value);
+  }
+  if (!value || !end || end <= value) return;
+  if (PetscOptionsGetAll(NULL, &all) || !all) return;
+  for (char *tok = strtok_r(all, " ", &save); tok; prev = tok, tok = strtok_r(NULL, " ", &save))
+    if (prev && prev[0] == '-' && strlen(tok) == (size_t)(end - value) && !strncmp(tok, value, (size_t)(end - value))) {
+      snprintf(out, size, "Option %s: ", prev);
+      break;
+    }
+  PetscFree(all);
+}
+
 static PetscErrorCode error_handler(MPI_Comm comm, int line, const char *func, const char *file, PetscErrorCode code, PetscErrorType type, const char *message, void *ctx)
 {
   PetscMPIInt rank = 0;
 
   if (user_error_reported) return code;
   if (type == PETSC_ERROR_INITIAL && is_user_error(code)) {
+    char option[256] = "";
     if (comm != MPI_COMM_NULL) MPI_Comm_rank(comm, &rank);
-    if (rank == 0) fprintf(stderr, "nemamorph: error: %s\n", message);
+    option_with_value(message, option, sizeof(option));
+    if (rank == 0) fprintf(stderr, "nemamorph: error: %s%s\n", option, message);
     user_error_reported = PETSC_TRUE;
     return code;
   }
   return PetscTraceBackErrorHandler(comm, line, func, file, code, type, message, ctx);
-}
-
-/* PETSc reads -options_file inside PetscInitialize, before a handler can be pushed:
-   check that every named options file is readable first, for a one-line message. */
-static int check_options_files(int argc, char **argv)
-{
-  for (int i = 1; i + 1 < argc; i++) {
-    if (strcmp(argv[i], "-options_file") != 0) continue;
-    struct stat st;
-    FILE       *fp = fopen(argv[i + 1], "r");
-    if (!fp || stat(argv[i + 1], &st) || !S_ISREG(st.st_mode)) {
-      fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s (%s)\n", argv[i + 1], fp ? "not a regular file" : strerror(errno));
-      if (fp) fclose(fp);
-      return 1;
-    }
-    fclose(fp);
-  }
-  return 0;
 }
 
 /* The command is the first argument when it is not an option. */
@@ -85,6 +97,7 @@ static PetscErrorCode run(int argc, char **argv)
   PetscCall(NMRegisterLogEvents());
   PetscCall(NMRegisterTaoTypes());
   PetscCall(NMStabilityInitialize());
+  PetscCall(NMCheckOptionValues(PETSC_COMM_WORLD));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help && !(argc > 1 && argv[1][0] != '-')) {
     /* "nemamorph -help": the options of every command (each lists them and returns) */
@@ -105,7 +118,7 @@ int main(int argc, char **argv)
 {
   PetscErrorCode code;
 
-  if (check_options_files(argc, argv)) return 1;
+  if (NMCheckArguments(argc, argv)) return 1;
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(error_handler, NULL));
   code = run(argc, argv);

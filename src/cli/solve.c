@@ -46,8 +46,10 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   if (opt.write_xdmf) PetscCall(NMOutputCheckWritable(comm, "-output_xdmf", opt.output_xdmf));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
-  if (help) PetscCall(NMSolveOptionsView(prob));
-  else {
+  /* read every solver option now (with -help: list them), so that a bad one, such as a
+     -polish_tao_type that is only used when a start stalls, stops the run before any work */
+  PetscCall(NMSolveOptionsView(prob));
+  if (!help) {
     PetscCall(NMSolveMultiStart(prob, &res));
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));

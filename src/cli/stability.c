@@ -59,8 +59,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help || which == NM_STABILITY_SOLVED) PetscCall(NMSolveOptionsView(prob)); /* every solver option read before any work */
   if (help) {
-    PetscCall(NMSolveOptionsView(prob));
     PetscCall(NMProblemDestroy(&prob));
     PetscFunctionReturn(PETSC_SUCCESS);
   }

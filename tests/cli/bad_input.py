@@ -5,10 +5,21 @@ exactly one line on stderr that names the offending option (no PETSc traceback),
 and leave no file behind: neither the -output file nor a "*.tmp-*" file, nor anything
 else, in a fresh output directory.
 
+Garbage of every kind (the issue's item 3): 1e308 and -1e308 where illegal, 10 kB
+option values and names (on the command line and in options files), options files with
+binary bytes, an unterminated quote, a line without a leading dash, a byte-order mark
+and a missing value at the end, a missing value for every nemamorph option that takes
+one and an unknown value for every nemamorph enum option (both found in `-help`), TAO
+tolerances PETSc would take silently (nan, inf, negative), unknown PETSc types.
+Repeated options: PETSc keeps the last one, options files expanded in place; a bad
+last value is an error, a bad value overridden by a good later one is not (those runs
+must succeed and use the last value).
+
 Usage: bad_input.py NM_EXE [MPIEXEC]
 With MPIEXEC, a few cases are repeated on 2 ranks; there mpiexec adds its own
 banner, so only the lines of the program (nemamorph/PETSc) are counted.
 """
+import json
 import os
 import re
 import sys
@@ -70,6 +81,33 @@ def run_case(chk, label, before, after, needles, output=None, prepare=None, laun
         if not os.path.dirname(out).startswith(d):
             chk.check(not os.path.exists(out), tag + "%s must not exist" % out)
             chk.check(not os.path.exists(os.path.dirname(out)), tag + "%s must not have been created" % os.path.dirname(out))
+
+
+def help_options(command):
+    """nemamorph's own options in `nemamorph COMMAND -help` (their manual-page field is
+    empty, "()"; PETSc's own options name a function there): (value options, enum options).
+    A flag prints as "-name: <FALSE ...>", a value option as "-name <...>"."""
+    rc, so, se = run([EXE, command, "-help"])
+    values, enums = set(), set()
+    for line in (so + se).splitlines():
+        m = re.match(r"\s+(-[A-Za-z_0-9]+)(:?) .*\(\)\s*$", line)
+        if not m or "tao_" in m.group(1) or m.group(1) == "-malloc_view":
+            continue
+        if not m.group(2):
+            values.add(m.group(1))
+        if "(choose one of)" in line:
+            enums.add(m.group(1))
+    return sorted(values), sorted(enums)
+
+
+def run_good(chk, label, after, key, want):
+    """A repeated option whose last value is good: exit 0 and the last value is used."""
+    rc, so, se = run([EXE] + BASE + ["-summary_format", "json"] + after)
+    tag = "[%s] " % label
+    if not chk.check(rc == 0, tag + "exit 0 (the last value wins), got %d: %r" % (rc, se[-300:])):
+        return
+    got = json.loads(so)["parameters"].get(key) if key in json.loads(so)["parameters"] else json.loads(so).get(key)
+    chk.check(got == want, tag + "%s is the last value given, %r (got %r)" % (key, want, got))
 
 
 def main():
@@ -148,6 +186,112 @@ def main():
 
         one_case(chk, "existing output kept", [], ["-kB", "-1"], ["-kB"], prepare=existing)
 
+        # 1e308 and -1e308 where they are illegal (finite, so only the range check stops them)
+        huge = [
+            ("kB -1e308", [], ["-kB", "-1e308"], ["-kB"]),
+            ("sigma -1e308", [], ["-sigma", "-1e308"], ["-sigma"]),
+            ("k2 -1e308", [], ["-k2", "-1e308"], ["-k2"]),
+            ("k -1e308", [], ["-k", "-1e308"], ["-k"]),
+            ("core_radius 1e308", [], ["-core_radius", "1e308"], ["-core_radius"]),
+            ("core_radius -1e308", [], ["-core_radius", "-1e308"], ["-core_radius"]),
+            ("n 1e308", [], ["-n", "1e308"], ["-n"]),
+            ("gauge_margin 1e308", [], ["-gauge_margin", "1e308"], ["-gauge_margin"]),
+            ("slope 1e308", [], ["-bc_slope", "clamped", "-slope", "1e308"], ["-slope"]),
+            ("slope -1e308", [], ["-bc_slope", "clamped", "-slope", "-1e308"], ["-slope"]),
+            ("phase 1e308", [], ["-phase_mode", "prescribed", "-phase", "1e308"], ["-phase"]),
+            ("phase_edge -1e308", [], ["-bc_phase", "fixed", "-phase_edge", "-1e308"], ["-phase_edge"]),
+            ("start_amplitude 1e308", [], ["-start_amplitude", "1e308"], ["-start_amplitude"]),
+            ("start_phases -1e308", [], ["-start_phases", "-1e308"], ["-start_phases"]),
+            ("tao_gatol -1e308", [], ["-tao_gatol", "-1e308"], ["-tao_gatol"]),
+            ("tao_max_it 1e308", [], ["-tao_max_it", "1e308"], ["-tao_max_it"]),
+            ("stability_marginal_tol -1e308", ["stability"], ["-stability_marginal_tol", "-1e308"], ["-stability_marginal_tol"]),
+            ("stability_nev 1e308", ["stability"], ["-stability_nev", "1e308"], ["-stability_nev"]),
+            ("threshold_tol -1e308", ["threshold"], ["-threshold_tol", "-1e308"], ["-threshold_tol"]),
+            ("threshold_core_radii 1e308", ["threshold"], ["-threshold_core_radii", "1e308"], ["-threshold_core_radii"]),
+            ("threshold_range -1e308,-1e307", ["threshold"], ["-threshold_param", "kB", "-threshold_range", "-1e308,-1e307"], ["-kB"]),
+        ]
+        # TAO takes these silently: a negative tolerance is ignored, inf makes every
+        # start converge at once, nan none; a negative limit means no iteration
+        tao = [
+            ("tao_gatol nan", [], ["-tao_gatol", "nan"], ["-tao_gatol"]),
+            ("tao_gatol inf", [], ["-tao_gatol", "inf"], ["-tao_gatol"]),
+            ("tao_grtol -1", [], ["-tao_grtol", "-1"], ["-tao_grtol"]),
+            ("polish_tao_gatol inf", [], ["-polish_tao_gatol", "inf"], ["-polish_tao_gatol"]),
+            ("tao_max_it -5", [], ["-tao_max_it", "-5"], ["-tao_max_it"]),
+            ("tao_max_it abc", [], ["-tao_max_it", "abc"], ["-tao_max_it"]),
+            ("tao_type bogus", [], ["-tao_type", "bogus"], ["-tao_type", "bogus"]),
+            # the polish TAO is only built when a start stalls: it must still be checked first
+            ("polish_tao_type bogus", [], ["-polish_tao_type", "bogus"], ["-polish_tao_type", "bogus"]),
+            ("tao_ls_type bogus", [], ["-tao_ls_type", "bogus"], ["-tao_ls_type", "bogus"]),
+            ("eps_type bogus", ["stability"], ["-eps_type", "bogus"], ["-eps_type", "bogus"]),
+            ("st_type bogus", ["stability"], ["-st_type", "bogus"], ["-st_type", "bogus"]),
+            ("eps_ncv abc", ["stability"], ["-eps_ncv", "abc"], ["-eps_ncv", "abc"]),
+            ("polish_tao_type bogus, stability solved", ["stability"], ["-stability_state", "solved", "-polish_tao_type", "bogus"], ["-polish_tao_type"]),
+        ]
+        # very long strings: PETSc's buffers hold 4095 characters and would cut a path
+        # short silently; no option name is longer than 255
+        long_value, long_name = "x" * 10000, "-" + "a" * 10000
+        longs = [
+            ("10 kB -output value", [], [], ["4095"], lambda d: os.path.join(d, long_value)),
+            ("10 kB number", [], ["-kB", "0." + "1" * 10000], ["10002", "4095"], None),
+            ("10 kB option name", [], [long_name, "1"], ["10001", "255"], None),
+            ("300-digit number with a letter", [], ["-kB", "0." + "1" * 300 + "x"], ["-kB"], None),
+        ]
+        # repeated options, bad last: the last value is the one used, and it is bad
+        repeated = [
+            ("kB good then bad", [], ["-kB", "0.2", "-kB", "-1"], ["-kB"]),
+            ("grid good then bad", [], ["-grid", "log", "-grid", "bogus"], ["-grid"]),
+            ("tao_type good then bad", [], ["-tao_type", "bnls", "-tao_type", "bogus"], ["-tao_type"]),
+        ]
+        for label, before, after, needles in huge + tao + repeated:
+            one_case(chk, label, before, after, needles)
+        for label, before, after, needles, output in longs:
+            one_case(chk, label, before, after, needles, output=output)
+
+        # options files with garbage lines; each file starts with a good line
+        def opts_file(name, content):
+            path = os.path.join(od, name)
+            with open(path, "wb") as fp:
+                fp.write(content)
+            return path
+
+        files = [
+            ("binary bytes", b"-kB 0.2\n\x00\xff\xfe\x01binary\n", ["line 2", "0x00"]),
+            ("bytes that are not UTF-8", b"-kB 0.2\n-sigma \xff\xfe\n", ["line 2"]),
+            ("unterminated quote", b"-kB 0.2\n-output \"unterminated.h5\n", ["line 2", "quote"]),
+            ("line without a leading dash", b"-kB 0.2\nkB 0.3\n", ["line 2", "kB"]),
+            ("byte-order mark", b"\xef\xbb\xbf-kB 0.2\n", ["line 1"]),
+            ("missing number at end of file", b"-kB 0.2\n-sigma", ["-sigma"]),
+            ("missing enum value at end of file", b"-kB 0.2\n-grid", ["-grid"]),
+            ("missing file name at end of file", b"-kB 0.2\n-output", ["-output"]),
+            ("10 kB value in a file", b"-kB 0.2\n-output " + long_value.encode() + b"\n", ["line 2", "10000"]),
+            ("10 kB name in a file", b"-kB 0.2\n" + long_name.encode() + b" 1\n", ["line 2", "10001"]),
+        ]
+        for k, (label, content, needles) in enumerate(files):
+            path = opts_file("garbage%d.opts" % k, content)
+            one_case(chk, "options file: " + label, [], ["-options_file", path], needles)
+        one_case(chk, "options file: nested garbage", [], ["-options_file", opts_file("outer.opts", b"-options_file " + os.path.join(od, "garbage0.opts").encode() + b"\n")], ["garbage0.opts", "line 2"])
+        # a bad value in a file, then a good one on the command line after it: the good wins (below);
+        # a good one on the command line, then the file: the file's bad value wins
+        one_case(chk, "good kB, then a file with a bad kB", [], ["-kB", "0.2", "-options_file", bad_opts], ["-kB"])
+
+        # a missing value for every value option, an unknown value for every enum: each
+        # option once, under the first command whose -help lists it
+        seen = set()
+        for command in ["solve", "stability", "threshold", "sweep", "analytic"]:
+            values, enums = help_options(command)
+            chk.check(len(values) >= 15 and "-grid" in enums, "%s -help lists nemamorph's options (%d value options, %d enums)" % (command, len(values), len(enums)))
+            before = [] if command == "solve" else [command]
+            if command == "sweep":  # should a case slip through, its file goes where it is seen
+                before += ["-sweep_output", os.path.join(od, "sweep_never_written.h5")]
+            for opt in values:
+                if opt not in seen:
+                    one_case(chk, "%s: %s without a value" % (command, opt), before, [opt], [opt])
+            for opt in enums:
+                if opt not in seen:
+                    one_case(chk, "%s: %s unknown value" % (command, opt), before, [opt, "no_such_value"], [opt])
+            seen.update(values)
+
         if MPIEXEC:
             launcher = mpi_argv(MPIEXEC, 2, EXE)
             one_case(chk, "2 ranks: kB negative", [], ["-kB", "-1"], ["-kB"], launcher=launcher)
@@ -159,6 +303,12 @@ def main():
         with ThreadPoolExecutor(max_workers=3) as pool:
             for fut in [pool.submit(run_case, *a, **k) for a, k in jobs]:
                 fut.result()
+
+        # repeated options whose last value is good: PETSc uses the last one
+        run_good(chk, "kB bad then good", ["-kB", "-1", "-kB", "0.2"], "kB", 0.2)
+        run_good(chk, "grid bad then good", ["-grid", "bogus", "-grid", "uniform"], "grid", "uniform")
+        run_good(chk, "a file with a bad kB, then a good kB", ["-options_file", bad_opts, "-kB", "0.2"], "kB", 0.2)
+        run_good(chk, "comments, blank lines and CRLF in an options file", ["-options_file", opts_file("comments.opts", b"# a comment\n\n-kB 0.3 # trailing comment\r\n")], "kB", 0.3)
     chk.finish()
 
 

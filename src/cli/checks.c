@@ -1,0 +1,207 @@
+/* Checks of the raw command line and options files (before PetscInitialize reads
+   them) and of option values PETSc would accept silently (docs/robustness.md). */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+#include "commands.h"
+
+/* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
+#define NM_MAX_VALUE_LEN (PETSC_MAX_PATH_LEN - 1)
+#define NM_MAX_NAME_LEN  255
+/* Depth of -options_file lines inside options files. */
+#define NM_MAX_FILE_DEPTH 8
+
+/* An option name: '-' followed by a letter or '_' (a value such as -1e308 starts with a digit or '.'). */
+static int is_option_name(const char *s)
+{
+  return s[0] == '-' && ((s[1] >= 'a' && s[1] <= 'z') || (s[1] >= 'A' && s[1] <= 'Z') || s[1] == '_');
+}
+
+static int check_token(const char *where, const char *tok, size_t len)
+{
+  if (is_option_name(tok) && len > NM_MAX_NAME_LEN) {
+    fprintf(stderr, "nemamorph: error: %s: an option name of %zu characters (\"%.20s...\") is not an option of nemamorph or PETSc (at most %d)\n", where, len, tok, NM_MAX_NAME_LEN);
+    return 1;
+  }
+  if (len > NM_MAX_VALUE_LEN) {
+    fprintf(stderr, "nemamorph: error: %s: a value of %zu characters (\"%.20s...\") is longer than the %d that PETSc's buffers hold\n", where, len, tok, NM_MAX_VALUE_LEN);
+    return 1;
+  }
+  return 0;
+}
+
+/* Length of the UTF-8 sequence at s (at most n bytes), 0 when it is not valid UTF-8. */
+static size_t utf8_length(const unsigned char *s, size_t n)
+{
+  size_t len;
+  if (s[0] < 0x80) return 1;
+  if (s[0] >= 0xc2 && s[0] <= 0xdf) len = 2;
+  else if (s[0] >= 0xe0 && s[0] <= 0xef) len = 3;
+  else if (s[0] >= 0xf0 && s[0] <= 0xf4) len = 4;
+  else return 0;
+  if (len > n) return 0;
+  for (size_t k = 1; k < len; k++)
+    if ((s[k] & 0xc0) != 0x80) return 0;
+  return len;
+}
+
+static int check_file(const char *path, int depth);
+
+/* One line of an options file, as PETSc reads it: text from '#' on is a comment; the
+   first token must be an option (or PETSc's "alias"); quotes must pair up. */
+static int check_line(const char *path, int lineno, char *line, size_t len, int depth)
+{
+  char   where[PETSC_MAX_PATH_LEN + 64];
+  size_t quotes = 0;
+
+  snprintf(where, sizeof(where), "Option -options_file %s, line %d", path, lineno);
+  for (size_t k = 0; k < len;) {
+    const unsigned char c = (unsigned char)line[k];
+    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+      fprintf(stderr, "nemamorph: error: %s: control byte 0x%02x: not a text file\n", where, c);
+      return 1;
+    }
+    const size_t u = utf8_length((const unsigned char *)line + k, len - k);
+    if (!u) {
+      fprintf(stderr, "nemamorph: error: %s: byte 0x%02x is not UTF-8 text: not a text file\n", where, c);
+      return 1;
+    }
+    k += u;
+  }
+  if (lineno == 1 && len >= 3 && !memcmp(line, "\xef\xbb\xbf", 3)) {
+    fprintf(stderr, "nemamorph: error: %s: the file starts with a UTF-8 byte-order mark, which PETSc reads as part of the first option: save it without one\n", where);
+    return 1;
+  }
+  line[len] = '\0';
+  char *hash = strchr(line, '#');
+  if (hash) *hash = '\0';
+  for (char *p = line; *p; p++) quotes += (*p == '"');
+  if (quotes % 2) {
+    fprintf(stderr, "nemamorph: error: %s: unterminated quote (\")\n", where);
+    return 1;
+  }
+  char *save = NULL, *first = strtok_r(line, " \t\r", &save);
+  if (!first) return 0;
+  if (first[0] != '-' && strcasecmp(first, "alias") != 0) {
+    fprintf(stderr, "nemamorph: error: %s: \"%.40s\" is not an option: every line starts with -name (or is a # comment)\n", where, first);
+    return 1;
+  }
+  for (char *tok = first; tok; tok = strtok_r(NULL, " \t\r", &save)) {
+    if (check_token(where, tok, strlen(tok))) return 1;
+    if (!strcmp(tok, "-options_file")) {
+      char *nested = strtok_r(NULL, " \t\r", &save);
+      if (nested && check_file(nested, depth + 1)) return 1;
+    }
+  }
+  return 0;
+}
+
+static int check_file(const char *path, int depth)
+{
+  struct stat st;
+  FILE       *fp;
+  char       *text;
+  size_t      size;
+  int         lineno = 0, bad = 0;
+
+  if (depth > NM_MAX_FILE_DEPTH) {
+    fprintf(stderr, "nemamorph: error: Option -options_file %s: options files nested deeper than %d (a file that includes itself?)\n", path, NM_MAX_FILE_DEPTH);
+    return 1;
+  }
+  fp = fopen(path, "rb");
+  if (!fp || stat(path, &st) || !S_ISREG(st.st_mode)) {
+    fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s (%s)\n", path, fp ? "not a regular file" : strerror(errno));
+    if (fp) fclose(fp);
+    return 1;
+  }
+  size = (size_t)st.st_size;
+  text = (char *)malloc(size + 1);
+  if (!text || fread(text, 1, size, fp) != size) {
+    fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s\n", path);
+    free(text);
+    fclose(fp);
+    return 1;
+  }
+  fclose(fp);
+  for (size_t start = 0; start < size && !bad;) {
+    const char  *nl  = memchr(text + start, '\n', size - start);
+    const size_t end = nl ? (size_t)(nl - text) : size;
+    bad   = check_line(path, ++lineno, text + start, end - start, depth);
+    start = end + 1;
+  }
+  free(text);
+  return bad;
+}
+
+/*
+  NMCheckArguments - before PetscInitialize: every option name and value on the command
+  line within PETSc's buffers, every -options_file a readable text file of option
+  lines. Prints one line and returns 1 on the first problem.
+*/
+int NMCheckArguments(int argc, char **argv)
+{
+  for (int i = 1; i < argc; i++) {
+    char where[64];
+    snprintf(where, sizeof(where), "Argument %d", i);
+    if (check_token(where, argv[i], strlen(argv[i]))) return 1;
+  }
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "-options_file") != 0) continue;
+    if (i + 1 >= argc) {
+      fprintf(stderr, "nemamorph: error: Option -options_file needs a file name\n");
+      return 1;
+    }
+    if (check_file(argv[i + 1], 1)) return 1;
+  }
+  return 0;
+}
+
+/* Options that take a value; PETSc ignores them silently when it is missing. */
+static const char *const value_options[] = {"-grid", "-bc_slope", "-bc_phase", "-phase_mode", "-summary_format", "-starts", "-start_phases", "-start_amplitude", "-output", "-output_xdmf", "-stability_state", "-stability_nev", "-stability_marginal_tol", "-threshold_param", "-threshold_range", "-threshold_tol", "-threshold_core_radii", "-threshold_scan", "-sweep_space", "-sweep_param", "-sweep_param2", "-sweep_range", "-sweep_range2", "-sweep_points", "-sweep_points2", "-sweep_step", "-sweep_sum", "-sweep_segment", "-sweep_starts", "-sweep_output", "-sweep_journal", "-tao_type", "-polish_tao_type", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_steps", "-tao_nmanneal_amplitude", "-tao_nmanneal_seed", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
+
+/* TAO's tolerances and limits, for the solves and their Newton polish: PETSc ignores a
+   negative tolerance, takes nan and inf as given (inf: every start "converges" at once;
+   nan: none ever does) and a negative limit as no iteration. */
+static const char *const tao_real_options[] = {"-tao_gatol", "-tao_grtol", "-tao_gttol", "-polish_tao_gatol", "-polish_tao_grtol", "-polish_tao_gttol", NULL};
+static const char *const tao_int_options[]  = {"-tao_max_it", "-tao_max_funcs", "-polish_tao_max_it", "-polish_tao_max_funcs", NULL};
+
+/* nemamorph's numbers outside the scene (the scene's are checked by NMParamsSetFromOptions):
+   PETSc's message for "-stability_nev abc" does not name the option. */
+static const char *const real_options[]    = {"-start_amplitude", "-stability_marginal_tol", "-threshold_tol", "-sweep_step", "-sweep_sum", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_amplitude", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
+static const char *const integer_options[] = {"-stability_nev", "-sweep_points", "-sweep_points2", "-sweep_segment", "-tao_nmanneal_steps", "-tao_nmanneal_seed", NULL};
+
+/*
+  NMCheckOptionValues - after PetscInitialize: every option of value_options[] that is
+  given has a value, the numbers of nemamorph and TAO parse (a message naming the
+  option), and TAO's tolerances and limits are finite and >= 0.
+*/
+PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
+{
+  PetscFunctionBeginUser;
+  for (const char *const *name = value_options; *name; name++) {
+    char      value[8];
+    PetscBool set;
+    PetscCall(PetscOptionsGetString(NULL, NULL, *name, value, sizeof(value), &set));
+    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", *name);
+  }
+  PetscCall(NMOptionsCheckNumbers(comm, real_options, PETSC_FALSE));
+  PetscCall(NMOptionsCheckNumbers(comm, integer_options, PETSC_TRUE));
+  PetscCall(NMOptionsCheckNumbers(comm, tao_real_options, PETSC_FALSE));
+  PetscCall(NMOptionsCheckNumbers(comm, tao_int_options, PETSC_TRUE));
+  for (const char *const *name = tao_real_options; *name; name++) {
+    PetscReal v;
+    PetscBool set;
+    PetscCall(PetscOptionsGetReal(NULL, NULL, *name, &v, &set));
+    PetscCheck(!set || (!PetscIsInfOrNanReal(v) && v >= 0.0), comm, PETSC_ERR_USER_INPUT, "Option %s must be a finite number >= 0 (got %g)", *name, (double)v);
+  }
+  for (const char *const *name = tao_int_options; *name; name++) {
+    PetscInt  v;
+    PetscBool set;
+    PetscCall(PetscOptionsGetInt(NULL, NULL, *name, &v, &set));
+    PetscCheck(!set || v >= 0, comm, PETSC_ERR_USER_INPUT, "Option %s must be >= 0 (got %" PetscInt_FMT ")", *name, v);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
