@@ -2,6 +2,32 @@ find_program(NM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(NM_MPIEXEC mpiexec REQUIRED)
 set(NM_EXE $<TARGET_FILE:nemamorph_exe>)
 
+# With -DNM_SANITIZE=ON the fast tests also carry the label `sanitize` (scripts/sanitize.sh
+# runs them): every test of these labels, i.e. all but the reference study and the plots.
+# ASan stops at the first error (halt_on_error, exit status non-zero) and UBSan is made
+# to do the same; leak detection is off (OpenMPI's initialization leaks are not ours;
+# scripts/memcheck.sh checks leaks with valgrind). Call at the end of each CMakeLists.txt
+# that adds tests (CMake 3.25 cannot set properties of another directory's tests).
+set(NM_SANITIZE_LABELS unit cli stress stability anneal sweep)
+function(nm_sanitize_tests)
+  if(NOT NM_SANITIZE)
+    return()
+  endif()
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_t IN LISTS _tests)
+    get_test_property(${_t} LABELS _labels)
+    foreach(_l IN LISTS NM_SANITIZE_LABELS)
+      if(_l IN_LIST _labels)
+        set_property(TEST ${_t} APPEND PROPERTY LABELS sanitize)
+        set_property(TEST ${_t} APPEND PROPERTY ENVIRONMENT
+          "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=0:exitcode=86"
+          "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=87")
+        break()
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
 add_executable(test_density test_density.c)
 target_include_directories(test_density PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_density PRIVATE nemamorph_model)
@@ -52,3 +78,4 @@ add_subdirectory(stress)
 
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
+nm_sanitize_tests()

@@ -30,3 +30,4 @@ endif()
 set_tests_properties(${_cli_tests} PROPERTIES LABELS "cli" TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # about 150 bad runs, three at a time
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 300)
+nm_sanitize_tests()

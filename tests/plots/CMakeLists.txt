@@ -13,3 +13,4 @@ add_test(NAME plots_xdmf COMMAND ${NM_PYTHON} ${_plots}/plot_xdmf.py ${NM_EXE})
 
 set_tests_properties(plots_headless plots_colors plots_xdmf PROPERTIES
   LABELS "plots" TIMEOUT 120 ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+nm_sanitize_tests()

@@ -97,13 +97,28 @@ def check_flat_disc(js, results):
     """k1 = k2 = k3 = 0: the energy is the integral of kB H^2 + sigma over the surface;
     H^2 >= 0 and the area is at least pi (its projection), so the flat disc, pi sigma,
     is the minimum. Discretely the flat energy is the exact cap pi sigma Delta^2 plus
-    the midpoint rule for 2 pi sigma int r^2 dt over the annulus, which is low by
-    h^2/6 relative (h = ln(1/Delta)/n; the integrand e^(2t) has e''/e = 4, 4/24)."""
-    h = math.log(1.0 / 0.01) / 200
-    want = math.pi * BASE["sigma"] * (0.01 ** 2 + (1 - 0.01 ** 2) * (1 - h * h / 6))
+    the midpoint rule for 2 pi sigma int e^(2t) dt over the annulus (t = ln r, cells of
+    width h = ln(1/Delta)/n): on one cell the rule gives h e^(2 t_mid) and the integral
+    e^(2 t_mid) sinh(h), so the rule is exactly h/sinh(h) times the integral."""
+    want = flat_tension_energy()
     got = js.get("energy")
-    ok = got is not None and abs(got - want) <= 1e-6 * want and js.get("state", "").startswith("flat")
-    return ok, "energy %s vs pi sigma (1 - h^2/6) = %.10g (1e-6); state %r" % (got, want, js.get("state"))
+    ok = got is not None and abs(got - want) <= 1e-12 * want and js.get("state", "").startswith("flat")
+    return ok, "energy %s vs pi sigma (Delta^2 + (1 - Delta^2) h/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
+
+
+def flat_tension_energy(delta=0.01, n=200):
+    h = math.log(1.0 / delta) / n
+    return math.pi * BASE["sigma"] * (delta ** 2 + (1 - delta ** 2) * h / math.sinh(h))
+
+
+def check_flat_vortex(js, results):
+    """The flat vortex (phi = 0, psi = pi/2): S = T = B2 = H = 0 and r B1 = 1, so per unit
+    t the density is k3 + sigma r^2 and the energy 2 pi k3 ln(1/Delta) (the midpoint rule
+    is exact for a constant) plus the tension part of check_flat_disc."""
+    want = 2 * math.pi * BASE["k3"] * math.log(100.0) + flat_tension_energy()
+    got = js.get("energy")
+    ok = got is not None and abs(got - want) <= 1e-12 * want and js.get("state") == "flat vortex"
+    return ok, "energy %s vs 2 pi k3 ln(1/Delta) + pi sigma (Delta^2 + (1 - Delta^2) h/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
 
 
 def check_scaled(base_id, factor, keys, same=()):
@@ -166,13 +181,22 @@ def matrix():
     S("s-base-newton", "solve", ONE_NEWTON, "converged", "the base scene from one start with Newton: the reference for the scaled rows", fast=True)
 
     # each modulus from 1e-8 to 1e8 times its base value, the others fixed
-    why_ratio_floor = ("a modulus 1e4-1e8 times the others makes the gradient's rounding error "
-                       "(about eps x modulus x n / h) larger than the absolute gatol 1e-9: "
-                       "the solve stops at that floor (TAO DIVERGED_USER: no decrease in 50 iterations) "
-                       "and says so; a tolerance scaled with the moduli converges (rows c-*-gatol)")
+    why_ratio = "one modulus 1e-8 to 1e8 times its base value: the ratios decide the answer (flat vortex when bending, tension or splay dominate)"
+    why_floor = ("the gradient's rounding error grows with the largest modulus (about eps x k3 x n/h): the answer's projected "
+                 "gradient floors above TAO's absolute gatol 1e-9, BLMVM and the Newton polish stop there (DIVERGED_USER: "
+                 "no decrease in 50 iterations) and the row says not converged; with gatol scaled to k3 it converges (c-k3-4e7-gatol)")
+    why_special = {
+        ("k1", 1e8): "k1 = 5e7: the flat vortex (k1 does not enter it) is found from 10 starts but its projected gradient floors "
+                     "at 3.8e-8 > 10 gatol (rounding of k1 cos^2 psi terms at psi = pi/2), so no minimum is converged; the psi = 0 "
+                     "starts converge to aster saddles (lambda_min -8.7e6), whose escapes BLMVM cannot finish (stiffness ratio 1e9). "
+                     "With gatol scaled to k1 the vortex converges (c-k1-5e7-gatol)",
+        ("k3", 1e4): why_floor + " (here 1.4e-9, just above gatol: like the large-n rows)",
+        ("k3", 1e8): why_floor,
+    }
     for name in ["kB", "sigma", "k1", "k2", "k3"]:
         for f in [1e-8, 1e-4, 1e4, 1e8]:
-            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], "converged|failed|saddle", why_ratio_floor)
+            special = why_special.get((name, f))
+            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], "failed|saddle" if special else "converged", special or why_ratio)
     # zeros
     S("s-kB0", "solve", ["-kB", "0"], "converged", "no bending: the Frank terms still bound the cone; the core cap has no bending cost")
     S("s-sigma0", "solve", ["-sigma", "0"], "converged", "no tension (SI Section 1.3 case): the cone of eq:32")
@@ -183,7 +207,7 @@ def matrix():
       "as s-kB0-sigma0, from one start: the aster cone's energy falls monotonically towards the wall", fast=True)
     S("s-frank0", "solve", ["-k1", "0", "-k2", "0", "-k3", "0"], "converged", "no Frank energy: the flat disc, pi sigma (every phase is a minimum)")
     S("s-frank0-newton", "solve", ["-k1", "0", "-k2", "0", "-k3", "0"] + ONE_NEWTON, "converged",
-      "no Frank energy: the flat disc, energy pi sigma (1 - h^2/6)", fast=True, check=check_flat_disc)
+      "no Frank energy: the flat disc, energy pi sigma (Delta^2 + (1 - Delta^2) h/sinh h)", fast=True, check=check_flat_disc)
     # core radius
     for d in ["1e-14", "1e-8", "0.1", "0.5"]:
         S("s-core-" + d, "solve", ["-core_radius", d], "converged", "the log grid gives every decade of r the same cells: any core radius is resolved")
@@ -227,9 +251,10 @@ def matrix():
       "every modulus x 1e-8 with gatol x 1e-8: energy x 1e-8", check=check_scaled("s-base-newton", 1e-8, ["energy"], ["apex_height"]))
     S("c-k3-4e7-newton", "solve", ["-k3", "4e7"] + ONE_NEWTON, "failed",
       "k3 = 1e8 x its base: the gradient's rounding floor (about eps k3 n/h, 1e-5 here) is above 1e-8", fast=True, check=check_floor)
-    S("c-k3-4e7-gatol", "solve", ["-k3", "4e7", "-tao_gatol", "1e-3"] + ONE_NEWTON, "converged", "the same with gatol scaled to k3 (1e-3): converged")
-    S("c-k1-5e7-gatol", "solve", ["-k1", "5e7", "-tao_gatol", "1e-1"], "converged|failed|saddle",
-      "k1 = 1e8 x its base with gatol 1e-1 (see docs/robustness.md)")
+    S("c-k3-4e7-gatol", "solve", ["-k3", "4e7", "-tao_gatol", "1e-3", "-polish_tao_gatol", "1e-3"] + ONE_NEWTON, "converged", "the same with gatol scaled to k3 (1e-3): converged")
+    S("c-k1-5e7-gatol", "solve", ["-k1", "5e7", "-tao_gatol", "1e-1", "-polish_tao_gatol", "1e-1"], "converged",
+      "k1 = 5e7 with both TAO tolerances scaled to k1: the flat vortex converges; the escapes from the aster saddles "
+      "stay failed starts (BLMVM does not cross a stiffness ratio of 1e9 in 10000 iterations)", check=check_flat_vortex)
     S("c-kB0-sigma0-slope1", "solve", ["-kB", "0", "-sigma", "0", "-bc_slope", "clamped", "-slope", "1"], "converged|gauge-limited",
       "no bending, no tension, clamped edge slope 1: the wall is still cheaper inside")
     S("c-frank0-uniform", "solve", ["-k1", "0", "-k2", "0", "-k3", "0", "-grid", "uniform"], "converged", "the flat disc on the uniform grid")

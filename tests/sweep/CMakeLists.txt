@@ -28,3 +28,4 @@ else()
 endif()
 
 set_tests_properties(${_sweep_tests} PROPERTIES LABELS "sweep" TIMEOUT 180 ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+nm_sanitize_tests()
