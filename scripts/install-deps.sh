@@ -3,8 +3,9 @@
 # Idempotent: a second run installs nothing and exits 0.
 set -euo pipefail
 
+# valgrind: scripts/memcheck.sh (docs/robustness.md)
 packages=(petsc-dev slepc-dev libhdf5-openmpi-dev pkg-config cmake make gcc
-  python3-h5py python3-matplotlib python3-numpy)
+  python3-h5py python3-matplotlib python3-numpy valgrind)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -32,9 +32,17 @@ run threshold threshold -n 30 -kB 0.1 -sigma 0 -k2 0 -k3 0
 run sweep sweep "${small[@]}" -sweep_param k1 -sweep_range 0.1,0.5 -sweep_points 3 -sweep_output sweep.h5 -sweep_quiet
 status=0
 /usr/bin/python3 "$root/scripts/memcheck_report.py" "$exe" solve.xml stability.xml threshold.xml sweep.xml || status=1
-echo "memcheck: PETSc -malloc_debug -malloc_dump on the solve"
-"$exe" solve "${small[@]}" -output dump.h5 -malloc_debug -malloc_dump > dump.out 2> dump.err || { tail -5 dump.err; status=1; }
-if [ -s dump.err ]; then echo "memcheck: -malloc_dump reports unfreed PETSc memory:"; head -20 dump.err; status=1; else echo "memcheck: -malloc_dump: nothing left allocated"; fi
+# PETSc 3.18 prints the -malloc_dump list ("[ 0] 16 bytes PetscStrallocpy() at ...") on
+# stdout at PetscFinalize: with a JSON summary every other stdout line is such an entry
+for cmd in solve stability; do
+  echo "memcheck: PETSc -malloc_debug -malloc_dump on the $cmd"
+  args=("${small[@]}")
+  [ $cmd = stability ] && args+=(-stability_state solved)
+  "$exe" $cmd "${args[@]}" -summary_format json -output dump.h5 -malloc_debug -malloc_dump > dump.out 2> dump.err || { tail -5 dump.err; status=1; }
+  if [ "$(grep -c '^\[ *[0-9]*\]' dump.out)" != 0 ]; then
+    echo "memcheck: -malloc_dump reports unfreed PETSc memory:"; grep '^\[' dump.out | head -20; status=1
+  else echo "memcheck: -malloc_dump: nothing left allocated"; fi
+done
 echo "memcheck.sh: $([ $status = 0 ] && echo clean || echo FAILED) in $(( $(date +%s) - start )) s"
 uptime
 exit $status

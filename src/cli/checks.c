@@ -2,6 +2,7 @@
    them) and of option values PETSc would accept silently (docs/robustness.md). */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>

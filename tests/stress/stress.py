@@ -182,16 +182,17 @@ def matrix():
 
     # each modulus from 1e-8 to 1e8 times its base value, the others fixed
     why_ratio = "one modulus 1e-8 to 1e8 times its base value: the ratios decide the answer (flat vortex when bending, tension or splay dominate)"
-    why_floor = ("the gradient's rounding error grows with the largest modulus (about eps x k3 x n/h): the answer's projected "
-                 "gradient floors above TAO's absolute gatol 1e-9, BLMVM and the Newton polish stop there (DIVERGED_USER: "
-                 "no decrease in 50 iterations) and the row says not converged; with gatol scaled to k3 it converges (c-k3-4e7-gatol)")
+    why_floor = ("the rounding of the state (eps per unknown) moves the gradient by the Hessian's scale, about eps k3 n/ln(1/Delta) "
+                 "per unknown, eps k3 n^1.5/ln(1/Delta) in norm: the answer's projected gradient floors above TAO's absolute gatol "
+                 "1e-9, BLMVM and the Newton polish stop there (DIVERGED_USER: no decrease in 50 iterations) and the row says not "
+                 "converged; with gatol scaled to k3 it converges (c-k3-4e7-gatol)")
     why_special = {
         ("k1", 1e8): "k1 = 5e7: the flat vortex (k1 does not enter it) is found from 10 starts but its projected gradient floors "
                      "at 3.8e-8 > 10 gatol (rounding of k1 cos^2 psi terms at psi = pi/2), so no minimum is converged; the psi = 0 "
                      "starts converge to aster saddles (lambda_min -8.7e6), whose escapes BLMVM cannot finish (stiffness ratio 1e9). "
                      "With gatol scaled to k1 the vortex converges (c-k1-5e7-gatol)",
-        ("k3", 1e4): why_floor + " (here 1.4e-9, just above gatol: like the large-n rows)",
-        ("k3", 1e8): why_floor,
+        ("k3", 1e4): why_floor + " (estimate 5e-10; just above gatol, like the large-n rows)",
+        ("k3", 1e8): why_floor + " (estimate 5e-6)",
     }
     for name in ["kB", "sigma", "k1", "k2", "k3"]:
         for f in [1e-8, 1e-4, 1e4, 1e8]:
@@ -227,9 +228,10 @@ def matrix():
     S("s-n4", "solve", ["-n", "4"], "converged", "the smallest legal grid: 5 nodes")
     S("s-n4-newton", "solve", ["-n", "4"] + ONE_NEWTON, "converged", "the smallest legal grid, Newton", fast=True)
     S("s-n10", "solve", ["-n", "10"], "converged", "a coarse grid")
-    why_large_n = ("at n >= 1e5 a converged Newton state floors at a projected gradient above 10 gatol = 1e-8 "
-                   "(the gradient's rounding grows with n): reported as failed (DIVERGED_USER) until the "
-                   "convergence test for large n changes (see docs/robustness.md)")
+    why_large_n = ("at n >= 1e5 the Newton state floors at a projected gradient above gatol = 1e-9 (the rounding of the state "
+                   "moves the gradient by about eps k n^1.5/ln(1/Delta) in norm: 8e-10 at n = 1e5, 2e-8 at 1e6): TAO never "
+                   "reports convergence, the start is failed (DIVERGED_USER) until the convergence test for large n changes "
+                   "(docs/robustness.md)")
     S("s-n1e4", "solve", ["-n", "10000"] + ONE_NEWTON, "converged", "Newton with the direct solve is O(n) per step")
     S("s-n1e5", "solve", ["-n", "100000"] + ONE_NEWTON, "converged|failed", why_large_n)
     S("s-n1e6", "solve", ["-n", "1000000"] + ONE_NEWTON, "converged|failed", why_large_n, timeout=2400)
@@ -250,7 +252,7 @@ def matrix():
     S("c-scaled1e-8-newton", "solve", scaled(1e-8, ["-tao_gatol", "1e-17"]) + ONE_NEWTON, "converged",
       "every modulus x 1e-8 with gatol x 1e-8: energy x 1e-8", check=check_scaled("s-base-newton", 1e-8, ["energy"], ["apex_height"]))
     S("c-k3-4e7-newton", "solve", ["-k3", "4e7"] + ONE_NEWTON, "failed",
-      "k3 = 1e8 x its base: the gradient's rounding floor (about eps k3 n/h, 1e-5 here) is above 1e-8", fast=True, check=check_floor)
+      "k3 = 1e8 x its base: the gradient's rounding floor (about eps k3 n^1.5/ln(1/Delta) = 5e-6) is above 1e-8", fast=True, check=check_floor)
     S("c-k3-4e7-gatol", "solve", ["-k3", "4e7", "-tao_gatol", "1e-3", "-polish_tao_gatol", "1e-3"] + ONE_NEWTON, "converged", "the same with gatol scaled to k3 (1e-3): converged")
     S("c-k1-5e7-gatol", "solve", ["-k1", "5e7", "-tao_gatol", "1e-1", "-polish_tao_gatol", "1e-1"], "converged",
       "k1 = 5e7 with both TAO tolerances scaled to k1: the flat vortex converges; the escapes from the aster saddles "
@@ -326,7 +328,7 @@ def classify_solve(res, js):
         return ("gauge-limited" if js["gauge_limited"] else "converged"), "%s, %d minima" % (js["state"], len(js["minima"]))
     if js["saddles"]:
         s = js["saddles"][0]
-        res.value = s["energy"]
+        res.value, res.iterations = s["energy"], s["iterations"]
         return "saddle", "%s, lambda_min %.3g; %d failed starts" % (s["state"], s["lambda_min"], len(js["failed_starts"]))
     f = js["failed_starts"][0]
     return "failed", "%s, projected gradient %.1e" % (f["tao_reason"] if not f["polished"] else "%s after %s + polish" % (f["tao_reason"], f["primary_reason"]), f["gradient_norm"])
