@@ -163,6 +163,15 @@ def check_floor(js, results):
     return ok, "stopped with projected gradient %s > 1e-8 and converged false" % g
 
 
+def check_at_floor(js, results):
+    """Converged at the rounding floor: the gradient is above gatol = 1e-9 (else the row
+    would not test the floor) and within 10 x the floor reported with it."""
+    m = (js.get("minima") or [{}])[0]
+    g, f = m.get("gradient_norm"), m.get("gradient_floor")
+    ok = js.get("converged") is True and g is not None and f is not None and g <= 10 * f
+    return ok, "converged with projected gradient %s, rounding floor %s (gradient <= 10 x floor)" % (g, f)
+
+
 def scaled(factor, extra=()):
     args = []
     for k, v in BASE.items():
@@ -183,9 +192,9 @@ def matrix():
     # each modulus from 1e-8 to 1e8 times its base value, the others fixed
     why_ratio = "one modulus 1e-8 to 1e8 times its base value: the ratios decide the answer (flat vortex when bending, tension or splay dominate)"
     why_floor = ("the rounding of the state (eps per unknown) moves the gradient by the Hessian's scale, about eps k3 n/ln(1/Delta) "
-                 "per unknown, eps k3 n^1.5/ln(1/Delta) in norm: the answer's projected gradient floors above TAO's absolute gatol "
-                 "1e-9, BLMVM and the Newton polish stop there (DIVERGED_USER: no decrease in 50 iterations) and the row says not "
-                 "converged; with gatol scaled to k3 it converges (c-k3-4e7-gatol)")
+                 "per unknown, eps k3 n^1.5/ln(1/Delta) in norm: above TAO's absolute gatol 1e-9, so the run stops at this "
+                 "rounding floor (NMProblemGradientFloor, reported as gradient_floor) and counts as converged there "
+                 "(docs/model.md, 'Stopping'); with gatol scaled to k3 it converges the ordinary way (c-k3-4e7-gatol)")
     why_special = {
         ("k1", 1e8): "k1 = 5e7: the flat vortex (k1 does not enter it) is found from 10 starts but its projected gradient floors "
                      "at 3.8e-8 > 10 gatol (rounding of k1 cos^2 psi terms at psi = pi/2), so no minimum is converged; the psi = 0 "
@@ -197,7 +206,8 @@ def matrix():
     for name in ["kB", "sigma", "k1", "k2", "k3"]:
         for f in [1e-8, 1e-4, 1e4, 1e8]:
             special = why_special.get((name, f))
-            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], "failed|saddle" if special else "converged", special or why_ratio)
+            expect = "converged" if name == "k3" and special else ("failed|saddle" if special else "converged")
+            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], expect, special or why_ratio)
     # zeros
     S("s-kB0", "solve", ["-kB", "0"], "converged", "no bending: the Frank terms still bound the cone; the core cap has no bending cost")
     S("s-sigma0", "solve", ["-sigma", "0"], "converged", "no tension (SI Section 1.3 case): the cone of eq:32")
@@ -228,13 +238,13 @@ def matrix():
     S("s-n4", "solve", ["-n", "4"], "converged", "the smallest legal grid: 5 nodes")
     S("s-n4-newton", "solve", ["-n", "4"] + ONE_NEWTON, "converged", "the smallest legal grid, Newton", fast=True)
     S("s-n10", "solve", ["-n", "10"], "converged", "a coarse grid")
-    why_large_n = ("at n >= 1e5 the Newton state floors at a projected gradient above gatol = 1e-9 (the rounding of the state "
-                   "moves the gradient by about eps k n^1.5/ln(1/Delta) in norm: 8e-10 at n = 1e5, 2e-8 at 1e6): TAO never "
-                   "reports convergence, the start is failed (DIVERGED_USER) until the convergence test for large n changes "
-                   "(docs/robustness.md)")
+    why_large_n = ("at n >= 2e4 gatol = 1e-9 is below the gradient's rounding floor (the rounding of the state moves the "
+                   "gradient by about eps k n^1.5/ln(1/Delta) in norm: 1.7e-8 at n = 1e5, 5e-7 at 1e6 by the bound "
+                   "NMProblemGradientFloor reports); the Newton state stops at that floor and counts as converged there "
+                   "(docs/model.md, 'Stopping')")
     S("s-n1e4", "solve", ["-n", "10000"] + ONE_NEWTON, "converged", "Newton with the direct solve is O(n) per step")
-    S("s-n1e5", "solve", ["-n", "100000"] + ONE_NEWTON, "converged|failed", why_large_n)
-    S("s-n1e6", "solve", ["-n", "1000000"] + ONE_NEWTON, "converged|failed", why_large_n, timeout=2400)
+    S("s-n1e5", "solve", ["-n", "100000"] + ONE_NEWTON, "converged", why_large_n, check=check_at_floor)
+    S("s-n1e6", "solve", ["-n", "1000000"] + ONE_NEWTON, "converged", why_large_n, timeout=2400, check=check_at_floor)
     # grids
     S("s-uniform", "solve", ["-grid", "uniform"], "converged", "the uniform grid (in r): coarse near the core, still second order")
     S("s-uniform-n1e4", "solve", ["-grid", "uniform", "-n", "10000"] + ONE_NEWTON, "converged|failed", why_large_n)
@@ -251,8 +261,9 @@ def matrix():
       "every modulus x 1e8 with gatol x 1e8: the same minimizer, energy x 1e8", fast=True, check=check_scaled("s-base-newton", 1e8, ["energy"], ["apex_height"]))
     S("c-scaled1e-8-newton", "solve", scaled(1e-8, ["-tao_gatol", "1e-17"]) + ONE_NEWTON, "converged",
       "every modulus x 1e-8 with gatol x 1e-8: energy x 1e-8", check=check_scaled("s-base-newton", 1e-8, ["energy"], ["apex_height"]))
-    S("c-k3-4e7-newton", "solve", ["-k3", "4e7"] + ONE_NEWTON, "failed",
-      "k3 = 1e8 x its base: the gradient's rounding floor (about eps k3 n^1.5/ln(1/Delta) = 5e-6) is above 1e-8", fast=True, check=check_floor)
+    S("c-k3-4e7-newton", "solve", ["-k3", "4e7"] + ONE_NEWTON, "converged",
+      "k3 = 1e8 x its base: the gradient's rounding floor (about eps k3 n^1.5/ln(1/Delta) = 5e-6) is far above gatol; "
+      "Newton stops at the floor and counts as converged there (docs/model.md, 'Stopping')", fast=True, check=check_at_floor)
     S("c-k3-4e7-gatol", "solve", ["-k3", "4e7", "-tao_gatol", "1e-3", "-polish_tao_gatol", "1e-3"] + ONE_NEWTON, "converged", "the same with gatol scaled to k3 (1e-3): converged")
     S("c-k1-5e7-gatol", "solve", ["-k1", "5e7", "-tao_gatol", "1e-1", "-polish_tao_gatol", "1e-1"], "converged",
       "k1 = 5e7 with both TAO tolerances scaled to k1: the flat vortex converges; the escapes from the aster saddles "
@@ -262,7 +273,7 @@ def matrix():
     S("c-frank0-uniform", "solve", ["-k1", "0", "-k2", "0", "-k3", "0", "-grid", "uniform"], "converged", "the flat disc on the uniform grid")
     S("c-core1e-14-uniform", "solve", ["-core_radius", "1e-14", "-grid", "uniform"] + ONE_NEWTON, "converged",
       "a core of 1e-14 on the uniform grid: the first cell spans 14 decades of r, coarse but legal")
-    S("c-core1e-14-n1e5", "solve", ["-core_radius", "1e-14", "-n", "100000"] + ONE_NEWTON, "converged|failed", why_large_n)
+    S("c-core1e-14-n1e5", "solve", ["-core_radius", "1e-14", "-n", "100000"] + ONE_NEWTON, "converged", why_large_n, check=check_at_floor)
 
     # stability of the flat state (psi = -phase, default the aster)
     S("t-base", "stability", [], "converged", "the flat aster of Fig. 2c: unstable (its director edge mode)", fast=True,
