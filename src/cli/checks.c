@@ -161,7 +161,7 @@ int NMCheckArguments(int argc, char **argv)
 }
 
 /* Options that take a value; PETSc ignores them silently when it is missing. */
-static const char *const value_options[] = {"-grid", "-bc_slope", "-bc_phase", "-phase_mode", "-summary_format", "-starts", "-start_phases", "-start_amplitude", "-output", "-output_xdmf", "-stability_state", "-stability_nev", "-stability_marginal_tol", "-threshold_param", "-threshold_range", "-threshold_tol", "-threshold_core_radii", "-threshold_scan", "-sweep_space", "-sweep_param", "-sweep_param2", "-sweep_range", "-sweep_range2", "-sweep_points", "-sweep_points2", "-sweep_step", "-sweep_sum", "-sweep_segment", "-sweep_starts", "-sweep_output", "-sweep_journal", "-tao_type", "-polish_tao_type", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_steps", "-tao_nmanneal_amplitude", "-tao_nmanneal_seed", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
+static const char *const value_options[] = {"-grid", "-bc_slope", "-bc_phase", "-phase_mode", "-summary_format", "-starts", "-start_phases", "-start_amplitude", "-output", "-output_xdmf", "-stability_state", "-stability_nev", "-stability_marginal_tol", "-threshold_param", "-threshold_range", "-threshold_tol", "-threshold_core_radii", "-threshold_scan", "-sweep_space", "-sweep_param", "-sweep_param2", "-sweep_range", "-sweep_range2", "-sweep_points", "-sweep_points2", "-sweep_step", "-sweep_sum", "-sweep_segment", "-sweep_starts", "-sweep_branches", "-sweep_solve", "-grid_sequence", "-sweep_output", "-sweep_journal", "-tao_type", "-polish_tao_type", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_steps", "-tao_nmanneal_amplitude", "-tao_nmanneal_seed", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
 
 /* TAO's tolerances and limits, for the solves and their Newton polish: PETSc ignores a
    negative tolerance, takes nan and inf as given (inf: every start "converges" at once;
@@ -172,7 +172,7 @@ static const char *const tao_int_options[]  = {"-tao_max_it", "-tao_max_funcs", 
 /* nemamorph's numbers outside the scene (the scene's are checked by NMParamsSetFromOptions):
    PETSc's message for "-stability_nev abc" does not name the option. */
 static const char *const real_options[]    = {"-start_amplitude", "-stability_marginal_tol", "-threshold_tol", "-sweep_step", "-sweep_sum", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_amplitude", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
-static const char *const integer_options[] = {"-stability_nev", "-sweep_points", "-sweep_points2", "-sweep_segment", "-tao_nmanneal_steps", "-tao_nmanneal_seed", NULL};
+static const char *const integer_options[] = {"-stability_nev", "-sweep_points", "-sweep_points2", "-sweep_segment", "-sweep_branches", "-grid_sequence", "-tao_nmanneal_steps", "-tao_nmanneal_seed", NULL};
 
 /*
   NMCheckOptionValues - after PetscInitialize: every option of value_options[] that is

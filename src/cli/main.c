@@ -115,13 +115,14 @@ static PetscErrorCode run(int argc, char **argv)
   SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold, analytic", name);
 }
 
-/* Open MPI's start-up of a process not launched by mpiexec (a singleton) spawns a
-   daemon and probes every network transport: 0.4-0.7 s of a 0.8 s serial run on this
-   machine. A singleton talks only to itself, so unless the user set them, ask for no
-   daemon and the shared-memory/self transports (0.16 s; docs/benchmarks.md,
-   "Start-up"). Under mpiexec (OMPI_COMM_WORLD_SIZE, PMI or PMIx set) nothing changes;
-   other MPI implementations ignore these variables; NEMAMORPH_MPI_DEFAULTS=0 turns
-   this off. */
+/* Open MPI's start-up of a process not launched by mpiexec (a singleton) probes every
+   network transport. A singleton talks only to itself, so unless the user set them, ask
+   for the self and shared-memory transports (docs/benchmarks.md, "Start-up"). Not
+   `ess_singleton_isolated` (no daemon), which would be faster still: it gives every
+   singleton the same session directory, and concurrent runs then remove it under each
+   other (seen as a failed mkdir in /tmp/ompi.*). Under mpiexec (OMPI_COMM_WORLD_SIZE,
+   PMI or PMIx set) nothing changes; other MPI implementations ignore these variables;
+   NEMAMORPH_MPI_DEFAULTS=0 turns this off. */
 static void singleton_mpi_defaults(void)
 {
   static const char *const launched[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "SLURM_PROCID"};
@@ -130,7 +131,6 @@ static void singleton_mpi_defaults(void)
   if (mine && strcmp(mine, "0") == 0) return;
   for (size_t k = 0; k < sizeof(launched) / sizeof(launched[0]); k++)
     if (getenv(launched[k])) return;
-  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   setenv("OMPI_MCA_pml", "ob1", 0);
   setenv("OMPI_MCA_btl", "self,vader", 0);
 }
