@@ -196,18 +196,18 @@ def matrix():
                  "rounding floor (NMProblemGradientFloor, reported as gradient_floor) and counts as converged there "
                  "(docs/model.md, 'Stopping'); with gatol scaled to k3 it converges the ordinary way (c-k3-4e7-gatol)")
     why_special = {
-        ("k1", 1e8): "k1 = 5e7: the flat vortex (k1 does not enter it) is found from 10 starts but its projected gradient floors "
-                     "at 3.8e-8 > 10 gatol (rounding of k1 cos^2 psi terms at psi = pi/2), so no minimum is converged; the psi = 0 "
-                     "starts converge to aster saddles (lambda_min -8.7e6), whose escapes BLMVM cannot finish (stiffness ratio 1e9). "
-                     "With gatol scaled to k1 the vortex converges (c-k1-5e7-gatol)",
+        ("k1", 1e8): "k1 = 5e7: the flat vortex (k1 does not enter it) is found from 10 starts; its projected gradient "
+                     "floors at 3.8e-8 > 10 gatol (rounding of k1 cos^2 psi terms at psi = pi/2), which is within the rounding "
+                     "floor of a Hessian of scale k1, so it stops there and counts as converged (docs/model.md, 'Stopping'); "
+                     "the psi = 0 starts converge to aster saddles (lambda_min -8.7e6), whose escapes BLMVM cannot finish "
+                     "(stiffness ratio 1e9). With gatol scaled to k1 the vortex converges the ordinary way (c-k1-5e7-gatol)",
         ("k3", 1e4): why_floor + " (estimate 5e-10; just above gatol, like the large-n rows)",
         ("k3", 1e8): why_floor + " (estimate 5e-6)",
     }
     for name in ["kB", "sigma", "k1", "k2", "k3"]:
         for f in [1e-8, 1e-4, 1e4, 1e8]:
             special = why_special.get((name, f))
-            expect = "converged" if name == "k3" and special else ("failed|saddle" if special else "converged")
-            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], expect, special or why_ratio)
+            S("s-%s-%g" % (name, f), "solve", ["-" + name, fmt(f * BASE[name])], "converged", special or why_ratio)
     # zeros
     S("s-kB0", "solve", ["-kB", "0"], "converged", "no bending: the Frank terms still bound the cone; the core cap has no bending cost")
     S("s-sigma0", "solve", ["-sigma", "0"], "converged", "no tension (SI Section 1.3 case): the cone of eq:32")
