@@ -6,7 +6,7 @@
 # a few hundred blocks to exit, reached only through main()). Also runs the same solve
 # with PETSc's -malloc_debug -malloc_dump, which lists every PETSc allocation not freed.
 #
-#   scripts/memcheck.sh            (about 5 minutes; NM_EXE overrides build/nemamorph)
+#   scripts/memcheck.sh            (30 s to 2 minutes; NM_EXE overrides build/nemamorph)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=${NM_EXE:-$root/build/nemamorph}

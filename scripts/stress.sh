@@ -2,7 +2,8 @@
 # The full stress matrix of docs/robustness.md: solve and stability over extreme but
 # legal inputs (tests/stress/stress.py, the same code as the ctest label `stress`).
 # Exits non-zero when a row crashes, hangs, prints a non-finite number, or ends with an
-# outcome its row does not expect. About 30 minutes on 2 cores; one process at a time.
+# outcome its row does not expect. 12 to 25 minutes on 2 cores (733 s and 1420 s measured,
+# shared machine); one process at a time.
 #
 #   scripts/stress.sh [TABLE.md]      (default: stress-table.md; NM_EXE overrides build/nemamorph)
 set -euo pipefail
