@@ -56,6 +56,19 @@ static PetscErrorCode check_nonnegative(MPI_Comm comm, const char *name, PetscRe
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Only the ratios of the moduli matter; a modulus times the curvatures of the grid (up
+   to n^2) must stay far from overflow: at 1e308 the energy is inf and TAO and SLEPc
+   fail without saying why (docs/robustness.md). */
+#define NM_MAX_MODULUS 1e100
+
+static PetscErrorCode check_modulus(MPI_Comm comm, const char *name, PetscReal value)
+{
+  PetscFunctionBeginUser;
+  PetscCall(check_nonnegative(comm, name, value));
+  PetscCheck(value <= NM_MAX_MODULUS, comm, PETSC_ERR_USER_INPUT, "Option %s must be <= %g: only the ratios of the moduli matter, and larger values overflow the energy (got %g)", name, (double)NM_MAX_MODULUS, (double)value);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode check_phase(MPI_Comm comm, const char *name, PetscReal value)
 {
   PetscFunctionBeginUser;
@@ -82,11 +95,11 @@ PetscErrorCode NMParamsValidate(const NMParams *p)
   const MPI_Comm comm = PETSC_COMM_WORLD;
 
   PetscFunctionBeginUser;
-  PetscCall(check_nonnegative(comm, "-kB", p->moduli.kB));
-  PetscCall(check_nonnegative(comm, "-sigma", p->moduli.sigma));
-  PetscCall(check_nonnegative(comm, "-k1", p->moduli.k1));
-  PetscCall(check_nonnegative(comm, "-k2", p->moduli.k2));
-  PetscCall(check_nonnegative(comm, "-k3", p->moduli.k3));
+  PetscCall(check_modulus(comm, "-kB", p->moduli.kB));
+  PetscCall(check_modulus(comm, "-sigma", p->moduli.sigma));
+  PetscCall(check_modulus(comm, "-k1", p->moduli.k1));
+  PetscCall(check_modulus(comm, "-k2", p->moduli.k2));
+  PetscCall(check_modulus(comm, "-k3", p->moduli.k3));
   PetscCall(check_finite(comm, "-core_radius", p->core_radius));
   PetscCheck(p->core_radius > 0.0 && p->core_radius < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -core_radius must lie in (0, 1), the membrane radius being 1 (got %g)", (double)p->core_radius);
   PetscCheck(p->n >= NM_MIN_CELLS && p->n <= NM_MAX_CELLS, comm, PETSC_ERR_USER_INPUT, "Option -n must lie in [%d, %d] cells (got %" PetscInt_FMT ")", NM_MIN_CELLS, NM_MAX_CELLS, p->n);

@@ -192,6 +192,10 @@ def main():
             ("sigma -1e308", [], ["-sigma", "-1e308"], ["-sigma"]),
             ("k2 -1e308", [], ["-k2", "-1e308"], ["-k2"]),
             ("k -1e308", [], ["-k", "-1e308"], ["-k"]),
+            # moduli above 1e100 overflow the energy (only their ratios matter)
+            ("kB 1e308", [], ["-kB", "1e308"], ["-kB"]),
+            ("k1 1e101", [], ["-k1", "1e101"], ["-k1"]),
+            ("stability k3 1e308", ["stability"], ["-k3", "1e308"], ["-k3"]),
             ("core_radius 1e308", [], ["-core_radius", "1e308"], ["-core_radius"]),
             ("core_radius -1e308", [], ["-core_radius", "-1e308"], ["-core_radius"]),
             ("n 1e308", [], ["-n", "1e308"], ["-n"]),
