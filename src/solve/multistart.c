@@ -182,7 +182,12 @@ static PetscErrorCode get_solver(NMProblem prob, NMTaoRole role, NMTaoSolver **s
   PetscCall(TaoSetType(s->tao, role_type[role]));
   PetscCall(TaoSetConvergenceTest(s->tao, convergence_test, s));
   PetscCall(NMProblemSetTaoSpaceCallbacks(prob, s->tao));
-  PetscCall(TaoSetTolerances(s->tao, 1e-9, 0.0, 0.0));
+  {
+    /* the polish finishes the primary solve: its gatol defaults to the primary's */
+    PetscReal gatol = 1e-9;
+    if (role == NM_ROLE_POLISH) PetscCall(PetscOptionsGetReal(NULL, NULL, "-tao_gatol", &gatol, NULL));
+    PetscCall(TaoSetTolerances(s->tao, gatol, 0.0, 0.0));
+  }
   PetscCall(TaoSetMaximumIterations(s->tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(s->tao, 100000));
   PetscCall(set_from_options_with_defaults(s->tao, prefix));
