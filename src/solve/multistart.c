@@ -490,6 +490,9 @@ static PetscErrorCode classify(NMProblem prob, NMMinimum *m, Vec *mode)
     PetscCall(VecDuplicate(spec.modes[0], mode));
     PetscCall(VecCopy(spec.modes[0], *mode));
   }
+  /* a spectrum that did not converge proves nothing: the state stays a minimum
+     candidate, but its label says so (lambda_min is NaN, null in JSON) */
+  if (spec.verdict == NM_UNKNOWN) PetscCall(PetscStrlcat(m->state, " (stability unknown)", sizeof(m->state)));
   PetscCall(NMSpectrumDestroy(&spec));
   if (!m->stable) PetscCall(PetscStrlcat(m->state, " (saddle)", sizeof(m->state)));
   PetscFunctionReturn(PETSC_SUCCESS);
