@@ -248,39 +248,45 @@ static PetscReal pairs_min(const NMPairs *p)
   return m;
 }
 
-/* A lower bound of the eigenvalues of (A, B), B diagonal positive: Gershgorin's
-   discs of B^-1 A (similar to the symmetric B^-1/2 A B^-1/2, so its eigenvalues are
-   real), min_i (a_ii - sum_j!=i |a_ij|) / b_ii. Collective. */
-static PetscErrorCode gershgorin_lower_bound(Mat A, Mat B, PetscReal *bound)
+/* Gershgorin's discs of B^-1 A, for (A, B) with B diagonal positive (B^-1 A is similar
+   to the symmetric B^-1/2 A B^-1/2, so its eigenvalues are real), in one pass over the
+   rows: `lower`, min_i (a_ii - sum_j!=i |a_ij|) / b_ii, bounds the eigenvalues from
+   below; `norm`, max_i sum_j |a_ij| / b_ii = ||B^-1 A||_inf, scales their rounding
+   error, eps ||B^-1 A||_inf. That grows like n^2 (1e-7 at n = 1e5 on Fig. 2c): a
+   Sylvester count closer than this to an eigenvalue can see it on the wrong side.
+   Collective. */
+static PetscErrorCode gershgorin_bounds(Mat A, Mat B, PetscReal *lower, PetscReal *norm)
 {
-  PetscInt  start, end;
-  PetscReal local = PETSC_MAX_REAL;
-  Vec       b;
+  const PetscScalar *bd;
+  PetscInt           start, end;
+  PetscReal          local[2] = {-PETSC_MAX_REAL, 0.0}, global[2]; /* -lower and norm, both maxima */
+  Vec                b;
 
   PetscFunctionBeginUser;
   PetscCall(MatCreateVecs(B, &b, NULL));
   PetscCall(MatGetDiagonal(B, b));
   PetscCall(MatGetOwnershipRange(A, &start, &end));
-  {
-    const PetscScalar *bd;
-    PetscCall(VecGetArrayRead(b, &bd));
-    for (PetscInt i = start; i < end; i++) {
-      PetscInt           ncols;
-      const PetscInt    *cols;
-      const PetscScalar *vals;
-      PetscReal          diag = 0.0, off = 0.0;
-      PetscCall(MatGetRow(A, i, &ncols, &cols, &vals));
-      for (PetscInt k = 0; k < ncols; k++) {
-        if (cols[k] == i) diag = PetscRealPart(vals[k]);
-        else off += PetscAbsScalar(vals[k]);
-      }
-      PetscCall(MatRestoreRow(A, i, &ncols, &cols, &vals));
-      local = PetscMin(local, (diag - off) / PetscRealPart(bd[i - start]));
+  PetscCall(VecGetArrayRead(b, &bd));
+  for (PetscInt i = start; i < end; i++) {
+    PetscInt           ncols;
+    const PetscInt    *cols;
+    const PetscScalar *vals;
+    PetscReal          diag = 0.0, off = 0.0;
+    const PetscReal    w = PetscRealPart(bd[i - start]);
+    PetscCall(MatGetRow(A, i, &ncols, &cols, &vals));
+    for (PetscInt k = 0; k < ncols; k++) {
+      if (cols[k] == i) diag = PetscRealPart(vals[k]);
+      else off += PetscAbsScalar(vals[k]);
     }
-    PetscCall(VecRestoreArrayRead(b, &bd));
+    PetscCall(MatRestoreRow(A, i, &ncols, &cols, &vals));
+    local[0] = PetscMax(local[0], -(diag - off) / w);
+    local[1] = PetscMax(local[1], (PetscAbsReal(diag) + off) / w);
   }
+  PetscCall(VecRestoreArrayRead(b, &bd));
   PetscCall(VecDestroy(&b));
-  PetscCall(MPIU_Allreduce(&local, bound, 1, MPIU_REAL, MPIU_MIN, PetscObjectComm((PetscObject)A)));
+  PetscCall(MPIU_Allreduce(local, global, 2, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)A)));
+  *lower = -global[0];
+  *norm  = global[1];
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -290,37 +296,6 @@ static PetscErrorCode gershgorin_lower_bound(Mat A, Mat B, PetscReal *bound)
 /* Solves per block before the eigenvalues are reported as missed. */
 #define NM_MAX_TARGETS 8
 
-/* The rounding error of an eigenvalue of (A, B), B diagonal: eps ||B^-1 A||_inf. It
-   grows like n^2 (1e-7 at n = 1e5 on Fig. 2c): a Sylvester count closer than this
-   to an eigenvalue can see it on the wrong side. */
-static PetscErrorCode pencil_rounding(Mat A, Mat B, PetscReal *rounding)
-{
-  const PetscScalar *d;
-  PetscInt           start, end;
-  PetscReal          local = 0.0;
-  Vec                diag;
-
-  PetscFunctionBeginUser;
-  PetscCall(MatCreateVecs(B, &diag, NULL));
-  PetscCall(MatGetDiagonal(B, diag));
-  PetscCall(MatGetOwnershipRange(A, &start, &end));
-  PetscCall(VecGetArrayRead(diag, &d));
-  for (PetscInt i = start; i < end; i++) {
-    const PetscScalar *v;
-    PetscInt           ncols;
-    PetscReal          row = 0.0;
-    PetscCall(MatGetRow(A, i, &ncols, NULL, &v));
-    for (PetscInt k = 0; k < ncols; k++) row += PetscAbsScalar(v[k]);
-    PetscCall(MatRestoreRow(A, i, &ncols, NULL, &v));
-    local = PetscMax(local, row / PetscAbsScalar(d[i - start]));
-  }
-  PetscCall(VecRestoreArrayRead(diag, &d));
-  PetscCall(VecDestroy(&diag));
-  PetscCall(MPIU_Allreduce(&local, rounding, 1, MPIU_REAL, MPIU_MAX, PetscObjectComm((PetscObject)A)));
-  *rounding *= PETSC_MACHINE_EPSILON;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
    Sylvester count that nothing lies below the lowest found. If something does, solve
    again from a target below the whole spectrum (Gershgorin), then further down.
@@ -329,12 +304,13 @@ static PetscErrorCode pencil_rounding(Mat A, Mat B, PetscReal *rounding)
    either as a spectrum that did not converge. */
 static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
 {
-  PetscReal target = NM_DEFAULT_TARGET, rounding;
+  PetscReal target = NM_DEFAULT_TARGET, lower = 0.0, norm = 0.0, rounding;
 
   PetscFunctionBeginUser;
   *below = 0;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
-  PetscCall(pencil_rounding(A, B, &rounding));
+  PetscCall(gershgorin_bounds(A, B, &lower, &norm));
+  rounding = PETSC_MACHINE_EPSILON * norm;
   for (PetscInt attempt = 0; attempt < NM_MAX_TARGETS; attempt++) {
     PetscCall(eps_solve(A, B, nev, target, pairs));
     if (pairs->nconv == 0) PetscFunctionReturn(PETSC_SUCCESS);
@@ -342,11 +318,8 @@ static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, P
     /* count below the lowest found, by more than its rounding error (x 100) */
     PetscCall(NMPencilCountBelow(A, B, lowest - PetscMax(1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), 100 * rounding), below));
     if (*below == 0 || attempt == NM_MAX_TARGETS - 1) PetscFunctionReturn(PETSC_SUCCESS);
-    if (attempt == 0) {
-      PetscReal bound;
-      PetscCall(gershgorin_lower_bound(A, B, &bound));
-      target = bound - 1e-2 * PetscMax(1.0, PetscAbsReal(bound));
-    } else target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
+    if (attempt == 0) target = lower - 1e-2 * PetscMax(1.0, PetscAbsReal(lower));
+    else target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
     PetscCall(pairs_destroy(pairs));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
