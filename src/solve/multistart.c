@@ -93,7 +93,7 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
    MUMPS 3 times slower there. Kept unless the user chose a preconditioner
    (-tao_bnk_pc_type, -tao_nls_pc_type, ...); the user's factor and sub-solver
    options apply. */
-static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
+static PetscErrorCode default_newton_solver(Tao tao)
 {
   static const char *const newton[] = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
   PetscBool                is_newton = PETSC_FALSE, user_pc;
@@ -105,7 +105,6 @@ static PetscErrorCode default_newton_solver(Tao tao, const char *prefix)
   PetscMPIInt              size;
 
   PetscFunctionBeginUser;
-  (void)prefix;
   PetscCall(TaoGetType(tao, &type));
   for (size_t k = 0; k < sizeof(newton) / sizeof(newton[0]) && !is_newton; k++) PetscCall(PetscStrcmp(type, newton[k], &is_newton));
   if (!is_newton) PetscFunctionReturn(PETSC_SUCCESS);
@@ -153,8 +152,14 @@ typedef enum { NM_ROLE_PRIMARY, NM_ROLE_POLISH } NMTaoRole;
 static const char *const role_prefix[] = {NULL, "polish_"};
 static const TaoType     role_type[]   = {TAOBLMVM, TAOBNLS};
 
-static PetscErrorCode solve_options(NMProblem, PetscBool *, PetscBool *, PetscBool *, PetscBool *);
-static PetscErrorCode grid_sequence_option(NMProblem, PetscInt *, PetscBool *);
+/* The options of `solve` read from the database (read_solve_options). */
+typedef struct {
+  PetscBool polish, check, escape; /* Newton polish, saddle check, saddle escapes */
+  PetscBool reduce, reuse;         /* phi-only TAO space, one TAO per role for every start */
+  PetscInt  levels;                /* -grid_sequence */
+} NMSolveOptions;
+
+static PetscErrorCode read_solve_options(NMProblem, NMSolveOptions *);
 
 /* The problem's TAO solver of a role: created, and its options read, on first use;
    every later start reuses it with its work vectors, matrix and factorization
@@ -162,21 +167,19 @@ static PetscErrorCode grid_sequence_option(NMProblem, PetscInt *, PetscBool *);
 static PetscErrorCode get_solver(NMProblem prob, NMTaoRole role, NMTaoSolver **solver)
 {
   const char  *prefix = role_prefix[role];
-  NMTaoSolver *s;
-  PetscBool    polish, check, escape, reduce, reuse;
-  PetscInt     levels;
+  NMTaoSolver   *s;
+  NMSolveOptions opt;
 
   PetscFunctionBeginUser;
   if (prob->solver[role]) {
     *solver = prob->solver[role];
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  PetscCall(solve_options(prob, &polish, &check, &escape, &reduce));
-  PetscCall(grid_sequence_option(prob, &levels, &reuse));
-  PetscCall(NMProblemTaoSpaceSetUp(prob, reduce));
+  PetscCall(read_solve_options(prob, &opt));
+  PetscCall(NMProblemTaoSpaceSetUp(prob, opt.reduce));
   PetscCall(PetscNew(&s));
   s->prob  = prob;
-  s->reuse = reuse;
+  s->reuse = opt.reuse;
   PetscCall(TaoCreate(prob->comm, &s->tao));
   PetscCall(TaoSetOptionsPrefix(s->tao, prefix));
   PetscCall(TaoSetType(s->tao, role_type[role]));
@@ -191,7 +194,7 @@ static PetscErrorCode get_solver(NMProblem prob, NMTaoRole role, NMTaoSolver **s
   PetscCall(TaoSetMaximumIterations(s->tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(s->tao, 100000));
   PetscCall(set_from_options_with_defaults(s->tao, prefix));
-  PetscCall(default_newton_solver(s->tao, prefix));
+  PetscCall(default_newton_solver(s->tao));
   prob->solver[role] = s;
   *solver            = s;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -335,25 +338,25 @@ static PetscErrorCode minimize(NMProblem prob, PetscBool polish, NMMinimum *m)
 */
 PetscErrorCode NMSolveFromState(NMProblem prob, Vec X0, const char *name, NMMinimum *m)
 {
-  PetscBool polish, check, escape;
-  Vec       mode;
+  NMSolveOptions opt;
+  Vec            mode;
 
   PetscFunctionBeginUser;
-  PetscCall(solve_options(prob, &polish, &check, &escape, NULL));
+  PetscCall(read_solve_options(prob, &opt));
   PetscCall(PetscMemzero(m, sizeof(*m)));
   PetscCall(PetscStrncpy(m->start, name, sizeof(m->start)));
   PetscCall(VecDuplicate(X0, &m->X));
   PetscCall(VecCopy(X0, m->X));
   PetscCall(reflect_into_bounds(prob, m->X));
-  PetscCall(minimize(prob, polish, m));
-  if (m->converged && check) {
+  PetscCall(minimize(prob, opt.polish, m));
+  if (m->converged && opt.check) {
     PetscCall(classify(prob, m, &mode));
     PetscCall(VecDestroy(&mode));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Minimize the start on the grid `levels` times coarser (NMProblemGetCoarse), then
+/* Minimize the start on the grid 2^levels times coarser (NMProblemGetCoarse), then
    interpolate each level's answer to the next finer grid and minimize again there;
    levels = 0 is a direct solve. The iterations reported are the finest level's; the
    time is that of all levels. */
@@ -430,37 +433,19 @@ static PetscErrorCode keep_distinct(NMMinimum *list, PetscInt *count, NMMinimum 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode solve_options(NMProblem prob, PetscBool *polish, PetscBool *check, PetscBool *escape, PetscBool *reduce)
+static PetscErrorCode read_solve_options(NMProblem prob, NMSolveOptions *opt)
 {
-  PetscBool reduce_phase = PETSC_TRUE;
-
   PetscFunctionBeginUser;
-  *polish = PETSC_TRUE;
-  *check  = PETSC_TRUE;
-  *escape = PETSC_TRUE;
+  opt->polish = opt->check = opt->escape = opt->reduce = opt->reuse = PETSC_TRUE;
+  opt->levels                                                      = 0;
   PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
-  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", *polish, polish, NULL));
-  PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", *check, check, NULL));
-  PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", *escape, escape, NULL));
-  PetscCall(PetscOptionsBool("-solve_reduce_phase", "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)", "", reduce_phase, &reduce_phase, NULL));
+  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", opt->polish, &opt->polish, NULL));
+  PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", opt->check, &opt->check, NULL));
+  PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", opt->escape, &opt->escape, NULL));
+  PetscCall(PetscOptionsBool("-solve_reduce_phase", "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)", "", opt->reduce, &opt->reduce, NULL));
+  PetscCall(PetscOptionsInt("-grid_sequence", "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)", "", opt->levels, &opt->levels, NULL));
+  PetscCall(PetscOptionsBool("-solve_reuse_tao", "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start", "", opt->reuse, &opt->reuse, NULL));
   PetscOptionsEnd();
-  if (reduce) *reduce = reduce_phase;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/* -grid_sequence k: solve every start first on the grid 2^k times coarser;
-   -solve_reuse_tao: one TAO object per role for every start (false: a new one each). */
-static PetscErrorCode grid_sequence_option(NMProblem prob, PetscInt *levels, PetscBool *reuse)
-{
-  PetscBool reuse_tao = PETSC_TRUE;
-
-  PetscFunctionBeginUser;
-  *levels = 0;
-  PetscOptionsBegin(prob->comm, NULL, "nemamorph solve: grid sequencing and set-up", "");
-  PetscCall(PetscOptionsInt("-grid_sequence", "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)", "", *levels, levels, NULL));
-  PetscCall(PetscOptionsBool("-solve_reuse_tao", "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start", "", reuse_tao, &reuse_tao, NULL));
-  PetscOptionsEnd();
-  if (reuse) *reuse = reuse_tao;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -606,16 +591,14 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   NMStart           *starts;
   PetscInt           nstarts;
   NMTaoSolver       *solver;
-  PetscInt           levels;
-  PetscBool          polish, check, escape, reduce;
+  NMSolveOptions     opt;
   NMStabilityOptions sopt;
 
   PetscFunctionBeginUser;
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
-  PetscCall(solve_options(prob, &polish, &check, &escape, &reduce));
-  PetscCall(grid_sequence_option(prob, &levels, NULL));
-  PetscCall(check_grid_sequence(prob, levels));
+  PetscCall(read_solve_options(prob, &opt));
+  PetscCall(check_grid_sequence(prob, opt.levels));
   PetscCall(NMStabilityOptionsFromOptions(prob->comm, &sopt));
   PetscCall(get_solver(prob, NM_ROLE_PRIMARY, &solver));
   PetscCall(get_solver(prob, NM_ROLE_POLISH, &solver));
@@ -632,10 +615,9 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
 {
   NMStart     *starts;
   PetscReal    t0, t1;
-  NMTaoSolver *primary;
-  TaoType      type;
-  PetscBool    check, escape;
-  PetscInt     levels;
+  NMTaoSolver   *primary;
+  TaoType        type;
+  NMSolveOptions opt;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(res, sizeof(*res)));
@@ -646,13 +628,13 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   PetscCall(get_solver(prob, NM_ROLE_PRIMARY, &primary));
   PetscCall(TaoGetType(primary->tao, &type));
   PetscCall(PetscStrncpy(res->tao_type, type, sizeof(res->tao_type)));
-  PetscCall(solve_options(prob, &res->polish, &check, &escape, NULL));
-  PetscCall(grid_sequence_option(prob, &levels, NULL));
-  PetscCall(check_grid_sequence(prob, levels));
+  PetscCall(read_solve_options(prob, &opt));
+  PetscCall(check_grid_sequence(prob, opt.levels));
+  res->polish = opt.polish;
   PetscCall(PetscTime(&t0));
   for (PetscInt s = 0; s < res->nstarts; s++) {
     NMMinimum m;
-    PetscCall(solve_one(prob, &starts[s], res->polish, levels, &m));
+    PetscCall(solve_one(prob, &starts[s], opt.polish, opt.levels, &m));
     PetscBool kept;
     if (m.converged) PetscCall(keep_distinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
@@ -660,7 +642,7 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
-  if (check) PetscCall(separate_saddles(prob, res->polish, escape, res));
+  if (opt.check) PetscCall(separate_saddles(prob, opt.polish, opt.escape, res));
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
   qsort(res->saddles, (size_t)res->nsaddles, sizeof(NMMinimum), compare_energy);
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);
