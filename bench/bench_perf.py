@@ -54,6 +54,9 @@ class Config:
     def once(self):
         self.runs.append(run(self.args, self.ranks, self.env))
 
+    def value(self, option):
+        return self.args[self.args.index(option) + 1]
+
     def med(self, what):
         pick = {"solve": lambda r: r[0].get("solve_time", 0.0), "wall": lambda r: r[1], "peak": lambda r: r[2], "peaksum": lambda r: r[3]}[what]
         return statistics.median(pick(r) for r in self.runs)
@@ -68,6 +71,15 @@ def interleave(configs, repeats):
         for c in configs:
             print(f"  round {k + 1}/{repeats}: {c.key}", file=sys.stderr, flush=True)
             c.once()
+
+
+def before_after(say, configs, cells):
+    """Table rows of consecutive (before, after) pairs of configurations: cells(c) gives
+    a row's leading cells, then its median solve time and its ratio to the pair's first."""
+    for k in range(0, len(configs), 2):
+        base = configs[k].med("solve")
+        for c in configs[k:k + 2]:
+            say("| " + " | ".join([*cells(c), fmt_t(c.med("solve")), f"{c.med('solve') / base:.3f}"]) + " |")
 
 
 def fmt_t(s):
@@ -119,12 +131,8 @@ def section_sequencing(say, repeats, quick):
     say()
     say("| tao | n | k | answer | F | distinct minima | iterations on the finest grid (answer) | solve (all starts) | ratio to k = 0 |")
     say("|---|---:|---:|---|---:|---:|---:|---:|---:|")
-    for pair in (seq[0:2], seq[2:4]):
-        base = pair[0].med("solve")
-        for c in pair:
-            s = c.summary
-            k = c.args[c.args.index("-grid_sequence") + 1]
-            say(f"| {s['tao_type']} | {s['n']} | {k} | {s['state']} | {s['energy']:.12f} | {len(s['minima'])} | {s['iterations']} | {fmt_t(c.med('solve'))} | {c.med('solve') / base:.3f} |")
+    before_after(say, seq, lambda c: [c.summary["tao_type"], str(c.summary["n"]), c.value("-grid_sequence"), c.summary["state"],
+                                      f"{c.summary['energy']:.12f}", str(len(c.summary["minima"])), str(c.summary["iterations"])])
     say()
 
 
@@ -140,11 +148,8 @@ def section_phase(say, repeats, quick):
     say()
     say("| tao | n | reduce | TAO unknowns | F | iterations (answer) | solve | ratio to full space |")
     say("|---|---:|---|---:|---:|---:|---:|---:|")
-    for pair in (pp[0:2], pp[2:4]):
-        base = pair[0].med("solve")
-        for c in pair:
-            s = c.summary
-            say(f"| {s['tao_type']} | {s['n']} | {c.args[c.args.index('-solve_reduce_phase') + 1]} | {s['unknowns']} | {s['energy']:.12f} | {s['iterations']} | {fmt_t(c.med('solve'))} | {c.med('solve') / base:.3f} |")
+    before_after(say, pp, lambda c: [c.summary["tao_type"], str(c.summary["n"]), c.value("-solve_reduce_phase"), str(c.summary["unknowns"]),
+                                     f"{c.summary['energy']:.12f}", str(c.summary["iterations"])])
     say()
 
 
@@ -163,7 +168,7 @@ def section_reuse(say, repeats, quick):
         base = reuse[k].med("solve")
         for c in reuse[k:k + 2]:
             s = c.summary
-            say(f"| {s['n']} | {c.args[c.args.index('-solve_reuse_tao') + 1]} | {s['energy']:.12f} | {fmt_t(c.med('solve'))} | {fmt_t(c.med('solve') / s['starts'])} | {c.med('solve') / base:.3f} |")
+            say(f"| {s['n']} | {c.value('-solve_reuse_tao')} | {s['energy']:.12f} | {fmt_t(c.med('solve'))} | {fmt_t(c.med('solve') / s['starts'])} | {c.med('solve') / base:.3f} |")
     say()
 
 
