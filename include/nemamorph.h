@@ -9,7 +9,7 @@
 #include "nemamorph/model.h"
 
 #if !defined(PETSC_SUCCESS)
-  #define PETSC_SUCCESS 0
+#  define PETSC_SUCCESS 0
 #endif
 
 /* Grid of the radial nodes: uniform in t = ln r (default) or uniform in r. */
@@ -59,20 +59,20 @@ PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
 /* The discretized problem: grid, DMDA, bounds, Hessian matrix. */
 typedef struct _n_NMProblem *NMProblem;
 struct _n_NMProblem {
-  MPI_Comm  comm;
-  NMParams  params;
-  DM        da;
-  PetscReal *x;    /* grid coordinate of every node (t = ln r or r), length n + 1 */
-  PetscReal *r;    /* radius of every node, length n + 1 */
-  Vec       lower, upper;
-  Mat       hessian;
-  PetscInt  hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
-  Vec       local_x, local_g;
+  MPI_Comm   comm;
+  NMParams   params;
+  DM         da;
+  PetscReal *x; /* grid coordinate of every node (t = ln r or r), length n + 1 */
+  PetscReal *r; /* radius of every node, length n + 1 */
+  Vec        lower, upper;
+  Mat        hessian;
+  PetscInt   hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
+  Vec        local_x, local_g;
   /* The unknowns TAO iterates on (src/problem/tao_space.c): all nodal fields, or with a
      prescribed phase only phi. Set up on first use by NMProblemTaoSpaceSetUp. */
   struct {
     PetscBool setup, reduced;
-    IS        is;            /* reduced: the entries of phi in the full vector */
+    IS        is;              /* reduced: the entries of phi in the full vector */
     Vec       x, lower, upper; /* TAO's solution and bounds */
     Vec       full_x, full_g;  /* reduced: full-size work vectors of the callbacks */
     Mat       hessian;         /* TAO's Hessian (reduced: the phi-phi block) */
@@ -106,9 +106,9 @@ PETSC_EXTERN PetscErrorCode NMRegisterTaoTypes(void);
    n + 1 entries; cell arrays (midpoint quantities, as the energy uses them) have n. */
 typedef struct {
   PetscInt        n;
-  PetscReal      *r, *phi, *psi, *zeta;     /* nodes */
-  PetscReal      *r_mid;                    /* cells */
-  NMDensityTerms *terms;                    /* cells */
+  PetscReal      *r, *phi, *psi, *zeta; /* nodes */
+  PetscReal      *r_mid;                /* cells */
+  NMDensityTerms *terms;                /* cells */
   PetscReal       apex_height, psi_center, psi_edge, phi_core, max_abs_phi;
   PetscReal       core_energy;
 } NMProfile;

@@ -84,7 +84,8 @@ static PetscErrorCode run(NMProblem prob, TaoType type, PetscInt seed, Run *out)
   out->time  = t1 - t0;
   out->nobj  = c.nobj;
   out->ngrad = c.ngrad;
-  PetscCall(PetscPrintf(prob->comm, "# %-8s energy %.12f  reason %s  iterations %" PetscInt_FMT "  objective-only evaluations %" PetscInt_FMT "  objective+gradient evaluations %" PetscInt_FMT "  time %.4f s\n", type, (double)out->energy, TaoConvergedReasons[out->reason], out->stages, out->nobj, out->ngrad, out->time));
+  PetscCall(PetscPrintf(prob->comm, "# %-8s energy %.12f  reason %s  iterations %" PetscInt_FMT "  objective-only evaluations %" PetscInt_FMT "  objective+gradient evaluations %" PetscInt_FMT "  time %.4f s\n", type, (double)out->energy,
+                        TaoConvergedReasons[out->reason], out->stages, out->nobj, out->ngrad, out->time));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

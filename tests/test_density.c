@@ -90,7 +90,7 @@ static void cone_terms_test(void)
 
 static void core_test(void)
 {
-  const NMModuli mod = {0.1, 0.3, 0, 0, 0};
+  const NMModuli mod   = {0.1, 0.3, 0, 0, 0};
   const double   delta = 0.05;
   for (int k = 0; k < 3; k++) {
     const double phi0 = -1.1 + 1.0 * k, h = 1e-4;

@@ -17,10 +17,10 @@ static NMProfile make(double (*phi)(double), double (*psi)(double))
   prof.psi              = q;
   prof.max_abs_phi      = 0;
   for (int i = 0; i <= N; i++) {
-    const double s = (double)i / N;
-    r[i]           = 0.01 + 0.99 * s;
-    p[i]           = phi(s);
-    q[i]           = psi(s);
+    const double s   = (double)i / N;
+    r[i]             = 0.01 + 0.99 * s;
+    p[i]             = phi(s);
+    q[i]             = psi(s);
     prof.max_abs_phi = fmax(prof.max_abs_phi, fabs(p[i]));
   }
   prof.psi_center = q[0];
@@ -28,17 +28,50 @@ static NMProfile make(double (*phi)(double), double (*psi)(double))
   return prof;
 }
 
-static double zero(double s) { return 0.0 * s; }
-static double tiny(double s) { return -5e-4 * (1 - s); }
-static double cone(double s) { return -1.0 - 0.2 * s; }
-static double dome(double s) { return -1.3 * sin(2.5 * s) * (s < 0.9 ? 1 : 10 * (1 - s)); }
-static double pointy(double s) { return -1.2 * (1 - s) * (1 - s); }
-static double concave(double s) { return -1.2 + 0.9 * s; }
-static double inverted(double s) { return -cos(3.14159 * s); }
-static double vortex(double s) { return 1.5707963267948966 + 0.0 * s; }
-static double dip(double s) { return 1.5707963267948966 - 1.2 * sin(3.14159 * s); }
-static double edge_aster_center_vortex(double s) { return 1.5707963267948966 * (1 - s); }
-static double spiral_edge(double s) { return 0.004 + 1.4 * s; }
+static double zero(double s)
+{
+  return 0.0 * s;
+}
+static double tiny(double s)
+{
+  return -5e-4 * (1 - s);
+}
+static double cone(double s)
+{
+  return -1.0 - 0.2 * s;
+}
+static double dome(double s)
+{
+  return -1.3 * sin(2.5 * s) * (s < 0.9 ? 1 : 10 * (1 - s));
+}
+static double pointy(double s)
+{
+  return -1.2 * (1 - s) * (1 - s);
+}
+static double concave(double s)
+{
+  return -1.2 + 0.9 * s;
+}
+static double inverted(double s)
+{
+  return -cos(3.14159 * s);
+}
+static double vortex(double s)
+{
+  return 1.5707963267948966 + 0.0 * s;
+}
+static double dip(double s)
+{
+  return 1.5707963267948966 - 1.2 * sin(3.14159 * s);
+}
+static double edge_aster_center_vortex(double s)
+{
+  return 1.5707963267948966 * (1 - s);
+}
+static double spiral_edge(double s)
+{
+  return 0.004 + 1.4 * s;
+}
 
 static void expect(const char *what, NMProfile prof, const char *want)
 {

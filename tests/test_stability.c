@@ -5,8 +5,8 @@
 #include <slepcsys.h>
 
 #include "nemamorph/private/stability.h"
-#include <petscblaslapack.h>
 #include "nm_test.h"
+#include <petscblaslapack.h>
 
 static PetscErrorCode make_problem(PetscInt n, NMPhaseMode mode, NMProblem *prob)
 {
@@ -24,10 +24,10 @@ static PetscErrorCode make_problem(PetscInt n, NMPhaseMode mode, NMProblem *prob
 /* max over entries of |H - Hfd| / max |H|, Hfd from central differences of the gradient */
 static PetscErrorCode hessian_vs_gradient_differences(void)
 {
-  NMProblem prob;
-  Vec       X, Y, Gp, Gm, col;
-  PetscReal err = 0.0, scale = 0.0, coupling = 0.0;
-  PetscInt  N;
+  NMProblem       prob;
+  Vec             X, Y, Gp, Gm, col;
+  PetscReal       err = 0.0, scale = 0.0, coupling = 0.0;
+  PetscInt        N;
   const PetscReal h = 1e-6;
 
   PetscFunctionBeginUser;

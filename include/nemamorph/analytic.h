@@ -51,8 +51,7 @@ double nm_an_core_energy(double kB, double sigma, double Delta, double phi0);
   Equation: F = L (k1 cos^2 psi + k3 sin^2 psi) + pi sigma, which includes the
   flat cap's pi sigma Delta^2 (model.md). Aster psi = 0, vortex psi = pi/2.
 */
-double nm_an_flat_energy(double k1, double k3, double sigma, double Delta,
-                         double psi);
+double nm_an_flat_energy(double k1, double k3, double sigma, double Delta, double psi);
 
 /*
   nm_an_cone_energy - energy of the annulus [Delta, 1] of an exact cone.
@@ -61,8 +60,7 @@ double nm_an_flat_energy(double k1, double k3, double sigma, double Delta,
     F = L (k1 c^2 + k3 s^2)/u + L (k2 s^2 c^2 + k3 s^4 + kB/4) m^2/u + M sigma u,
   c = cos psi, s = sin psi, u = sqrt(1 + m^2).
 */
-double nm_an_cone_energy(const NMAnModuli *m, double Delta, double psi,
-                         double slope);
+double nm_an_cone_energy(const NMAnModuli *m, double Delta, double psi, double slope);
 
 /*
   nm_an_cone_total_energy - energy of an exact cone with its core cap.
@@ -71,8 +69,7 @@ double nm_an_cone_energy(const NMAnModuli *m, double Delta, double psi,
   model.md for phi = atan(slope), psi uniform; at slope 0 it equals
   nm_an_flat_energy.
 */
-double nm_an_cone_total_energy(const NMAnModuli *m, double Delta, double psi,
-                               double slope);
+double nm_an_cone_total_energy(const NMAnModuli *m, double Delta, double psi, double slope);
 
 /*
   nm_an_cone_slope2 - squared slope m^2 of the eq:FSI-minimizing cone.
@@ -112,8 +109,7 @@ double nm_an_cone_slope2_sigma0(const NMAnModuli *m, double psi);
   Equation: SI eq:33, 2 pi [sin^2 phi0 b + cos^2 phi0 a] log(1/Delta)/cos phi0;
   equals eq:FSI at sigma = 0 with slope tan phi0.
 */
-double nm_an_cone_energy_sigma0(const NMAnModuli *m, double Delta, double psi,
-                                double phi0);
+double nm_an_cone_energy_sigma0(const NMAnModuli *m, double Delta, double psi, double phi0);
 
 /*
   nm_an_cone_slope2_k1k3 - the squared slope at which phase psi is stationary.
@@ -201,8 +197,7 @@ double nm_an_eq3_slope2(double A, double B, double psi);
   Equation: F_c = pi kB sqrt((1 + A s^2 + B)(A c^2 - 1)) log(1/Delta), the
   annulus energy eq:FSI at the Eq. 3 slope (valid where Eq. 3 >= 0).
 */
-double nm_an_eq4_energy(double kB, double A, double B, double psi,
-                        double Delta);
+double nm_an_eq4_energy(double kB, double A, double B, double psi, double Delta);
 
 /*
   nm_an_eq5_k1 - main-text Eq. 5 (SI-consistent): the flat/cone aster threshold.
@@ -231,11 +226,11 @@ double nm_an_eq6_k1(double kB, double k3, double B);
 */
 typedef struct {
   const char *name;
-  double kB;    /* bending rigidity [uN um] */
-  double sigma; /* surface tension [N/m] */
-  double k;     /* reduced Frank constant k = K h [uN um], k1 ~ k2 ~ k3 ~ k */
-  double h;     /* layer thickness [um] */
-  double R;     /* disc radius [um], R > h */
+  double      kB;    /* bending rigidity [uN um] */
+  double      sigma; /* surface tension [N/m] */
+  double      k;     /* reduced Frank constant k = K h [uN um], k1 ~ k2 ~ k3 ~ k */
+  double      h;     /* layer thickness [um] */
+  double      R;     /* disc radius [um], R > h */
 } NMAnBioSystem;
 
 typedef struct {
@@ -262,12 +257,12 @@ NMAnBioRatios nm_an_bio_ratios(const NMAnBioSystem *s);
 
 /* One cell of Table S1 (SI tab:table1), one quantity of one system. */
 typedef struct {
-  const char *system;   /* row label of the table */
-  const char *quantity; /* "sigma", "kB", "sqrt(kB/sigma)", "K", "h", "k" */
-  const char *unit;     /* "N/m", "uN um", "um", "pN" */
-  double lo, hi;        /* the range; lo == hi for a single value */
-  int estimated;        /* 1 where the table marks the value (*) estimated */
-  const char *refs;     /* the table's citation keys */
+  const char *system;    /* row label of the table */
+  const char *quantity;  /* "sigma", "kB", "sqrt(kB/sigma)", "K", "h", "k" */
+  const char *unit;      /* "N/m", "uN um", "um", "pN" */
+  double      lo, hi;    /* the range; lo == hi for a single value */
+  int         estimated; /* 1 where the table marks the value (*) estimated */
+  const char *refs;      /* the table's citation keys */
 } NMAnTableS1Row;
 
 /*

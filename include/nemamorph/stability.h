@@ -21,11 +21,11 @@ typedef struct {
   NMBlock   *blocks;
   Vec       *modes;
   PetscReal  lambda_min, lambda_min_shape, lambda_min_director; /* NaN when the block is absent */
-  PetscReal  coupling_norm;   /* Frobenius norm of the shape-director block of H */
-  PetscBool  decoupled;       /* the two blocks were solved separately */
-  PetscInt   below_count;     /* eigenvalues below the lowest one found (Sylvester count): 0 when none was missed */
-  PetscInt   failed_blocks;   /* blocks for which SLEPc converged no eigenpair */
-  PetscBool  converged;       /* every block found its lowest eigenpairs: no failed block, nothing missed below */
+  PetscReal  coupling_norm;                                     /* Frobenius norm of the shape-director block of H */
+  PetscBool  decoupled;                                         /* the two blocks were solved separately */
+  PetscInt   below_count;                                       /* eigenvalues below the lowest one found (Sylvester count): 0 when none was missed */
+  PetscInt   failed_blocks;                                     /* blocks for which SLEPc converged no eigenpair */
+  PetscBool  converged;                                         /* every block found its lowest eigenpairs: no failed block, nothing missed below */
   PetscReal  marginal_tol;
   NMVerdict  verdict;
   PetscReal  hessian_time, eigen_time; /* seconds: assembly; restriction, SLEPc solves and Sylvester checks */

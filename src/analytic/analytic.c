@@ -78,27 +78,22 @@ double nm_an_core_energy(double kB, double sigma, double Delta, double phi0)
   return bending + tension;
 }
 
-double nm_an_flat_energy(double k1, double k3, double sigma, double Delta,
-                         double psi)
+double nm_an_flat_energy(double k1, double k3, double sigma, double Delta, double psi)
 {
   double frank = k1 * sq(cos(psi)) + k3 * sq(sin(psi));
   return nm_an_L(Delta) * frank + NM_AN_PI * sigma;
 }
 
-double nm_an_cone_energy(const NMAnModuli *m, double Delta, double psi,
-                         double slope)
+double nm_an_cone_energy(const NMAnModuli *m, double Delta, double psi, double slope)
 {
   double L = nm_an_L(Delta), M = nm_an_M(Delta);
   double m2 = slope * slope, u = sqrt(1.0 + m2);
-  return L * planar_frank(m, psi) / u + L * tilt_coef(m, psi) * m2 / u
-         + M * m->sigma * u;
+  return L * planar_frank(m, psi) / u + L * tilt_coef(m, psi) * m2 / u + M * m->sigma * u;
 }
 
-double nm_an_cone_total_energy(const NMAnModuli *m, double Delta, double psi,
-                               double slope)
+double nm_an_cone_total_energy(const NMAnModuli *m, double Delta, double psi, double slope)
 {
-  return nm_an_cone_energy(m, Delta, psi, slope)
-         + nm_an_core_energy(m->kB, m->sigma, Delta, atan(slope));
+  return nm_an_cone_energy(m, Delta, psi, slope) + nm_an_core_energy(m->kB, m->sigma, Delta, atan(slope));
 }
 
 double nm_an_cone_slope2(const NMAnModuli *m, double Delta, double psi)
@@ -112,8 +107,7 @@ double nm_an_cone_min_energy(const NMAnModuli *m, double Delta, double psi)
 {
   double L = nm_an_L(Delta), tension = nm_an_M(Delta) * m->sigma;
   double a = planar_frank(m, psi), b = tilt_coef(m, psi);
-  if (nm_an_cone_slope2(m, Delta, psi) < 0.0)
-    return L * a + tension;
+  if (nm_an_cone_slope2(m, Delta, psi) < 0.0) return L * a + tension;
   return 2.0 * sqrt(L * (a - b) * (L * b + tension));
 }
 
@@ -129,8 +123,7 @@ double nm_an_cone_slope2_sigma0(const NMAnModuli *m, double psi)
   return (a - 2.0 * b) / b;
 }
 
-double nm_an_cone_energy_sigma0(const NMAnModuli *m, double Delta, double psi,
-                                double phi0)
+double nm_an_cone_energy_sigma0(const NMAnModuli *m, double Delta, double psi, double phi0)
 {
   double zs = sin(phi0), rs = cos(phi0);
   double braces = zs * zs * tilt_coef(m, psi) + rs * rs * planar_frank(m, psi);
@@ -150,8 +143,7 @@ double nm_an_aster_cone_slope2_sigma0(double k1, double kB)
 
 double nm_an_aster_cone_energy_sigma0(double k1, double kB, double Delta)
 {
-  return 2.0 * NM_AN_PI * 2.0 * sqrt((k1 - 0.25 * kB) * 0.25 * kB)
-         * log(1.0 / Delta);
+  return 2.0 * NM_AN_PI * 2.0 * sqrt((k1 - 0.25 * kB) * 0.25 * kB) * log(1.0 / Delta);
 }
 
 double nm_an_aster_flat_energy_sigma0(double k1, double Delta)
@@ -175,10 +167,8 @@ double nm_an_stability_margin(const NMAnModuli *m, double psi)
 double nm_an_stability_threshold_k1(const NMAnModuli *m, double psi)
 {
   double c = cos(psi), s2 = sq(sin(psi)), c2 = c * c;
-  if (fabs(c) < 1e-12)
-    return (double)NAN;
-  return (0.5 * m->kB + 2.0 * m->k2 * s2 * c2 - m->k3 * (s2 - 2.0 * s2 * s2))
-         / c2;
+  if (fabs(c) < 1e-12) return (double)NAN;
+  return (0.5 * m->kB + 2.0 * m->k2 * s2 * c2 - m->k3 * (s2 - 2.0 * s2 * s2)) / c2;
 }
 
 double nm_an_A(double k, double kB)
@@ -197,12 +187,10 @@ double nm_an_eq3_slope2(double A, double B, double psi)
   return (A * (1.0 - 2.0 * s2) - 2.0 - B) / (1.0 + A * s2 + B);
 }
 
-double nm_an_eq4_energy(double kB, double A, double B, double psi,
-                        double Delta)
+double nm_an_eq4_energy(double kB, double A, double B, double psi, double Delta)
 {
   double s2 = sq(sin(psi)), c2 = sq(cos(psi));
-  return NM_AN_PI * kB * sqrt((1.0 + A * s2 + B) * (A * c2 - 1.0))
-         * log(1.0 / Delta);
+  return NM_AN_PI * kB * sqrt((1.0 + A * s2 + B) * (A * c2 - 1.0)) * log(1.0 / Delta);
 }
 
 double nm_an_eq5_k1(double kB, double sigma, double Delta)
@@ -218,62 +206,53 @@ double nm_an_eq6_k1(double kB, double k3, double B)
 NMAnBioRatios nm_an_bio_ratios(const NMAnBioSystem *s)
 {
   NMAnBioRatios r;
-  double sigma_R2 = s->sigma * s->R * s->R, sigma_h2 = s->sigma * s->h * s->h;
-  r.k_over_kB = s->k / s->kB;
-  r.k_over_sigma_R2 = s->k / sigma_R2;
-  r.k_over_sigma_h2 = s->k / sigma_h2;
+  double        sigma_R2 = s->sigma * s->R * s->R, sigma_h2 = s->sigma * s->h * s->h;
+  r.k_over_kB        = s->k / s->kB;
+  r.k_over_sigma_R2  = s->k / sigma_R2;
+  r.k_over_sigma_h2  = s->k / sigma_h2;
   r.kB_over_sigma_R2 = s->kB / sigma_R2;
   r.kB_over_sigma_h2 = s->kB / sigma_h2;
-  r.length = sqrt(s->kB / s->sigma);
+  r.length           = sqrt(s->kB / s->sigma);
   if (s->h > 0.0 && s->h < s->R) {
-    r.k1_threshold = nm_an_eq5_k1(s->kB, sigma_R2, s->h / s->R);
+    r.k1_threshold    = nm_an_eq5_k1(s->kB, sigma_R2, s->h / s->R);
     r.threshold_ratio = s->k / r.k1_threshold;
   } else {
-    r.k1_threshold = (double)NAN;
+    r.k1_threshold    = (double)NAN;
     r.threshold_ratio = (double)NAN;
   }
   return r;
 }
 
 /* Table S1 (SI tab:table1), cell by cell; units as in the table's header */
-static const char refs_lipid[] =
-  "evans1987physical,rawicz2000effect,roux2010membrane,phillips2009emerging";
-static const char refs_epi_membrane[] =
-  "harris2012characterizing,latorre2018active,trushko2020buckling,"
-  "fouchard2020curling,duque2023fracture";
-static const char refs_actin[] = "zhang2018interplay,yadav2019filament";
-static const char refs_mt[] = "guillamat2016probing,velez2023probing";
-static const char refs_xenopus[] = "oriola2020active";
-static const char refs_epi_frank[] = "lee2011crawling,perez2019active";
-static const char refs_fibro[] = "duclos2017topological,duclos2018spontaneous";
+static const char refs_lipid[]        = "evans1987physical,rawicz2000effect,roux2010membrane,phillips2009emerging";
+static const char refs_epi_membrane[] = "harris2012characterizing,latorre2018active,trushko2020buckling,"
+                                        "fouchard2020curling,duque2023fracture";
+static const char refs_actin[]        = "zhang2018interplay,yadav2019filament";
+static const char refs_mt[]           = "guillamat2016probing,velez2023probing";
+static const char refs_xenopus[]      = "oriola2020active";
+static const char refs_epi_frank[]    = "lee2011crawling,perez2019active";
+static const char refs_fibro[]        = "duclos2017topological,duclos2018spontaneous";
 
 static const NMAnTableS1Row table_s1[] = {
-  {"Lipid vesicles", "sigma", "N/m", 1e-6, 1e-3, 0, refs_lipid},
-  {"Lipid vesicles", "kB", "uN um", 1e-8, 1e-7, 0, refs_lipid},
-  {"Lipid vesicles", "sqrt(kB/sigma)", "um", 1e-2, 1e-1, 1, refs_lipid},
-  {"Epithelial cell monolayer", "sigma", "N/m", 1e-3, 1e-1, 0, refs_epi_membrane},
-  {"Epithelial cell monolayer", "kB", "uN um", 1e-1, 1.0, 0, refs_epi_membrane},
-  {"Epithelial cell monolayer", "sqrt(kB/sigma)", "um", 1.0, 10.0, 1,
-   refs_epi_membrane},
-  {"F-actin film at the oil-water interface", "K", "pN", 1e-1, 1.0, 0,
-   refs_actin},
-  {"F-actin film at the oil-water interface", "h", "um", 1e-1, 1e-1, 0,
-   refs_actin},
-  {"F-actin film at the oil-water interface", "k", "uN um", 1e-8, 1e-7, 1,
-   refs_actin},
-  {"Microtubule film at the oil-water interface", "K", "pN", 1e2, 1e2, 1,
-   refs_mt},
-  {"Microtubule film at the oil-water interface", "h", "um", 10.0, 10.0, 0,
-   refs_mt},
-  {"Microtubule film at the oil-water interface", "k", "uN um", 1e-3, 1e-3, 0,
-   refs_mt},
-  {"Xenopus egg extract spindles", "K", "pN", 1e2, 1e2, 0, refs_xenopus},
-  {"Epithelial cell monolayer", "K", "pN", 1e3, 1e4, 1, refs_epi_frank},
-  {"Epithelial cell monolayer", "h", "um", 10.0, 10.0, 0, refs_epi_frank},
-  {"Epithelial cell monolayer", "k", "uN um", 1e-2, 1e-1, 1, refs_epi_frank},
-  {"Fibroblast cell monolayer", "K", "pN", 1e5, 1e5, 1, refs_fibro},
-  {"Fibroblast cell monolayer", "h", "um", 10.0, 10.0, 0, refs_fibro},
-  {"Fibroblast cell monolayer", "k", "uN um", 1.0, 1.0, 1, refs_fibro},
+    {"Lipid vesicles", "sigma", "N/m", 1e-6, 1e-3, 0, refs_lipid},
+    {"Lipid vesicles", "kB", "uN um", 1e-8, 1e-7, 0, refs_lipid},
+    {"Lipid vesicles", "sqrt(kB/sigma)", "um", 1e-2, 1e-1, 1, refs_lipid},
+    {"Epithelial cell monolayer", "sigma", "N/m", 1e-3, 1e-1, 0, refs_epi_membrane},
+    {"Epithelial cell monolayer", "kB", "uN um", 1e-1, 1.0, 0, refs_epi_membrane},
+    {"Epithelial cell monolayer", "sqrt(kB/sigma)", "um", 1.0, 10.0, 1, refs_epi_membrane},
+    {"F-actin film at the oil-water interface", "K", "pN", 1e-1, 1.0, 0, refs_actin},
+    {"F-actin film at the oil-water interface", "h", "um", 1e-1, 1e-1, 0, refs_actin},
+    {"F-actin film at the oil-water interface", "k", "uN um", 1e-8, 1e-7, 1, refs_actin},
+    {"Microtubule film at the oil-water interface", "K", "pN", 1e2, 1e2, 1, refs_mt},
+    {"Microtubule film at the oil-water interface", "h", "um", 10.0, 10.0, 0, refs_mt},
+    {"Microtubule film at the oil-water interface", "k", "uN um", 1e-3, 1e-3, 0, refs_mt},
+    {"Xenopus egg extract spindles", "K", "pN", 1e2, 1e2, 0, refs_xenopus},
+    {"Epithelial cell monolayer", "K", "pN", 1e3, 1e4, 1, refs_epi_frank},
+    {"Epithelial cell monolayer", "h", "um", 10.0, 10.0, 0, refs_epi_frank},
+    {"Epithelial cell monolayer", "k", "uN um", 1e-2, 1e-1, 1, refs_epi_frank},
+    {"Fibroblast cell monolayer", "K", "pN", 1e5, 1e5, 1, refs_fibro},
+    {"Fibroblast cell monolayer", "h", "um", 10.0, 10.0, 0, refs_fibro},
+    {"Fibroblast cell monolayer", "k", "uN um", 1.0, 1.0, 1, refs_fibro},
 };
 
 int nm_an_table_s1(const NMAnTableS1Row **rows)

@@ -1,7 +1,7 @@
 /* nemamorph analytic: the paper's closed forms for the given parameters (SI-consistent
    B, docs/analytic.md), Table S1, and the biological estimate of SI Section 6. */
-#include "commands.h"
 #include "nemamorph/analytic.h"
+#include "commands.h"
 
 /* One named closed-form value with the equation it comes from. */
 typedef struct {
@@ -11,13 +11,13 @@ typedef struct {
 
 static int analytic_values(const NMParams *p, NMAnValue *v)
 {
-  const NMAnModuli m   = {p->moduli.kB, p->moduli.sigma, p->moduli.k1, p->moduli.k2, p->moduli.k3};
-  const double     D   = p->core_radius, psi = p->phase;
-  const double     k   = m.k1 + m.k2 + m.k3;
-  const double     A   = nm_an_A(k, m.kB), B = nm_an_B(m.sigma, m.kB, D);
-  const double     m2  = nm_an_cone_slope2(&m, D, psi);
-  const double     s0  = nm_an_cone_slope2_sigma0(&m, psi);
-  int              n   = 0;
+  const NMAnModuli m = {p->moduli.kB, p->moduli.sigma, p->moduli.k1, p->moduli.k2, p->moduli.k3};
+  const double     D = p->core_radius, psi = p->phase;
+  const double     k = m.k1 + m.k2 + m.k3;
+  const double     A = nm_an_A(k, m.kB), B = nm_an_B(m.sigma, m.kB, D);
+  const double     m2 = nm_an_cone_slope2(&m, D, psi);
+  const double     s0 = nm_an_cone_slope2_sigma0(&m, psi);
+  int              n  = 0;
 
   v[n++] = (NMAnValue){"L", "2 pi ln(1/Delta)", nm_an_L(D)};
   v[n++] = (NMAnValue){"M", "pi (1 - Delta^2)", nm_an_M(D)};
@@ -126,7 +126,8 @@ PetscErrorCode NMCommandAnalytic(MPI_Comm comm)
     nm_json_end(&js);
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  PetscCall(PetscPrintf(comm, "nemamorph analytic: kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g  phase %g\n", (double)params.moduli.kB, (double)params.moduli.sigma, (double)params.moduli.k1, (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, (double)params.phase));
+  PetscCall(PetscPrintf(comm, "nemamorph analytic: kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g  phase %g\n", (double)params.moduli.kB, (double)params.moduli.sigma, (double)params.moduli.k1, (double)params.moduli.k2, (double)params.moduli.k3,
+                        (double)params.core_radius, (double)params.phase));
   for (int k = 0; k < n; k++) PetscCall(PetscPrintf(comm, "  %-26s %+.10e   %s\n", values[k].key, values[k].value, values[k].equation));
   if (bio_given) {
     const NMAnBioRatios b = nm_an_bio_ratios(&bio);

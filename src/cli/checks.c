@@ -11,7 +11,7 @@
 
 /* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
 #define NM_MAX_VALUE_LEN (PETSC_MAX_PATH_LEN - 1)
-#define NM_MAX_NAME_LEN  255
+#define NM_MAX_NAME_LEN 255
 /* Depth of -options_file lines inside options files. */
 #define NM_MAX_FILE_DEPTH 8
 
@@ -76,7 +76,7 @@ static int check_line(const char *path, int lineno, char *line, size_t len, int 
     fprintf(stderr, "nemamorph: error: %s: the file starts with a UTF-8 byte-order mark, which PETSc reads as part of the first option: save it without one\n", where);
     return 1;
   }
-  line[len] = '\0';
+  line[len]  = '\0';
   char *hash = strchr(line, '#');
   if (hash) *hash = '\0';
   for (char *p = line; *p; p++) quotes += (*p == '"');
@@ -130,8 +130,8 @@ static int check_file(const char *path, int depth)
   for (size_t start = 0; start < size && !bad;) {
     const char  *nl  = memchr(text + start, '\n', size - start);
     const size_t end = nl ? (size_t)(nl - text) : size;
-    bad   = check_line(path, ++lineno, text + start, end - start, depth);
-    start = end + 1;
+    bad              = check_line(path, ++lineno, text + start, end - start, depth);
+    start            = end + 1;
   }
   free(text);
   return bad;
@@ -161,7 +161,54 @@ int NMCheckArguments(int argc, char **argv)
 }
 
 /* Options that take a value; PETSc ignores them silently when it is missing. */
-static const char *const value_options[] = {"-grid", "-bc_slope", "-bc_phase", "-phase_mode", "-summary_format", "-starts", "-start_phases", "-start_amplitude", "-output", "-output_xdmf", "-stability_state", "-stability_nev", "-stability_marginal_tol", "-threshold_param", "-threshold_range", "-threshold_tol", "-threshold_core_radii", "-threshold_scan", "-sweep_space", "-sweep_param", "-sweep_param2", "-sweep_range", "-sweep_range2", "-sweep_points", "-sweep_points2", "-sweep_step", "-sweep_sum", "-sweep_segment", "-sweep_starts", "-sweep_branches", "-sweep_solve", "-grid_sequence", "-sweep_output", "-sweep_journal", "-tao_type", "-polish_tao_type", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_steps", "-tao_nmanneal_amplitude", "-tao_nmanneal_seed", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
+static const char *const value_options[] = {"-grid",
+                                            "-bc_slope",
+                                            "-bc_phase",
+                                            "-phase_mode",
+                                            "-summary_format",
+                                            "-starts",
+                                            "-start_phases",
+                                            "-start_amplitude",
+                                            "-output",
+                                            "-output_xdmf",
+                                            "-stability_state",
+                                            "-stability_nev",
+                                            "-stability_marginal_tol",
+                                            "-threshold_param",
+                                            "-threshold_range",
+                                            "-threshold_tol",
+                                            "-threshold_core_radii",
+                                            "-threshold_scan",
+                                            "-sweep_space",
+                                            "-sweep_param",
+                                            "-sweep_param2",
+                                            "-sweep_range",
+                                            "-sweep_range2",
+                                            "-sweep_points",
+                                            "-sweep_points2",
+                                            "-sweep_step",
+                                            "-sweep_sum",
+                                            "-sweep_segment",
+                                            "-sweep_starts",
+                                            "-sweep_branches",
+                                            "-sweep_solve",
+                                            "-grid_sequence",
+                                            "-sweep_output",
+                                            "-sweep_journal",
+                                            "-tao_type",
+                                            "-polish_tao_type",
+                                            "-tao_nmanneal_t0",
+                                            "-tao_nmanneal_tmin",
+                                            "-tao_nmanneal_cooling",
+                                            "-tao_nmanneal_steps",
+                                            "-tao_nmanneal_amplitude",
+                                            "-tao_nmanneal_seed",
+                                            "-bio_kB",
+                                            "-bio_sigma",
+                                            "-bio_k",
+                                            "-bio_h",
+                                            "-bio_R",
+                                            NULL};
 
 /* TAO's tolerances and limits, for the solves and their Newton polish: PETSc ignores a
    negative tolerance, takes nan and inf as given (inf: every start "converges" at once;
@@ -171,7 +218,21 @@ static const char *const tao_int_options[]  = {"-tao_max_it", "-tao_max_funcs", 
 
 /* nemamorph's numbers outside the scene (the scene's are checked by NMParamsSetFromOptions):
    PETSc's message for "-stability_nev abc" does not name the option. */
-static const char *const real_options[]    = {"-start_amplitude", "-stability_marginal_tol", "-threshold_tol", "-sweep_step", "-sweep_sum", "-tao_nmanneal_t0", "-tao_nmanneal_tmin", "-tao_nmanneal_cooling", "-tao_nmanneal_amplitude", "-bio_kB", "-bio_sigma", "-bio_k", "-bio_h", "-bio_R", NULL};
+static const char *const real_options[]    = {"-start_amplitude",
+                                              "-stability_marginal_tol",
+                                              "-threshold_tol",
+                                              "-sweep_step",
+                                              "-sweep_sum",
+                                              "-tao_nmanneal_t0",
+                                              "-tao_nmanneal_tmin",
+                                              "-tao_nmanneal_cooling",
+                                              "-tao_nmanneal_amplitude",
+                                              "-bio_kB",
+                                              "-bio_sigma",
+                                              "-bio_k",
+                                              "-bio_h",
+                                              "-bio_R",
+                                              NULL};
 static const char *const integer_options[] = {"-stability_nev", "-sweep_points", "-sweep_points2", "-sweep_segment", "-sweep_branches", "-grid_sequence", "-tao_nmanneal_steps", "-tao_nmanneal_seed", NULL};
 
 /*

@@ -25,7 +25,8 @@ static PetscBool user_error_reported = PETSC_FALSE;
 
 static PetscBool is_user_error(PetscErrorCode code)
 {
-  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_NOT_CONVERGED || code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
+  return (PetscBool)(code == PETSC_ERR_USER_INPUT || code == PETSC_ERR_USER || code == PETSC_ERR_ARG_OUTOFRANGE || code == PETSC_ERR_ARG_WRONG || code == PETSC_ERR_ARG_UNKNOWN_TYPE || code == PETSC_ERR_FILE_OPEN || code == PETSC_ERR_NOT_CONVERGED ||
+                     code == PETSC_ERR_FILE_WRITE || code == PETSC_ERR_FILE_READ || code == PETSC_ERR_ARG_INCOMP);
 }
 
 /* PETSc's messages for a number that does not parse ("Input string abc has no numeric
@@ -82,11 +83,7 @@ static const struct {
   const char *name;
   PetscErrorCode (*run)(MPI_Comm);
 } commands[] = {
-  {"solve",     NMCommandSolve    },
-  {"stability", NMCommandStability},
-  {"threshold", NMCommandThreshold},
-  {"analytic",  NMCommandAnalytic },
-  {"sweep",     NMCommandSweep    },
+    {"solve", NMCommandSolve}, {"stability", NMCommandStability}, {"threshold", NMCommandThreshold}, {"analytic", NMCommandAnalytic}, {"sweep", NMCommandSweep},
 };
 
 static PetscErrorCode run(int argc, char **argv)

@@ -80,8 +80,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
   if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged));
   else {
-    PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma, (double)params.moduli.k1,
-                          (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
+    PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma,
+                          (double)params.moduli.k1, (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
     if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
     if (!state_converged) PetscCall(PetscPrintf(comm, "  NOT CONVERGED: no start of the solve converged; this is the spectrum of the lowest failed start, not of a stationary state\n"));
     PetscCall(NMSpectrumView(comm, &spec));

@@ -104,8 +104,7 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
     nm_json_real(&js, "apex_height_min", lo <= hi ? lo : NAN);
     nm_json_real(&js, "apex_height_max", lo <= hi ? hi : NAN);
     nm_json_open(&js, "states", '{');
-    for (PetscInt j = 0; j < nlabels; j++)
-      nm_json_int(&js, labels[j].label, (long)labels[j].count);
+    for (PetscInt j = 0; j < nlabels; j++) nm_json_int(&js, labels[j].label, (long)labels[j].count);
     nm_json_close(&js, '}');
     PetscCall(NMParamsJson(params, &js));
     nm_json_end(&js);
@@ -116,8 +115,7 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  answers: %" PetscInt_FMT " stable minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " not converged; apex height in [%g, %g]\n", sum->stable, sum->converged - sum->stable, sum->failed,
                           lo <= hi ? (double)lo : NAN, lo <= hi ? (double)hi : NAN));
     if (sum->errors) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  warning: at %" PetscInt_FMT " points every solve raised a PETSc error (state \"error\"; the message is in /sweep/start)\n", sum->errors));
-    for (PetscInt j = 0; j < nlabels; j++)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "    %6" PetscInt_FMT "  %s\n", labels[j].count, labels[j].label));
+    for (PetscInt j = 0; j < nlabels; j++) PetscCall(PetscPrintf(PETSC_COMM_SELF, "    %6" PetscInt_FMT "  %s\n", labels[j].count, labels[j].label));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  output %s, journal %s\n", opt->run.output, opt->run.journal));
   }
   PetscCall(PetscFree(labels));
@@ -175,8 +173,8 @@ static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt
     nm_json_end(&js);
   } else {
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "nemamorph sweep (%s, closed forms only): %s\n", NMSweepSolveModes[spec->solve], grid->description));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  %" PetscInt_FMT " points in %.3f s: SI eq:m2SI > 0 (a cone) at %" PetscInt_FMT "; cone height in [%g, %g] over the %" PetscInt_FMT " finite values\n", grid->npoints, (double)(t1 - t0), ncone, lo <= hi ? (double)lo : NAN,
-                          lo <= hi ? (double)hi : NAN, nfinite));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  %" PetscInt_FMT " points in %.3f s: SI eq:m2SI > 0 (a cone) at %" PetscInt_FMT "; cone height in [%g, %g] over the %" PetscInt_FMT " finite values\n", grid->npoints, (double)(t1 - t0), ncone,
+                          lo <= hi ? (double)lo : NAN, lo <= hi ? (double)hi : NAN, nfinite));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  output %s\n", opt->run.output));
   }
   PetscFunctionReturn(PETSC_SUCCESS);

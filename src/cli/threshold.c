@@ -37,14 +37,15 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCall(PetscOptionsRealArray("-threshold_core_radii", "Core radii to repeat the search for, comma separated (default: -core_radius)", "", opt->radii, &opt->nradii, NULL));
   PetscCall(PetscOptionsString("-threshold_scan", "Scan instead: name:from:to:count, e.g. k1:0:1:41, prints lambda_min along the line", "", opt->scan, opt->scan, sizeof(opt->scan), &opt->do_scan));
   PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
-  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)", "", opt->strict, &opt->strict, NULL));
+  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)", "",
+                             opt->strict, &opt->strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
-  PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0], (double)opt->range[1]);
+  PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0],
+             (double)opt->range[1]);
   PetscCheck(!PetscIsInfOrNanReal(opt->tol) && opt->tol > 0.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_tol must be > 0 (got %g)", (double)opt->tol);
   if (opt->nradii == 0) opt->nradii = 1;
-  for (PetscInt k = 0; k < opt->nradii; k++)
-    PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %g)", (double)opt->radii[k]);
+  for (PetscInt k = 0; k < opt->nradii; k++) PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %g)", (double)opt->radii[k]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -68,14 +69,10 @@ static PetscReal extrapolate(const PetscReal *radii, const PetscReal *values, Pe
 static const char *status_phrase(NMThresholdStatus status)
 {
   switch (status) {
-  case NM_THRESHOLD_NO_CROSSING:
-    return "no crossing in this range (lambda_min_shape has one sign at both ends)";
-  case NM_THRESHOLD_EIGEN_NOT_CONVERGED:
-    return "NOT CONVERGED: an eigen-solve did not converge";
-  case NM_THRESHOLD_MAX_ITERATIONS:
-    return "NOT CONVERGED: Brent's method did not meet -threshold_tol";
-  default:
-    return "";
+  case NM_THRESHOLD_NO_CROSSING: return "no crossing in this range (lambda_min_shape has one sign at both ends)";
+  case NM_THRESHOLD_EIGEN_NOT_CONVERGED: return "NOT CONVERGED: an eigen-solve did not converge";
+  case NM_THRESHOLD_MAX_ITERATIONS: return "NOT CONVERGED: Brent's method did not meet -threshold_tol";
+  default: return "";
   }
 }
 
@@ -83,14 +80,14 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
 {
   PetscReal         critical[NM_MAX_RADII], extrapolated;
   NMThresholdStatus status[NM_MAX_RADII];
-  const PetscReal analytic = NMThresholdAnalytic(params, opt->param, opt->range);
-  PetscMPIInt     rank;
+  const PetscReal   analytic = NMThresholdAnalytic(params, opt->param, opt->range);
+  PetscMPIInt       rank;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   *converged = PETSC_TRUE;
   for (PetscInt k = 0; k < opt->nradii; k++) {
-    NMParams p = *params;
+    NMParams p    = *params;
     p.core_radius = opt->radii[k];
     PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &status[k]));
     if (status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
@@ -131,7 +128,8 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
     nm_json_end(&js);
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase, NMGridTypes[params->grid], params->n));
+  PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase,
+                        NMGridTypes[params->grid], params->n));
   PetscCall(PetscPrintf(comm, "  core_radius   critical %-12s\n", NMParamNames[opt->param]));
   for (PetscInt k = 0; k < opt->nradii; k++) {
     if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %s\n", (double)opt->radii[k], status_phrase(status[k])));

@@ -85,14 +85,8 @@ static PetscErrorCode write_cell_terms(PetscViewer viewer, const NMProfile *prof
     const char *name;
     size_t      offset;
   } fields[] = {
-    {"H",              offsetof(NMDensityTerms, mean_curvature)    },
-    {"K",              offsetof(NMDensityTerms, gaussian_curvature)},
-    {"bending",        offsetof(NMDensityTerms, bending)           },
-    {"tension",        offsetof(NMDensityTerms, tension)           },
-    {"splay",          offsetof(NMDensityTerms, splay)             },
-    {"twist",          offsetof(NMDensityTerms, twist)             },
-    {"bend",           offsetof(NMDensityTerms, bend)              },
-    {"energy_density", offsetof(NMDensityTerms, total)             },
+      {"H", offsetof(NMDensityTerms, mean_curvature)}, {"K", offsetof(NMDensityTerms, gaussian_curvature)}, {"bending", offsetof(NMDensityTerms, bending)}, {"tension", offsetof(NMDensityTerms, tension)},
+      {"splay", offsetof(NMDensityTerms, splay)},      {"twist", offsetof(NMDensityTerms, twist)},          {"bend", offsetof(NMDensityTerms, bend)},       {"energy_density", offsetof(NMDensityTerms, total)},
   };
 
   PetscFunctionBeginUser;
@@ -114,8 +108,8 @@ static PetscErrorCode write_real_attr(PetscViewer viewer, const char *group, con
 
 static PetscErrorCode write_state(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
 {
-  const PetscInt n   = prof->n;
-  PetscInt       its = m->iterations;
+  const PetscInt n    = prof->n;
+  PetscInt       its  = m->iterations;
   PetscInt       conv = m->converged, gauge = m->gauge_limited;
 
   PetscFunctionBeginUser;

@@ -62,7 +62,7 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
 
 static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
 {
-  const NMParams  *p = &prob->params;
+  const NMParams  *p    = &prob->params;
   const NMMinimum *best = NMSolveResultAnswer(res);
   NMJson           js;
 
@@ -103,8 +103,8 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
 static PetscErrorCode minimum_row(MPI_Comm comm, PetscInt k, const NMMinimum *m)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(comm, "  %2" PetscInt_FMT "  %16.10f  %11.6f  %10.6f  %10.6f  %-28s %-5s %5" PetscInt_FMT "  %s%s\n", k, (double)m->energy, (double)m->apex_height, (double)m->psi_center, (double)m->psi_edge, m->state, m->converged ? "yes" : "NO",
-                        m->iterations, m->start, m->gauge_limited ? "  [gauge-limited]" : ""));
+  PetscCall(PetscPrintf(comm, "  %2" PetscInt_FMT "  %16.10f  %11.6f  %10.6f  %10.6f  %-28s %-5s %5" PetscInt_FMT "  %s%s\n", k, (double)m->energy, (double)m->apex_height, (double)m->psi_center, (double)m->psi_edge, m->state,
+                        m->converged ? "yes" : "NO", m->iterations, m->start, m->gauge_limited ? "  [gauge-limited]" : ""));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -121,7 +121,8 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   if (p->phase_mode == NM_PHASE_PRESCRIBED) PetscCall(PetscPrintf(comm, "; phase prescribed %g\n", (double)p->phase));
   else if (p->bc_phase == NM_EDGE_PHASE_FIXED) PetscCall(PetscPrintf(comm, "; phase field, edge fixed %g\n", (double)p->phase_edge));
   else PetscCall(PetscPrintf(comm, "; phase field, edge free\n"));
-  PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima, res->nsaddles, res->nfailed));
+  PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima,
+                        res->nsaddles, res->nfailed));
   PetscCall(PetscPrintf(comm, "   #            energy  apex_height  psi_center    psi_edge  state                        conv.  iter  start\n"));
   for (PetscInt k = 0; k < res->nminima; k++) PetscCall(minimum_row(comm, k, &res->minima[k]));
   if (res->nsaddles) {

@@ -158,23 +158,18 @@ static PetscErrorCode write_states(PetscViewer viewer, const char *g, const NMSw
   PetscFunctionBeginUser;
   PetscCall(PetscMalloc3(PetscMax(count, 1), &buf, PetscMax(count, 1), &ibuf, NM_SWEEP_STRLEN * PetscMax(count, 1), &sbuf));
   for (size_t f = 0; f < sizeof(reals) / sizeof(reals[0]); f++) {
-    for (PetscInt k = 0; k < count; k++)
-      buf[k] = *(const PetscReal *)((const char *)states[k] + reals[f].offset);
+    for (PetscInt k = 0; k < count; k++) buf[k] = *(const PetscReal *)((const char *)states[k] + reals[f].offset);
     PetscCall(write_reals(viewer, g, reals[f].name, buf, count));
   }
-  for (PetscInt k = 0; k < count; k++)
-    ibuf[k] = states[k]->converged;
+  for (PetscInt k = 0; k < count; k++) ibuf[k] = states[k]->converged;
   PetscCall(write_ints(viewer, g, "converged", ibuf, count));
-  for (PetscInt k = 0; k < count; k++)
-    ibuf[k] = states[k]->stable;
+  for (PetscInt k = 0; k < count; k++) ibuf[k] = states[k]->stable;
   PetscCall(write_ints(viewer, g, "stable", ibuf, count));
   PetscCall(PetscMemzero(sbuf, NM_SWEEP_STRLEN * PetscMax(count, 1)));
-  for (PetscInt k = 0; k < count; k++)
-    PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->state, NM_SWEEP_STRLEN));
+  for (PetscInt k = 0; k < count; k++) PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->state, NM_SWEEP_STRLEN));
   PetscCall(write_strings(viewer, g, "state", sbuf, count));
   PetscCall(PetscMemzero(sbuf, NM_SWEEP_STRLEN * PetscMax(count, 1)));
-  for (PetscInt k = 0; k < count; k++)
-    PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->start, NM_SWEEP_STRLEN));
+  for (PetscInt k = 0; k < count; k++) PetscCall(PetscStrncpy(sbuf + NM_SWEEP_STRLEN * k, states[k]->start, NM_SWEEP_STRLEN));
   PetscCall(write_strings(viewer, g, "start", sbuf, count));
   PetscCall(PetscFree3(buf, ibuf, sbuf));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -192,43 +187,35 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
   PetscCall(write_spec(viewer, spec, grid));
   PetscCall(NMParamsWriteHDF5(viewer, base));
   if (rec)
-    for (PetscInt k = 0; k < np; k++)
-      nmin += rec[k].nminima;
+    for (PetscInt k = 0; k < np; k++) nmin += rec[k].nminima;
   PetscCall(PetscMalloc3(np + 1, &buf, PetscMax(np, grid->nrows) + 1, &ibuf, PetscMax(np, nmin) + 1, &states));
   /* /sweep: one entry per point */
   for (int a = 0; a < 2; a++) {
-    for (PetscInt k = 0; k < np; k++)
-      buf[k] = grid->axes[2 * k + a];
+    for (PetscInt k = 0; k < np; k++) buf[k] = grid->axes[2 * k + a];
     PetscCall(write_reals(viewer, "/sweep", a ? "axis1" : "axis0", buf, np));
   }
   for (int v = 0; v < NM_SWEEP_NVALUES; v++) {
-    for (PetscInt k = 0; k < np; k++)
-      buf[k] = grid->values[k * NM_SWEEP_NVALUES + v];
+    for (PetscInt k = 0; k < np; k++) buf[k] = grid->values[k * NM_SWEEP_NVALUES + v];
     PetscCall(write_reals(viewer, "/sweep", NMSweepValueNames[v], buf, np));
   }
   /* the row of every point and its position along the row, from the grid (a
      numeric record carries the same numbers) */
   for (PetscInt r = 0; r < grid->nrows; r++)
-    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++)
-      ibuf[k] = r;
+    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++) ibuf[k] = r;
   PetscCall(write_ints(viewer, "/sweep", "row", ibuf, np));
   for (PetscInt r = 0; r < grid->nrows; r++)
-    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++)
-      ibuf[k] = k - grid->row_start[r];
+    for (PetscInt k = grid->row_start[r]; k < grid->row_start[r + 1]; k++) ibuf[k] = k - grid->row_start[r];
   PetscCall(write_ints(viewer, "/sweep", "pos", ibuf, np));
-  for (PetscInt r = 0; r <= grid->nrows; r++)
-    ibuf[r] = grid->row_start[r];
+  for (PetscInt r = 0; r <= grid->nrows; r++) ibuf[r] = grid->row_start[r];
   PetscCall(write_ints(viewer, "/sweep", "row_start", ibuf, grid->nrows + 1));
   /* the closed forms at every point (at the scene's core radius; in the limit
      Delta -> 0 for -sweep_solve analytic_delta0) */
   {
     PetscReal *av;
     PetscCall(PetscMalloc1(NM_SWEEP_NANALYTIC * (size_t)np + 1, &av));
-    for (PetscInt k = 0; k < np; k++)
-      PetscCall(NMSweepAnalyticValues(&grid->params[k], (PetscBool)(spec->solve == NM_SWEEP_SOLVE_ANALYTIC_DELTA0), &av[NM_SWEEP_NANALYTIC * k]));
+    for (PetscInt k = 0; k < np; k++) PetscCall(NMSweepAnalyticValues(&grid->params[k], (PetscBool)(spec->solve == NM_SWEEP_SOLVE_ANALYTIC_DELTA0), &av[NM_SWEEP_NANALYTIC * k]));
     for (int a = 0; a < NM_SWEEP_NANALYTIC; a++) {
-      for (PetscInt k = 0; k < np; k++)
-        buf[k] = av[NM_SWEEP_NANALYTIC * k + a];
+      for (PetscInt k = 0; k < np; k++) buf[k] = av[NM_SWEEP_NANALYTIC * k + a];
       PetscCall(write_reals(viewer, "/sweep", NMSweepAnalyticNames[a], buf, np));
     }
     PetscCall(PetscFree(av));
@@ -237,17 +224,13 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
     PetscCall(PetscFree3(buf, ibuf, states));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  for (PetscInt k = 0; k < np; k++)
-    ibuf[k] = rec[k].nminima;
+  for (PetscInt k = 0; k < np; k++) ibuf[k] = rec[k].nminima;
   PetscCall(write_ints(viewer, "/sweep", "nminima", ibuf, np));
-  for (PetscInt k = 0; k < np; k++)
-    buf[k] = rec[k].lambda_min_shape;
+  for (PetscInt k = 0; k < np; k++) buf[k] = rec[k].lambda_min_shape;
   PetscCall(write_reals(viewer, "/sweep", "lambda_min_shape", buf, np));
-  for (PetscInt k = 0; k < np; k++)
-    buf[k] = rec[k].solve_time;
+  for (PetscInt k = 0; k < np; k++) buf[k] = rec[k].solve_time;
   PetscCall(write_reals(viewer, "/sweep", "solve_time", buf, np));
-  for (PetscInt k = 0; k < np; k++)
-    states[k] = &rec[k].best;
+  for (PetscInt k = 0; k < np; k++) states[k] = &rec[k].best;
   PetscCall(write_states(viewer, "/sweep", states, np));
   /* /minima: every distinct minimum of every point, point after point */
   {

@@ -16,9 +16,9 @@
 /* Node fields of the revolved surface, node (i, j) = radius i, angle j at index i nt + j. */
 typedef struct {
   PetscInt   nr, nt, nnodes, nquads;
-  PetscReal *xyz, *director;                /* 3 per node */
-  PetscReal *K, *H, *zeta, *phi, *psi;      /* 1 per node */
-  PetscInt  *quads;                         /* 4 per quadrilateral */
+  PetscReal *xyz, *director;           /* 3 per node */
+  PetscReal *K, *H, *zeta, *phi, *psi; /* 1 per node */
+  PetscInt  *quads;                    /* 4 per quadrilateral */
 } NMSurface;
 
 static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)

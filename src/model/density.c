@@ -21,15 +21,15 @@ typedef struct {
 
 static NMScaledTerms scaled_terms(NMMetric met, const double u[NM_NARG], int order)
 {
-  const double   r_per_drdx = met.r / met.drdx;
-  const NMJet    phi        = nm_jet_var(u[NM_ARG_PHI], NM_ARG_PHI);
-  const NMJet    psi        = nm_jet_var(u[NM_ARG_PSI], NM_ARG_PSI);
-  const NMJet    p          = nm_jet_scale(r_per_drdx, nm_jet_var(u[NM_ARG_DPHI], NM_ARG_DPHI), order);
-  const NMJet    q          = nm_jet_scale(r_per_drdx, nm_jet_var(u[NM_ARG_DPSI], NM_ARG_DPSI), order);
-  const NMJet    c = nm_jet_cos(phi, order), s = nm_jet_sin(phi, order);
-  const NMJet    C = nm_jet_cos(psi, order), S = nm_jet_sin(psi, order);
-  const NMJet    cp = nm_jet_mul(c, p, order);
-  NMScaledTerms  t;
+  const double  r_per_drdx = met.r / met.drdx;
+  const NMJet   phi        = nm_jet_var(u[NM_ARG_PHI], NM_ARG_PHI);
+  const NMJet   psi        = nm_jet_var(u[NM_ARG_PSI], NM_ARG_PSI);
+  const NMJet   p          = nm_jet_scale(r_per_drdx, nm_jet_var(u[NM_ARG_DPHI], NM_ARG_DPHI), order);
+  const NMJet   q          = nm_jet_scale(r_per_drdx, nm_jet_var(u[NM_ARG_DPSI], NM_ARG_DPSI), order);
+  const NMJet   c = nm_jet_cos(phi, order), s = nm_jet_sin(phi, order);
+  const NMJet   C = nm_jet_cos(psi, order), S = nm_jet_sin(psi, order);
+  const NMJet   cp = nm_jet_mul(c, p, order);
+  NMScaledTerms t;
 
   t.p       = p;
   t.cos_phi = c;

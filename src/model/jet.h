@@ -9,7 +9,7 @@
 #include <math.h>
 
 #ifndef M_PI
-  #define M_PI 3.14159265358979323846
+#  define M_PI 3.14159265358979323846
 #endif
 
 #define NM_JET_NVAR 4

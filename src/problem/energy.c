@@ -112,9 +112,9 @@ PetscErrorCode NMProblemEnergy(NMProblem prob, Vec X, PetscReal *energy, Vec G)
   const NMModuli *mod   = &prob->params.moduli;
   const int       order = G ? 1 : 0;
   const NMNode   *x;
-  NMNode         *g = NULL;
+  NMNode         *g     = NULL;
   PetscInt        first = 0, end = 0;
-  PetscReal       local = 0.0, elem_grad[NM_ELEM];
+  PetscReal       local     = 0.0, elem_grad[NM_ELEM];
   PetscBool       in_domain = PETSC_TRUE;
 
   PetscFunctionBeginUser;

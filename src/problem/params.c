@@ -73,8 +73,7 @@ static PetscErrorCode check_phase(MPI_Comm comm, const char *name, PetscReal val
 {
   PetscFunctionBeginUser;
   PetscCall(check_finite(comm, name, value));
-  PetscCheck(value >= 0.0 && value <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT,
-             "Option %s must lie in [0, pi/2] (got %g); by the symmetries psi -> -psi and psi -> pi - psi every phase maps into it", name, (double)value);
+  PetscCheck(value >= 0.0 && value <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in [0, pi/2] (got %g); by the symmetries psi -> -psi and psi -> pi - psi every phase maps into it", name, (double)value);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -107,12 +106,11 @@ PetscErrorCode NMParamsValidate(const NMParams *p)
   PetscCheck(p->gauge_margin > 0.0 && p->gauge_margin < PETSC_PI / 4, comm, PETSC_ERR_USER_INPUT, "Option -gauge_margin must lie in (0, pi/4) radians (got %g)", (double)p->gauge_margin);
   PetscCall(check_finite(comm, "-slope", p->slope));
   if (p->bc_slope == NM_SLOPE_CLAMPED)
-    PetscCheck(PetscAbsReal(PetscAtanReal(p->slope)) <= NMParamsPhiBound(p), comm, PETSC_ERR_USER_INPUT,
-               "Option -slope %g is steeper than the gauge allows: |atan(slope)| must be <= pi/2 - gauge_margin = %g (lower -gauge_margin)", (double)p->slope, (double)NMParamsPhiBound(p));
+    PetscCheck(PetscAbsReal(PetscAtanReal(p->slope)) <= NMParamsPhiBound(p), comm, PETSC_ERR_USER_INPUT, "Option -slope %g is steeper than the gauge allows: |atan(slope)| must be <= pi/2 - gauge_margin = %g (lower -gauge_margin)", (double)p->slope,
+               (double)NMParamsPhiBound(p));
   PetscCall(check_phase(comm, "-phase_edge", p->phase_edge));
   PetscCall(check_phase(comm, "-phase", p->phase));
-  PetscCheck(!(p->phase_mode == NM_PHASE_PRESCRIBED && p->bc_phase == NM_EDGE_PHASE_FIXED), comm, PETSC_ERR_USER_INPUT,
-             "Option -bc_phase fixed has no meaning with -phase_mode prescribed: the phase is then fixed everywhere by -phase");
+  PetscCheck(!(p->phase_mode == NM_PHASE_PRESCRIBED && p->bc_phase == NM_EDGE_PHASE_FIXED), comm, PETSC_ERR_USER_INPUT, "Option -bc_phase fixed has no meaning with -phase_mode prescribed: the phase is then fixed everywhere by -phase");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

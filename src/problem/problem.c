@@ -115,7 +115,8 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
 
   PetscFunctionBeginUser;
   if (!prob->coarse) {
-    PetscCheck(prob->params.n % 2 == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT, "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
+    PetscCheck(prob->params.n % 2 == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT,
+               "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
     params.n = prob->params.n / 2;
     PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
     PetscCall(create_on_da(prob->comm, &params, cda, &prob->coarse));

@@ -51,7 +51,7 @@ PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
     u[NM_ARG_PSI]  = 0.5 * (prof->psi[i] + prof->psi[i + 1]);
     u[NM_ARG_DPSI] = (prof->psi[i + 1] - prof->psi[i]) / width;
     (void)nm_density(mod, met, u, 0, NULL, NULL, &prof->terms[i]);
-    prof->r_mid[i]    = met.r;
+    prof->r_mid[i] = met.r;
     /* zeta(r) = -integral_r^1 tan(phi) dr, midpoint rule in the grid coordinate */
     prof->zeta[i]     = prof->zeta[i + 1] - width * met.drdx * PetscTanReal(u[NM_ARG_PHI]);
     prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(prof->phi[i]));

@@ -88,15 +88,15 @@
    from global indices, and rank 0's trial energy is broadcast before the Metropolis
    decision, so every rank takes the same decisions and the sequence of states does
    not depend on the distribution beyond the rounding of the objective's own sum. */
-#include <petsc/private/taoimpl.h>
 #include "nemamorph.h"
+#include <petsc/private/taoimpl.h>
 
 /* The SI's sampling ranges (Section 3.2). */
 #define NM_SI_AMPLITUDE 0.1 /* A, B in [-0.1, 0.1] */
-#define NM_SI_MU_MIN    -1.0 /* mu, rho in [-1, 1] */
-#define NM_SI_MU_MAX    1.0
-#define NM_SI_VAR_MIN   0.1 /* sigma^2, Sigma^2 in [0.1, 2] */
-#define NM_SI_VAR_MAX   2.0
+#define NM_SI_MU_MIN -1.0   /* mu, rho in [-1, 1] */
+#define NM_SI_MU_MAX 1.0
+#define NM_SI_VAR_MIN 0.1 /* sigma^2, Sigma^2 in [0.1, 2] */
+#define NM_SI_VAR_MAX 2.0
 
 /* Trial bumps used to estimate T0 when it is not given. */
 #define NM_T0_SAMPLES 100
@@ -257,7 +257,7 @@ static PetscErrorCode TaoSolve_NMAnneal(Tao tao)
   PetscCall(classify_fields(tao, sa));
   if (tao->XL && tao->XU) PetscCall(VecMedian(tao->XL, tao->solution, tao->XU, tao->solution));
   sa->nproposals = sa->naccepted = 0;
-  sa->acceptance                  = 0.0;
+  sa->acceptance                 = 0.0;
 
   tao->reason = TAO_CONTINUE_ITERATING;
   PetscCall(TaoComputeObjective(tao, tao->solution, &f));
@@ -385,8 +385,8 @@ static PetscErrorCode TaoView_NMAnneal(Tao tao, PetscViewer viewer)
       if (sa->active[f]) PetscCall(PetscViewerASCIIPrintf(viewer, " %" PetscInt_FMT "%s", f, sa->edge_fixed[f] ? " (fixed edge: mirrored bump)" : ""));
     PetscCall(PetscViewerASCIIPrintf(viewer, "\n"));
     PetscCall(PetscViewerASCIIUseTabs(viewer, PETSC_TRUE));
-    PetscCall(PetscViewerASCIIPrintf(viewer, "last solve: T0 %g, final T %g, %" PetscInt_FMT " proposals, %" PetscInt_FMT " accepted (%.3g%%), last stage acceptance %.3g, lowest energy %.12g\n", (double)sa->t0_used, (double)sa->t_final, sa->nproposals, sa->naccepted,
-                                     100.0 * (double)sa->naccepted / (double)sa->nproposals, (double)sa->acceptance, (double)sa->f_best));
+    PetscCall(PetscViewerASCIIPrintf(viewer, "last solve: T0 %g, final T %g, %" PetscInt_FMT " proposals, %" PetscInt_FMT " accepted (%.3g%%), last stage acceptance %.3g, lowest energy %.12g\n", (double)sa->t0_used, (double)sa->t_final,
+                                     sa->nproposals, sa->naccepted, 100.0 * (double)sa->naccepted / (double)sa->nproposals, (double)sa->acceptance, (double)sa->f_best));
   }
   PetscCall(PetscViewerASCIIPopTab(viewer));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -4,14 +4,14 @@
 #include "nemamorph.h"
 
 /* Thresholds of the rules; radians for angles. */
-#define NM_LABEL_FLAT_PHI     1e-3 /* max |phi| below this: flat */
-#define NM_LABEL_SIGN_FRAC    0.05 /* both signs beyond this fraction of max |phi|: inverted */
-#define NM_LABEL_CONE_RATIO   (2.0 / 3.0) /* min |phi| / max |phi| above this: conical */
-#define NM_LABEL_PHASE_TOL    0.05 /* psi within this of 0 (pi/2): aster (vortex) */
+#define NM_LABEL_FLAT_PHI 1e-3          /* max |phi| below this: flat */
+#define NM_LABEL_SIGN_FRAC 0.05         /* both signs beyond this fraction of max |phi|: inverted */
+#define NM_LABEL_CONE_RATIO (2.0 / 3.0) /* min |phi| / max |phi| above this: conical */
+#define NM_LABEL_PHASE_TOL 0.05         /* psi within this of 0 (pi/2): aster (vortex) */
 
 static const char *shape_word(const NMProfile *prof)
 {
-  const PetscInt n     = prof->n;
+  const PetscInt  n    = prof->n;
   const PetscReal amax = prof->max_abs_phi;
   PetscReal       amin = PETSC_MAX_REAL, most_pos = 0.0, most_neg = 0.0, r_at_max = 0.0;
 

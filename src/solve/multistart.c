@@ -6,7 +6,7 @@
 /* Two converged states are the same minimum when their energies agree to this
    relative tolerance and their nodal fields to this absolute one (radians). */
 #define NM_SAME_ENERGY_RTOL 1e-7
-#define NM_SAME_FIELD_ATOL  1e-3
+#define NM_SAME_FIELD_ATOL 1e-3
 
 /* Stagnation: a first-order method whose energy has not decreased by more than a few
    rounding errors for this many iterations has reached the floor that double
@@ -17,11 +17,11 @@
 struct _n_NMTaoSolver {
   NMProblem prob;
   Tao       tao;
-  PetscReal best_energy;    /* stagnation: lowest energy so far, and its iteration */
+  PetscReal best_energy; /* stagnation: lowest energy so far, and its iteration */
   PetscInt  best_it;
-  PetscReal floor, floor_gnorm; /* rounding floor of the gradient, and TAO's gnorm when it was computed */
+  PetscReal floor, floor_gnorm;               /* rounding floor of the gradient, and TAO's gnorm when it was computed */
   PetscInt  run_assemblies, floor_assemblies; /* prob->hessian_assemblies at the run's start, after the last floor */
-  PetscBool reuse; /* kept for the next start (-solve_reuse_tao) */
+  PetscBool reuse;                            /* kept for the next start (-solve_reuse_tao) */
 };
 typedef struct _n_NMTaoSolver NMTaoSolver;
 
@@ -95,7 +95,7 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
    options apply. */
 static PetscErrorCode default_newton_solver(Tao tao)
 {
-  static const char *const newton[] = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
+  static const char *const newton[]  = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
   PetscBool                is_newton = PETSC_FALSE, user_pc;
   const char              *kspprefix;
   char                     option[256];
@@ -166,7 +166,7 @@ static PetscErrorCode read_solve_options(NMProblem, NMSolveOptions *);
    storage (docs/benchmarks.md, "Skipping what a scene does not need"). */
 static PetscErrorCode get_solver(NMProblem prob, NMTaoRole role, NMTaoSolver **solver)
 {
-  const char  *prefix = role_prefix[role];
+  const char    *prefix = role_prefix[role];
   NMTaoSolver   *s;
   NMSolveOptions opt;
 
@@ -272,10 +272,10 @@ static PetscErrorCode run_tao(NMProblem prob, NMTaoRole role, NMMinimum *m)
 
   PetscFunctionBeginUser;
   PetscCall(get_solver(prob, role, &s));
-  s->best_energy = PETSC_MAX_REAL;
-  s->best_it     = 0;
-  s->floor       = 0.0;
-  s->floor_gnorm = PETSC_MAX_REAL;
+  s->best_energy      = PETSC_MAX_REAL;
+  s->best_it          = 0;
+  s->floor            = 0.0;
+  s->floor_gnorm      = PETSC_MAX_REAL;
   s->run_assemblies   = prob->hessian_assemblies;
   s->floor_assemblies = s->run_assemblies;
   PetscCall(NMProblemToTao(prob, m->X, prob->tao_space.x));
@@ -289,7 +289,7 @@ static PetscErrorCode run_tao(NMProblem prob, NMTaoRole role, NMMinimum *m)
   PetscCall(projected_gradient_norm(prob, m->X, &m->gnorm));
   PetscCall(update_floor(s, prob->tao_space.x));
   m->gradient_floor = s->floor;
-  m->converged = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
+  m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
   m->iterations += its;
   m->solve_time += t1 - t0;
   if (!s->reuse) PetscCall(NMTaoSolverDestroy(&prob->solver[role]));
@@ -437,7 +437,7 @@ static PetscErrorCode read_solve_options(NMProblem prob, NMSolveOptions *opt)
 {
   PetscFunctionBeginUser;
   opt->polish = opt->check = opt->escape = opt->reduce = opt->reuse = PETSC_TRUE;
-  opt->levels                                                      = 0;
+  opt->levels                                                       = 0;
   PetscOptionsBegin(prob->comm, NULL, "nemamorph solve", "");
   PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", opt->polish, &opt->polish, NULL));
   PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", opt->check, &opt->check, NULL));
@@ -454,7 +454,8 @@ static PetscErrorCode check_grid_sequence(NMProblem prob, PetscInt levels)
 {
   PetscFunctionBeginUser;
   PetscCheck(levels >= 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence: the number of coarser levels must be >= 0 (got %" PetscInt_FMT ")", levels);
-  PetscCheck(levels < 30 && prob->params.n % ((PetscInt)1 << levels) == 0 && prob->params.n >> levels >= 4, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " with at least 4 cells on the coarsest grid", levels, prob->params.n, levels);
+  PetscCheck(levels < 30 && prob->params.n % ((PetscInt)1 << levels) == 0 && prob->params.n >> levels >= 4, prob->comm, PETSC_ERR_USER_INPUT,
+             "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " with at least 4 cells on the coarsest grid", levels, prob->params.n, levels);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -613,8 +614,8 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
 */
 PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
 {
-  NMStart     *starts;
-  PetscReal    t0, t1;
+  NMStart       *starts;
+  PetscReal      t0, t1;
   NMTaoSolver   *primary;
   TaoType        type;
   NMSolveOptions opt;

@@ -15,14 +15,10 @@ static PetscReal start_phi(NMStartShape shape, PetscReal s, PetscReal a)
   case NM_START_FLAT:
     /* a small pointy perturbation, so that an unstable flat state is left */
     return NM_FLAT_START_PERTURBATION * (1.0 - s);
-  case NM_START_CONE:
-    return a;
-  case NM_START_DOME:
-    return a * s;
-  case NM_START_POINTY:
-    return a * (1.0 - s);
-  case NM_START_INVERTED:
-    return a * PetscCosReal(PETSC_PI * s);
+  case NM_START_CONE: return a;
+  case NM_START_DOME: return a * s;
+  case NM_START_POINTY: return a * (1.0 - s);
+  case NM_START_INVERTED: return a * PetscCosReal(PETSC_PI * s);
   }
   return 0.0;
 }
@@ -63,7 +59,7 @@ PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
 */
 PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt *nstarts)
 {
-  const NMParams *p = &prob->params;
+  const NMParams *p          = &prob->params;
   NMStartShape    shapes[16] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
   PetscReal       phases[16] = {0.0, 0.8, 1.5}, amplitude = 1.0;
   PetscInt        nshapes = 16, nphases = 16, count = 0;

@@ -84,7 +84,7 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
   PetscCall(VecGetArrayRead(G, &g));
   PetscCall(PetscMalloc1(end - start, &idx));
   for (PetscInt k = start; k < end; k++) {
-    const PetscInt  j = k - start;
+    const PetscInt  j  = k - start;
     const PetscReal xj = PetscRealPart(x[j]), gj = PetscRealPart(g[j]);
     if (field >= 0 && k % 2 != field) continue;
     if (PetscRealPart(lo[j]) >= PetscRealPart(hi[j])) continue;
@@ -196,12 +196,12 @@ static PetscErrorCode factor_package(Mat A, Mat B, PetscReal target, MatSolverTy
 static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NMPairs *pairs)
 {
   MatSolverType package;
-  MPI_Comm    comm = PetscObjectComm((PetscObject)A);
-  PetscInt    N, nconv;
-  EPS         eps;
-  ST          st;
-  KSP         ksp;
-  PC          pc;
+  MPI_Comm      comm = PetscObjectComm((PetscObject)A);
+  PetscInt      N, nconv;
+  EPS           eps;
+  ST            st;
+  KSP           ksp;
+  PC            pc;
 
   PetscFunctionBeginUser;
   PetscCall(MatGetSize(A, &N, NULL));

@@ -13,27 +13,13 @@ PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
 {
   PetscFunctionBeginUser;
   switch (which) {
-  case NM_PARAM_K1:
-    p->moduli.k1 = value;
-    break;
-  case NM_PARAM_K2:
-    p->moduli.k2 = value;
-    break;
-  case NM_PARAM_K3:
-    p->moduli.k3 = value;
-    break;
-  case NM_PARAM_KB:
-    p->moduli.kB = value;
-    break;
-  case NM_PARAM_SIGMA:
-    p->moduli.sigma = value;
-    break;
-  case NM_PARAM_PHASE:
-    p->phase = value;
-    break;
-  case NM_PARAM_CORE_RADIUS:
-    p->core_radius = value;
-    break;
+  case NM_PARAM_K1: p->moduli.k1 = value; break;
+  case NM_PARAM_K2: p->moduli.k2 = value; break;
+  case NM_PARAM_K3: p->moduli.k3 = value; break;
+  case NM_PARAM_KB: p->moduli.kB = value; break;
+  case NM_PARAM_SIGMA: p->moduli.sigma = value; break;
+  case NM_PARAM_PHASE: p->phase = value; break;
+  case NM_PARAM_CORE_RADIUS: p->core_radius = value; break;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -118,7 +104,7 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
       if (p > 0.0) q = -q;
       else p = -p;
       if (2.0 * p < PetscMin(3.0 * m * q - PetscAbsReal(t * q), PetscAbsReal(e * q))) e = d, d = p / q; /* interpolation */
-      else d = m, e = m;                                                                                   /* bisection */
+      else d = m, e = m;                                                                                /* bisection */
     } else d = m, e = m;
     a = b, fa = fb;
     b += PetscAbsReal(d) > t ? d : (m > 0 ? t : -t);

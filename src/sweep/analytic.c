@@ -38,12 +38,12 @@ PetscErrorCode NMSweepAnalyticValues(const NMParams *p, PetscBool delta0, PetscR
 
   PetscFunctionBeginUser;
   PetscCall(NMSweepFlatPhase(p, &psi));
-  const double m2                      = nm_an_cone_slope2(&m, D, psi);
-  values[NM_SWEEP_A_PHASE]             = psi;
-  values[NM_SWEEP_A_CONE_SLOPE2]       = m2;
-  values[NM_SWEEP_A_CONE_HEIGHT]       = m2 > 0 ? sqrt(m2) : 0.0;
-  values[NM_SWEEP_A_EQ5_MARGIN]        = m.k1 - nm_an_eq5_k1(m.kB, m.sigma, D);
-  values[NM_SWEEP_A_EQ6_MARGIN]        = m.k1 - nm_an_eq6_k1(m.kB, m.k3, nm_an_B(m.sigma, m.kB, D));
-  values[NM_SWEEP_A_STABILITY_MARGIN]  = nm_an_stability_margin(&m, psi);
+  const double m2                     = nm_an_cone_slope2(&m, D, psi);
+  values[NM_SWEEP_A_PHASE]            = psi;
+  values[NM_SWEEP_A_CONE_SLOPE2]      = m2;
+  values[NM_SWEEP_A_CONE_HEIGHT]      = m2 > 0 ? sqrt(m2) : 0.0;
+  values[NM_SWEEP_A_EQ5_MARGIN]       = m.k1 - nm_an_eq5_k1(m.kB, m.sigma, D);
+  values[NM_SWEEP_A_EQ6_MARGIN]       = m.k1 - nm_an_eq6_k1(m.kB, m.k3, nm_an_B(m.sigma, m.kB, D));
+  values[NM_SWEEP_A_STABILITY_MARGIN] = nm_an_stability_margin(&m, psi);
   PetscFunctionReturn(PETSC_SUCCESS);
 }

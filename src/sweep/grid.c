@@ -55,8 +55,7 @@ static PetscErrorCode check_param_applies(MPI_Comm comm, const char *option, NMS
 static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMSweepParam which, PetscReal range[2], PetscInt points)
 {
   PetscFunctionBeginUser;
-  for (int e = 0; e < 2; e++)
-    PetscCheck(!PetscIsInfOrNanReal(range[e]), comm, PETSC_ERR_USER_INPUT, "Option %s needs finite values (got %g,%g)", option, (double)range[0], (double)range[1]);
+  for (int e = 0; e < 2; e++) PetscCheck(!PetscIsInfOrNanReal(range[e]), comm, PETSC_ERR_USER_INPUT, "Option %s needs finite values (got %g,%g)", option, (double)range[0], (double)range[1]);
   PetscCheck(points == 1 ? range[0] <= range[1] : range[0] < range[1], comm, PETSC_ERR_USER_INPUT, "Option %s needs a < b (got %g,%g)", option, (double)range[0], (double)range[1]);
   switch (which) {
   case NM_SWEEP_PHASE:
@@ -64,13 +63,9 @@ static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMSweepPara
     PetscCheck(range[0] >= 0.0 && range[1] <= PETSC_PI / 2 + 1e-12, comm, PETSC_ERR_USER_INPUT, "Option %s: a phase must lie in [0, pi/2] (got %g,%g)", option, (double)range[0], (double)range[1]);
     range[1] = PetscMin(range[1], PETSC_PI / 2); /* pi/2 written with fewer digits */
     break;
-  case NM_SWEEP_CORE_RADIUS:
-    PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]);
-    break;
-  case NM_SWEEP_SLOPE:
-    break;
-  default:
-    PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
+  case NM_SWEEP_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]); break;
+  case NM_SWEEP_SLOPE: break;
+  default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -110,8 +105,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   s->flat_stability = PETSC_TRUE;
   s->solve          = NM_SWEEP_SOLVE_NUMERIC;
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: parameter space", "");
-  PetscCall(PetscOptionsEnum("-sweep_solve", "Per point: numeric (multi-start and continuation), analytic (only the closed forms of src/analytic, no solver), analytic_delta0 (the closed forms in the limit Delta -> 0)", "", NMSweepSolveModes, (PetscEnum)s->solve,
-                             (PetscEnum *)&s->solve, NULL));
+  PetscCall(PetscOptionsEnum("-sweep_solve", "Per point: numeric (multi-start and continuation), analytic (only the closed forms of src/analytic, no solver), analytic_delta0 (the closed forms in the limit Delta -> 0)", "", NMSweepSolveModes,
+                             (PetscEnum)s->solve, (PetscEnum *)&s->solve, NULL));
   PetscCall(PetscOptionsEnum("-sweep_space", "Parameter space: line (one parameter), ratio (k1/(k1+k3) x a second parameter), simplex (k1+k2+k3 = sum), triangle (k+kB+sigma = sum, k1=k2=k3=k/3)", "", NMSweepSpaces, (PetscEnum)s->space,
                              (PetscEnum *)&s->space, NULL));
   PetscCall(PetscOptionsEnum("-sweep_param", "Parameter of a line sweep: k1, k2, k3, kB, sigma, phase, phase_edge, core_radius, slope, or k (k1=k2=k3=k/3)", "", NMSweepParams, (PetscEnum)s->param, (PetscEnum *)&s->param, &set_param));
@@ -125,8 +120,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(PetscOptionsReal("-sweep_sum", "The fixed sum: k1+k3 for ratio (default: the scene's), k1+k2+k3 for simplex and k+kB+sigma for triangle (default 1)", "", s->sum, &s->sum, &set_sum));
   PetscCall(PetscOptionsBool("-sweep_reverse", "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start", "", s->reverse, &s->reverse, NULL));
   PetscCall(PetscOptionsInt("-sweep_segment", "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks", "", s->segment, &s->segment, NULL));
-  PetscCall(
-      PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
+  PetscCall(PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes,
+                             (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
   PetscCall(PetscOptionsInt("-sweep_branches", "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)", "", s->branches, &s->branches, &set_branches));
   PetscCall(PetscOptionsBool("-sweep_flat_stability", "Record the flat state's lowest shape eigenvalue at every point", "", s->flat_stability, &s->flat_stability, NULL));
   PetscOptionsEnd();
@@ -181,36 +176,16 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
 static void set_param(NMParams *p, NMSweepParam which, PetscReal v)
 {
   switch (which) {
-  case NM_SWEEP_K1:
-    NMParamsSetValue(p, NM_PARAM_K1, v);
-    break;
-  case NM_SWEEP_K2:
-    NMParamsSetValue(p, NM_PARAM_K2, v);
-    break;
-  case NM_SWEEP_K3:
-    NMParamsSetValue(p, NM_PARAM_K3, v);
-    break;
-  case NM_SWEEP_KB:
-    NMParamsSetValue(p, NM_PARAM_KB, v);
-    break;
-  case NM_SWEEP_SIGMA:
-    NMParamsSetValue(p, NM_PARAM_SIGMA, v);
-    break;
-  case NM_SWEEP_PHASE:
-    NMParamsSetValue(p, NM_PARAM_PHASE, v);
-    break;
-  case NM_SWEEP_CORE_RADIUS:
-    NMParamsSetValue(p, NM_PARAM_CORE_RADIUS, v);
-    break;
-  case NM_SWEEP_PHASE_EDGE:
-    p->phase_edge = v;
-    break;
-  case NM_SWEEP_SLOPE:
-    p->slope = v;
-    break;
-  case NM_SWEEP_K:
-    p->moduli.k1 = p->moduli.k2 = p->moduli.k3 = v / 3.0;
-    break;
+  case NM_SWEEP_K1: NMParamsSetValue(p, NM_PARAM_K1, v); break;
+  case NM_SWEEP_K2: NMParamsSetValue(p, NM_PARAM_K2, v); break;
+  case NM_SWEEP_K3: NMParamsSetValue(p, NM_PARAM_K3, v); break;
+  case NM_SWEEP_KB: NMParamsSetValue(p, NM_PARAM_KB, v); break;
+  case NM_SWEEP_SIGMA: NMParamsSetValue(p, NM_PARAM_SIGMA, v); break;
+  case NM_SWEEP_PHASE: NMParamsSetValue(p, NM_PARAM_PHASE, v); break;
+  case NM_SWEEP_CORE_RADIUS: NMParamsSetValue(p, NM_PARAM_CORE_RADIUS, v); break;
+  case NM_SWEEP_PHASE_EDGE: p->phase_edge = v; break;
+  case NM_SWEEP_SLOPE: p->slope = v; break;
+  case NM_SWEEP_K: p->moduli.k1 = p->moduli.k2 = p->moduli.k3 = v / 3.0; break;
   }
 }
 
@@ -395,11 +370,8 @@ PetscErrorCode NMSweepGridDestroy(NMSweepGrid *grid)
 PetscErrorCode NMSweepFlatPhase(const NMParams *p, PetscReal *psi)
 {
   PetscFunctionBeginUser;
-  if (p->phase_mode == NM_PHASE_PRESCRIBED)
-    *psi = p->phase;
-  else if (p->bc_phase == NM_EDGE_PHASE_FIXED)
-    *psi = p->phase_edge;
-  else
-    *psi = 0.0;
+  if (p->phase_mode == NM_PHASE_PRESCRIBED) *psi = p->phase;
+  else if (p->bc_phase == NM_EDGE_PHASE_FIXED) *psi = p->phase_edge;
+  else *psi = 0.0;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -32,14 +32,11 @@ static PetscErrorCode text_printf(Text *t, const char *fmt, ...)
     PetscCheck(need >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "vsnprintf failed");
     if (t->buf && t->len + (size_t)need < t->cap) break;
     size_t cap = t->cap ? 2 * t->cap : 1024;
-    while (cap <= t->len + (size_t)need)
-      cap *= 2;
+    while (cap <= t->len + (size_t)need) cap *= 2;
     char *grown;
     PetscCall(PetscMalloc1(cap, &grown));
-    if (t->buf)
-      PetscCall(PetscArraycpy(grown, t->buf, t->len + 1));
-    else
-      grown[0] = '\0';
+    if (t->buf) PetscCall(PetscArraycpy(grown, t->buf, t->len + 1));
+    else grown[0] = '\0';
     PetscCall(PetscFree(t->buf));
     t->buf = grown;
     t->cap = cap;
@@ -51,10 +48,8 @@ static PetscErrorCode text_printf(Text *t, const char *fmt, ...)
 static PetscErrorCode text_real(Text *t, const char *key, PetscReal v)
 {
   PetscFunctionBeginUser;
-  if (isfinite((double)v))
-    PetscCall(text_printf(t, "\"%s\":%.17g", key, (double)v));
-  else
-    PetscCall(text_printf(t, "\"%s\":null", key));
+  if (isfinite((double)v)) PetscCall(text_printf(t, "\"%s\":%.17g", key, (double)v));
+  else PetscCall(text_printf(t, "\"%s\":null", key));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -64,12 +59,9 @@ static PetscErrorCode text_string(Text *t, const char *key, const char *s)
   PetscCall(text_printf(t, "\"%s\":\"", key));
   for (; *s; s++) {
     const unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\')
-      PetscCall(text_printf(t, "\\%c", c));
-    else if (c < 0x20)
-      PetscCall(text_printf(t, "\\u%04x", c));
-    else
-      PetscCall(text_printf(t, "%c", c));
+    if (c == '"' || c == '\\') PetscCall(text_printf(t, "\\%c", c));
+    else if (c < 0x20) PetscCall(text_printf(t, "\\u%04x", c));
+    else PetscCall(text_printf(t, "%c", c));
   }
   PetscCall(text_printf(t, "\""));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -133,8 +125,7 @@ typedef struct {
 
 static void skip_ws(Parser *ps)
 {
-  while (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\r')
-    ps->p++;
+  while (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\r') ps->p++;
 }
 
 static int expect(Parser *ps, char c)
@@ -161,21 +152,11 @@ static int parse_string(Parser *ps, char *out, size_t len)
     if (c == '\\') {
       c = *ps->p++;
       switch (c) {
-      case 'n':
-        c = '\n';
-        break;
-      case 't':
-        c = '\t';
-        break;
-      case 'r':
-        c = '\r';
-        break;
-      case 'b':
-        c = '\b';
-        break;
-      case 'f':
-        c = '\f';
-        break;
+      case 'n': c = '\n'; break;
+      case 't': c = '\t'; break;
+      case 'r': c = '\r'; break;
+      case 'b': c = '\b'; break;
+      case 'f': c = '\f'; break;
       case 'u': {
         unsigned code = 0;
         for (int k = 0; k < 4; k++) {
@@ -187,10 +168,8 @@ static int parse_string(Parser *ps, char *out, size_t len)
       } break;
       case '"':
       case '\\':
-      case '/':
-        break;
-      default:
-        return ps->ok = 0;
+      case '/': break;
+      default: return ps->ok = 0;
       }
     }
     if (out && n + 1 < len) out[n++] = c;
@@ -315,8 +294,7 @@ static int parse_values(Parser *ps, PetscReal *values, int *found)
     if (v < NM_SWEEP_NVALUES) {
       if (!parse_real(ps, &values[v])) return 0;
       found[v] = 1;
-    } else if (!skip_value(ps))
-      return 0;
+    } else if (!skip_value(ps)) return 0;
   } while (peek(ps, ',') && expect(ps, ','));
   return expect(ps, '}');
 }
@@ -369,28 +347,20 @@ PetscErrorCode NMSweepRecordParse(const char *line, NMSweepRecord *rec, PetscBoo
   do {
     int known;
     if (!parse_string(&ps, key, sizeof(key)) || !expect(&ps, ':')) break;
-    if (!strcmp(key, "index"))
-      have_index = parse_int(&ps, &rec->index);
-    else if (!strcmp(key, "row"))
-      parse_int(&ps, &rec->row);
-    else if (!strcmp(key, "pos"))
-      parse_int(&ps, &rec->pos);
-    else if (!strcmp(key, "values"))
-      parse_values(&ps, rec->values, found);
-    else if (!strcmp(key, "lambda_min_shape"))
-      parse_real(&ps, &rec->lambda_min_shape);
-    else if (!strcmp(key, "solve_time"))
-      parse_real(&ps, &rec->solve_time);
+    if (!strcmp(key, "index")) have_index = parse_int(&ps, &rec->index);
+    else if (!strcmp(key, "row")) parse_int(&ps, &rec->row);
+    else if (!strcmp(key, "pos")) parse_int(&ps, &rec->pos);
+    else if (!strcmp(key, "values")) parse_values(&ps, rec->values, found);
+    else if (!strcmp(key, "lambda_min_shape")) parse_real(&ps, &rec->lambda_min_shape);
+    else if (!strcmp(key, "solve_time")) parse_real(&ps, &rec->solve_time);
     else if (!strcmp(key, "minima")) {
       PetscCall(PetscFree(rec->minima));
       PetscCall(parse_minima(&ps, rec));
       have_minima = 1;
     } else {
       if (!parse_state_key(&ps, key, &rec->best, &known)) break;
-      if (known)
-        have_best = 1;
-      else if (!skip_value(&ps))
-        break;
+      if (known) have_best = 1;
+      else if (!skip_value(&ps)) break;
     }
   } while (ps.ok && peek(&ps, ',') && expect(&ps, ','));
   if (ps.ok) expect(&ps, '}');

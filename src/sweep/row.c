@@ -97,8 +97,7 @@ static PetscErrorCode offer_fallback(Point *pt, Candidate *c, int kind)
     PetscCall(PetscFree(pt->fallback.x));
     pt->fallback      = *c;
     pt->fallback_kind = kind;
-  } else
-    PetscCall(PetscFree(c->x));
+  } else PetscCall(PetscFree(c->x));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -111,10 +110,8 @@ static PetscErrorCode offer(Point *pt, const NMMinimum *m, PetscInt size, int ki
   *index = -1;
   PetscCall(candidate_from(m, size, &c));
   PetscCall(PetscStrcmp(m->start, "forward", &c.forward));
-  if (kind == KIND_MINIMUM)
-    PetscCall(add_minimum(pt, &c, size, index));
-  else
-    PetscCall(offer_fallback(pt, &c, kind));
+  if (kind == KIND_MINIMUM) PetscCall(add_minimum(pt, &c, size, index));
+  else PetscCall(offer_fallback(pt, &c, kind));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -181,8 +178,7 @@ static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
 
   PetscFunctionBeginUser;
   PetscCall(NMSolveMultiStart(prob, &res));
-  for (PetscInt k = 0; k < res.nminima; k++)
-    PetscCall(offer(pt, &res.minima[k], size, KIND_MINIMUM, &index));
+  for (PetscInt k = 0; k < res.nminima; k++) PetscCall(offer(pt, &res.minima[k], size, KIND_MINIMUM, &index));
   if (res.nsaddles > 0) PetscCall(offer(pt, &res.saddles[0], size, KIND_SADDLE, &index));
   if (res.nfailed > 0) PetscCall(offer(pt, &res.failed[0], size, KIND_FAILED, &index));
   PetscCall(NMSolveResultDestroy(&res));
@@ -352,14 +348,12 @@ static PetscErrorCode fill_record(const NMSweepGrid *grid, PetscInt index, const
 
   PetscFunctionBeginUser;
   PetscCall(NMSweepRecordReset(rec));
-  while (grid->row_start[row + 1] <= index)
-    row++;
+  while (grid->row_start[row + 1] <= index) row++;
   rec->index = index;
   rec->row   = row;
   rec->pos   = index - grid->row_start[row];
   PetscCall(PetscArraycpy(rec->values, &grid->values[index * NM_SWEEP_NVALUES], NM_SWEEP_NVALUES));
-  if (best)
-    rec->best = best->info;
+  if (best) rec->best = best->info;
   else {
     rec->best.energy = rec->best.apex_height = rec->best.psi_center = rec->best.psi_edge = rec->best.lambda_min = NAN;
     PetscCall(PetscStrncpy(rec->best.state, "none", sizeof(rec->best.state)));
@@ -369,8 +363,7 @@ static PetscErrorCode fill_record(const NMSweepGrid *grid, PetscInt index, const
   rec->solve_time       = pt->time;
   rec->nminima          = pt->nmin;
   PetscCall(PetscMalloc1(PetscMax(pt->nmin, 1), &rec->minima));
-  for (PetscInt k = 0; k < pt->nmin; k++)
-    rec->minima[k] = pt->min[k].info;
+  for (PetscInt k = 0; k < pt->nmin; k++) rec->minima[k] = pt->min[k].info;
   qsort(rec->minima, (size_t)pt->nmin, sizeof(NMSweepState), compare_state_energy);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -404,8 +397,7 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
   const PetscInt size = 2 * (grid->params[first].n + 1);
 
   PetscFunctionBeginUser;
-  for (PetscInt i = 1; i < count; i++)
-    PetscCheck(grid->params[first + i].n == grid->params[first].n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Points of one row must have the same grid");
+  for (PetscInt i = 1; i < count; i++) PetscCheck(grid->params[first + i].n == grid->params[first].n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Points of one row must have the same grid");
   PetscCall(PetscCalloc1(count, &pts));
   for (PetscInt i = 0; i < count; i++) {
     pts[i].best          = -1;
@@ -459,8 +451,7 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
   }
   for (PetscInt i = 0; i < count; i++) {
     PetscCall(fill_record(grid, first + i, &pts[i], &records[i]));
-    for (PetscInt k = 0; k < pts[i].nmin; k++)
-      PetscCall(PetscFree(pts[i].min[k].x));
+    for (PetscInt k = 0; k < pts[i].nmin; k++) PetscCall(PetscFree(pts[i].min[k].x));
     PetscCall(PetscFree(pts[i].min));
     PetscCall(PetscFree(pts[i].fallback.x));
   }

@@ -32,7 +32,10 @@ static PetscBool option_ignored(const char *name)
   return PETSC_FALSE;
 }
 
-static int compare_strings(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
+static int compare_strings(const void *a, const void *b)
+{
+  return strcmp(*(char *const *)a, *(char *const *)b);
+}
 
 /* Every option of the run that may change a result, "-name value" sorted by name. */
 static PetscErrorCode relevant_options(char **out)
@@ -47,18 +50,15 @@ static PetscErrorCode relevant_options(char **out)
   PetscCall(PetscCalloc1(len + 2, &entries));
   /* split into entries "-name value ...": a name is a token "-" + letter or "_" */
   for (const char *p = all; *p;) {
-    while (*p == ' ')
-      p++;
+    while (*p == ' ') p++;
     if (!*p) break;
     const char     *q    = p;
     const PetscBool name = (PetscBool)(p[0] == '-' && (p[1] == '_' || (p[1] >= 'a' && p[1] <= 'z') || (p[1] >= 'A' && p[1] <= 'Z')));
-    while (*q && *q != ' ')
-      q++;
+    while (*q && *q != ' ') q++;
     if (name || count == 0) {
       PetscCall(PetscCalloc1(len + 1, &entries[count]));
       count++;
-    } else
-      strcat(entries[count - 1], " ");
+    } else strcat(entries[count - 1], " ");
     strncat(entries[count - 1], p, (size_t)(q - p));
     p = q;
   }
@@ -156,21 +156,16 @@ static PetscErrorCode bcast_check(MPI_Comm comm, int err, char *msg, size_t len)
 
 static void format_duration(double s, char *out, size_t len)
 {
-  if (!(s >= 0) || s > 1e8)
-    snprintf(out, len, "?");
-  else if (s < 60)
-    snprintf(out, len, "%.0fs", s);
-  else if (s < 3600)
-    snprintf(out, len, "%dm%02ds", (int)(s / 60), (int)s % 60);
-  else
-    snprintf(out, len, "%dh%02dm", (int)(s / 3600), ((int)s % 3600) / 60);
+  if (!(s >= 0) || s > 1e8) snprintf(out, len, "?");
+  else if (s < 60) snprintf(out, len, "%.0fs", s);
+  else if (s < 3600) snprintf(out, len, "%dm%02ds", (int)(s / 60), (int)s % 60);
+  else snprintf(out, len, "%dh%02dm", (int)(s / 3600), ((int)s % 3600) / 60);
 }
 
 static PetscInt points_now(const Run *run)
 {
   PetscInt done = run->points_done;
-  for (PetscMPIInt r = 0; r < run->size; r++)
-    done += run->inflight[r];
+  for (PetscMPIInt r = 0; r < run->size; r++) done += run->inflight[r];
   return PetscMin(done, run->grid->npoints);
 }
 
@@ -189,17 +184,14 @@ static PetscErrorCode progress(Run *run, PetscBool final)
   const PetscReal rate = el > 0 ? (done - run->resumed) / el : 0.0;
   format_duration(rate > 0 ? (total - done) / rate : -1, left, sizeof(left));
   format_duration(el, took, sizeof(took));
-  if (final)
-    snprintf(line, sizeof(line), "sweep: %" PetscInt_FMT "/%" PetscInt_FMT " points done in %s (%.2f points/s, %" PetscInt_FMT " resumed)", done, total, took, (double)rate, run->resumed);
-  else
-    snprintf(line, sizeof(line), "sweep: %" PetscInt_FMT "/%" PetscInt_FMT " points (%.1f%%), %.2f points/s, %s elapsed, %s left", done, total, 100.0 * done / PetscMax(total, 1), (double)rate, took, left);
+  if (final) snprintf(line, sizeof(line), "sweep: %" PetscInt_FMT "/%" PetscInt_FMT " points done in %s (%.2f points/s, %" PetscInt_FMT " resumed)", done, total, took, (double)rate, run->resumed);
+  else snprintf(line, sizeof(line), "sweep: %" PetscInt_FMT "/%" PetscInt_FMT " points (%.1f%%), %.2f points/s, %s elapsed, %s left", done, total, 100.0 * done / PetscMax(total, 1), (double)rate, took, left);
   if (run->tty) {
     const int w = (int)strlen(line);
     fprintf(stderr, "\r%s%*s", line, run->last_width > w ? run->last_width - w : 0, "");
     run->last_width = w;
     if (final) fputc('\n', stderr);
-  } else
-    fprintf(stderr, "%s\n", line);
+  } else fprintf(stderr, "%s\n", line);
   fflush(stderr);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -354,10 +346,8 @@ static PetscErrorCode journal_open(Run *run, const NMSweepRunOptions *ro, const 
         if (!run->records[k].minima) all = PETSC_FALSE;
       row_done[r] = all;
       for (PetscInt k = run->grid->row_start[r]; k < run->grid->row_start[r + 1]; k++) {
-        if (all)
-          run->resumed++;
-        else
-          PetscCall(NMSweepRecordReset(&run->records[k]));
+        if (all) run->resumed++;
+        else PetscCall(NMSweepRecordReset(&run->records[k]));
       }
     }
     if (truncate(ro->journal, (off_t)js.keep)) {
@@ -457,8 +447,7 @@ static PetscErrorCode serve(Run *run, PetscBool *any)
       PetscCall(PetscFree(text));
       run->inflight[st.MPI_SOURCE] = 0;
       PetscCall(send_assign(run, st.MPI_SOURCE));
-    } else
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Unexpected message tag %d", st.MPI_TAG);
+    } else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Unexpected message tag %d", st.MPI_TAG);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -605,8 +594,7 @@ static PetscErrorCode worker_loop(Run *run)
     }
   }
   if (run->nsend) PetscCallMPI(MPI_Waitall((int)run->nsend, run->send_requests, MPI_STATUSES_IGNORE));
-  for (PetscInt k = 0; k < run->nsend; k++)
-    PetscCall(PetscFree(run->send_buffers[k]));
+  for (PetscInt k = 0; k < run->nsend; k++) PetscCall(PetscFree(run->send_buffers[k]));
   PetscCall(PetscFree2(run->send_requests, run->send_buffers));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -671,10 +659,8 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   run.next = run.size > 1 ? PetscMin(run.npending, 2 * (run.size - 1)) : 0;
   PetscCall(PetscMalloc2(run.npending + 1, &run.assign_values, run.npending + 1, &run.assign_requests));
 
-  if (run.rank == 0)
-    PetscCallAbort(comm, root_loop(&run));
-  else
-    PetscCallAbort(comm, worker_loop(&run));
+  if (run.rank == 0) PetscCallAbort(comm, root_loop(&run));
+  else PetscCallAbort(comm, worker_loop(&run));
 
   /* rank 0 writes the file, then marks the journal complete */
   if (run.rank == 0) {
@@ -706,10 +692,8 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
     for (PetscInt k = 0; k < grid->npoints; k++) {
       const NMSweepState *b = &run.records[k].best;
       if (b->converged && b->stable) sum->stable++;
-      if (b->converged)
-        sum->converged++;
-      else
-        sum->failed++;
+      if (b->converged) sum->converged++;
+      else sum->failed++;
       if (!strcmp(b->state, "error")) sum->errors++;
     }
     *records = run.records;
@@ -726,8 +710,7 @@ PetscErrorCode NMSweepRecordsDestroy(PetscInt count, NMSweepRecord **records)
 {
   PetscFunctionBeginUser;
   if (!*records) PetscFunctionReturn(PETSC_SUCCESS);
-  for (PetscInt k = 0; k < count; k++)
-    PetscCall(NMSweepRecordReset(&(*records)[k]));
+  for (PetscInt k = 0; k < count; k++) PetscCall(NMSweepRecordReset(&(*records)[k]));
   PetscCall(PetscFree(*records));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

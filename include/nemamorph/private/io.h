@@ -28,8 +28,8 @@ PETSC_EXTERN void nm_json_bool(NMJson *, const char *key, int value);
 PETSC_EXTERN void nm_json_string(NMJson *, const char *key, const char *value);
 PETSC_EXTERN void nm_json_end(NMJson *);
 
-PETSC_EXTERN PetscErrorCode NMParamsJson(const NMParams *, NMJson *);
-PETSC_EXTERN PetscErrorCode NMSolveSummaryView(NMProblem, const NMSolveResult *, NMSummaryFormat);
+PETSC_EXTERN PetscErrorCode   NMParamsJson(const NMParams *, NMJson *);
+PETSC_EXTERN PetscErrorCode   NMSolveSummaryView(NMProblem, const NMSolveResult *, NMSummaryFormat);
 PETSC_EXTERN const NMMinimum *NMSolveResultAnswer(const NMSolveResult *);
 
 PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
