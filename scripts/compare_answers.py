@@ -46,11 +46,13 @@ def is_sweep(path):
 
 def coarse_sweep_options(path):
     with open(path) as f:
-        text = f.read()
+        text = "".join(line for line in f if not line.lstrip().startswith("#"))
     if "-sweep_space simplex" in text or "-sweep_space triangle" in text:
         return ["-sweep_step", "0.25"]
     if "-sweep_space ratio" in text:
         return ["-sweep_points", "3", "-sweep_points2", "3"]
+    if "-sweep_space" not in text:  # the closed-form panels name their space on the command line
+        return ["-sweep_space", "simplex", "-sweep_step", "0.25"]
     return ["-sweep_points", "3"]
 
 
