@@ -7,6 +7,7 @@
 #include <petsctao.h>
 
 #include "nemamorph/model.h"
+#include "nemamorph/version.h"
 
 #if !defined(PETSC_SUCCESS)
 #  define PETSC_SUCCESS 0

@@ -17,7 +17,8 @@ static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid mem
                            "  threshold  where the flat state's lowest shape eigenvalue crosses zero, beside SI eq:43\n"
                            "  analytic   the paper's closed forms for the same parameters (SI-consistent B)\n"
                            "  sweep      a phase diagram: a grid of scenes over MPI ranks, with continuation, journal and resume\n"
-                           "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n\n";
+                           "Options of the command follow; every -tao_* option of PETSc applies to the solves.\n"
+                           "nemamorph -version prints its version and those of PETSc, SLEPc and HDF5 it was built with.\n\n";
 
 /* The user errors reported as one line "nemamorph: error: <message>"; every other
    error gets PETSc's traceback. */
@@ -132,10 +133,13 @@ static void singleton_mpi_defaults(void)
   setenv("OMPI_MCA_btl", "self,vader", 0);
 }
 
+int NMVersionOption(int, char **); /* src/cli/version.c */
+
 int main(int argc, char **argv)
 {
   PetscErrorCode code;
 
+  if (NMVersionOption(argc, argv)) return 0;
   if (NMCheckArguments(argc, argv)) return 1;
   singleton_mpi_defaults();
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
