@@ -76,6 +76,7 @@ set_tests_properties(label PROPERTIES LABELS "unit" TIMEOUT 60)
 add_subdirectory(sweep)
 add_subdirectory(validation)
 add_subdirectory(stress)
+add_subdirectory(install)
 
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
