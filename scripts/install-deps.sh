@@ -3,9 +3,10 @@
 # Idempotent: a second run installs nothing and exits 0.
 set -euo pipefail
 
-# valgrind: scripts/memcheck.sh (docs/robustness.md)
+# valgrind: scripts/memcheck.sh (docs/robustness.md); clang-format-14: scripts/check-format.sh;
+# binutils (readelf): the install test (tests/install)
 packages=(petsc-dev slepc-dev libhdf5-openmpi-dev pkg-config cmake make gcc
-  python3-h5py python3-matplotlib python3-numpy valgrind)
+  python3-h5py python3-matplotlib python3-numpy valgrind clang-format-14 binutils)
 
 missing=()
 for p in "${packages[@]}"; do
