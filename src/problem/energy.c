@@ -6,6 +6,16 @@
 
 static PetscLogEvent NM_EVENT_ENERGY, NM_EVENT_HESSIAN;
 
+/*
+  NMRegisterLogEvents - register nemamorph's log events (NMEnergyGrad, NMHessian), seen
+  with -log_view. Call once after PetscInitialize() (or SlepcInitialize()) and before the
+  first NMProblemCreate(); later calls do nothing.
+
+  Not collective.
+
+  Note:
+  A program also calls NMRegisterTaoTypes() and NMStabilityInitialize() (examples/ex1.c).
+*/
 PetscErrorCode NMRegisterLogEvents(void)
 {
   static PetscBool registered = PETSC_FALSE;

@@ -17,7 +17,14 @@ static const char *const integer_options[] = {"-n", NULL};
 #define NM_MAX_CELLS 100000000
 
 /*
-  NMParamsSetDefaults - the Fig. 2c scene of the paper on a 200-cell log grid.
+  NMParamsSetDefaults - the default scene: kB = sigma = 0.1, k1 = k2 = k3 = 1/3, core
+  radius 0.01, free slope and edge phase, psi a field, on a 200-cell log grid (the
+  moduli of the paper's Fig. 2c are options/fig2c.opts).
+
+  Not collective.
+
+  Output:
+. p - the scene
 */
 PetscErrorCode NMParamsSetDefaults(NMParams *p)
 {
@@ -88,6 +95,11 @@ static PetscErrorCode check_requires(MPI_Comm comm, const char *name, PetscBool 
 /*
   NMParamsValidate - reject every inconsistent or out-of-range scene with a sentence
   naming the option.
+
+  Collective on PETSC_COMM_WORLD.
+
+  Input:
+. p - the scene
 */
 PetscErrorCode NMParamsValidate(const NMParams *p)
 {
@@ -136,7 +148,17 @@ static PetscErrorCode read_moduli(NMParams *p, PetscOptionItems *PetscOptionsObj
 
 /*
   NMParamsSetFromOptions - read the scene from the options database (unprefixed
-  physical options) and validate it.
+  physical options: -kB -sigma -k1 -k2 -k3 -k -core_radius -grid -n -bc_slope ...) and
+  validate it.
+
+  Collective.
+
+  Input:
++ comm - communicator of the options and of the error
+- p    - the scene to start from (NMParamsSetDefaults())
+
+  Output:
+. p - the scene with the options given
 */
 PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
 {
@@ -149,6 +171,16 @@ PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
   NMParamsSetFromOptionsFor - as NMParamsSetFromOptions(); with flat_phase, -phase is
   also accepted with -phase_mode field, where it names the uniform phase of the flat
   state whose stability is asked for.
+
+  Collective.
+
+  Input:
++ comm       - communicator of the options and of the error
+. flat_phase - whether -phase names the flat state's phase (nemamorph stability)
+- p          - the scene to start from
+
+  Output:
+. p - the scene with the options given
 */
 PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NMParams *p)
 {

@@ -81,12 +81,14 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, DM da,
 /*
   NMProblemCreate - build the discretized problem of a validated scene.
 
+  Collective.
+
   Input:
 + comm   - communicator the fields are distributed over
 - params - the scene
 
   Output:
-. prob - the problem
+. prob - the problem (free with NMProblemDestroy())
 */
 PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem *prob)
 {
@@ -149,6 +151,14 @@ PetscErrorCode NMProblemProject(NMProblem prob, Vec X)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemDestroy - free a problem, its TAO solvers and its coarse problems.
+
+  Collective.
+
+  Input:
+. prob - the problem (NULL on return; a NULL problem is ignored)
+*/
 PetscErrorCode NMProblemDestroy(NMProblem *prob)
 {
   PetscFunctionBeginUser;

@@ -447,6 +447,8 @@ static PetscErrorCode TaoCreate_NMAnneal(Tao tao)
   that TaoSetType(tao, "nmanneal") and -tao_type nmanneal select them. Call after
   PetscInitialize() and before the first TaoSetFromOptions(); calling it again only
   replaces the entry with itself.
+
+  Not collective.
 */
 PetscErrorCode NMRegisterTaoTypes(void)
 {

@@ -611,6 +611,12 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   the distinct converged minima, lowest energy first, and the failed starts.
 
   Collective. Free with NMSolveResultDestroy().
+
+  Input:
+. prob - the problem (its solver options are read from the options database)
+
+  Output:
+. res - the minima (stable, lowest energy first), the saddles and the failed starts
 */
 PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
 {
@@ -651,6 +657,14 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMSolveResultDestroy - free the states and the lists of a result of NMSolveMultiStart().
+
+  Collective.
+
+  Input:
+. res - the result
+*/
 PetscErrorCode NMSolveResultDestroy(NMSolveResult *res)
 {
   PetscFunctionBeginUser;

@@ -11,7 +11,11 @@ const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "
 static PetscLogEvent NM_EVENT_EIGEN;
 
 /*
-  NMStabilityInitialize - register the log event of the eigensolves (SLEPc must be initialized).
+  NMStabilityInitialize - register the log event of the eigensolves (NMEigenSolve). Call
+  once after SlepcInitialize() (SLEPc must be initialized: the spectra and the saddle
+  check of NMSolveMultiStart() use it); later calls do nothing.
+
+  Not collective.
 */
 PetscErrorCode NMStabilityInitialize(void)
 {
@@ -26,6 +30,18 @@ PetscErrorCode NMStabilityInitialize(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMStabilityOptionsFromOptions - the settings of a spectrum from -stability_nev and
+  -stability_marginal_tol, checked.
+
+  Collective.
+
+  Input:
+. comm - communicator of the options and of the error
+
+  Output:
+. opt - the settings for NMSpectrumCompute()
+*/
 PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
 {
   PetscFunctionBeginUser;
@@ -45,6 +61,15 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
 /*
   NMFlatState - the flat state phi = 0 with the uniform phase psi (projected into the
   bounds, which sets any fixed value).
+
+  Collective.
+
+  Input:
++ prob - the problem
+- psi  - the uniform phase
+
+  Output:
+. X - the state (a global vector of prob->da)
 */
 PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
 {
@@ -444,6 +469,14 @@ static PetscErrorCode finish_spectrum(NMSpectrum *spec, PetscInt nev)
   to the block holding more than 90% of its mass-weighted norm (else "mixed").
 
   Collective. Free with NMSpectrumDestroy().
+
+  Input:
++ prob - the problem
+. X    - the state (e.g. NMFlatState())
+- opt  - the settings (NMStabilityOptionsFromOptions())
+
+  Output:
+. spec - the eigenvalues ascending, their blocks and modes, lambda_min and the verdict
 */
 PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMSpectrum *spec)
 {
@@ -487,6 +520,14 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMSpectrumDestroy - free the eigenvalues and modes of a spectrum.
+
+  Collective.
+
+  Input:
+. spec - the spectrum of NMSpectrumCompute()
+*/
 PetscErrorCode NMSpectrumDestroy(NMSpectrum *spec)
 {
   PetscFunctionBeginUser;

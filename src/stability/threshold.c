@@ -8,6 +8,16 @@ const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "c
 
 /*
   NMParamsSetValue - set one parameter of a scene (then NMParamsValidate() it).
+
+  Not collective.
+
+  Input:
++ p     - the scene
+. which - the parameter (NMParamNames)
+- value - its new value
+
+  Output:
+. p - the scene
 */
 PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
 {
