@@ -1,118 +1,62 @@
-/* A point's record as one JSON line (the journal's and the messages' format) and
-   back. Reals are written with 17 significant digits, so the parse is exact; NaN and
+/* A point's record as one JSON line (the journal's and the messages' format, written
+   with the JSON writer of src/sys/json.c) and back. Reals are written with 17
+   significant digits, so the parse is exact; NaN and
    infinities, which JSON lacks, are written as null and read back as NaN. Every
    record rank 0 stores, its own included, goes through this text, so a resumed
    sweep and an uninterrupted one hold the same numbers. */
 #include <ctype.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "nemamorph/private/output.h"
 #include "nemamorph/sweep.h"
 
 /* ---- writing ---- */
 
-typedef struct {
-  char  *buf;
-  size_t len, cap;
-} Text;
-
-static PetscErrorCode text_printf(Text *t, const char *fmt, ...)
+static void state_json(NMJson *js, const NMSweepState *s)
 {
-  va_list ap;
-  int     need;
-
-  PetscFunctionBeginUser;
-  for (;;) {
-    va_start(ap, fmt);
-    need = vsnprintf(t->buf ? t->buf + t->len : NULL, t->buf ? t->cap - t->len : 0, fmt, ap);
-    va_end(ap);
-    PetscCheck(need >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "vsnprintf failed");
-    if (t->buf && t->len + (size_t)need < t->cap) break;
-    size_t cap = t->cap ? 2 * t->cap : 1024;
-    while (cap <= t->len + (size_t)need) cap *= 2;
-    char *grown;
-    PetscCall(PetscMalloc1(cap, &grown));
-    if (t->buf) PetscCall(PetscArraycpy(grown, t->buf, t->len + 1));
-    else grown[0] = '\0';
-    PetscCall(PetscFree(t->buf));
-    t->buf = grown;
-    t->cap = cap;
-  }
-  t->len += (size_t)need;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode text_real(Text *t, const char *key, PetscReal v)
-{
-  PetscFunctionBeginUser;
-  if (isfinite((double)v)) PetscCall(text_printf(t, "\"%s\":%.17g", key, (double)v));
-  else PetscCall(text_printf(t, "\"%s\":null", key));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode text_string(Text *t, const char *key, const char *s)
-{
-  PetscFunctionBeginUser;
-  PetscCall(text_printf(t, "\"%s\":\"", key));
-  for (; *s; s++) {
-    const unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\') PetscCall(text_printf(t, "\\%c", c));
-    else if (c < 0x20) PetscCall(text_printf(t, "\\u%04x", c));
-    else PetscCall(text_printf(t, "%c", c));
-  }
-  PetscCall(text_printf(t, "\""));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode text_state(Text *t, const NMSweepState *s)
-{
-  PetscFunctionBeginUser;
-  PetscCall(text_real(t, "energy", s->energy));
-  PetscCall(text_printf(t, ","));
-  PetscCall(text_real(t, "apex_height", s->apex_height));
-  PetscCall(text_printf(t, ","));
-  PetscCall(text_real(t, "psi_center", s->psi_center));
-  PetscCall(text_printf(t, ","));
-  PetscCall(text_real(t, "psi_edge", s->psi_edge));
-  PetscCall(text_printf(t, ","));
-  PetscCall(text_real(t, "lambda_min", s->lambda_min));
-  PetscCall(text_printf(t, ",\"converged\":%s,\"stable\":%s,", s->converged ? "true" : "false", s->stable ? "true" : "false"));
-  PetscCall(text_string(t, "state", s->state));
-  PetscCall(text_printf(t, ","));
-  PetscCall(text_string(t, "start", s->start));
-  PetscFunctionReturn(PETSC_SUCCESS);
+  nm_json_real(js, "energy", s->energy);
+  nm_json_real(js, "apex_height", s->apex_height);
+  nm_json_real(js, "psi_center", s->psi_center);
+  nm_json_real(js, "psi_edge", s->psi_edge);
+  nm_json_real(js, "lambda_min", s->lambda_min);
+  nm_json_bool(js, "converged", s->converged);
+  nm_json_bool(js, "stable", s->stable);
+  nm_json_string(js, "state", s->state);
+  nm_json_string(js, "start", s->start);
 }
 
 /*
   NMSweepRecordFormat - the record as one JSON line ending in a newline (PetscFree it).
+
+  Not collective.
 */
 PetscErrorCode NMSweepRecordFormat(const NMSweepRecord *rec, char **line)
 {
-  Text t = {NULL, 0, 0};
+  NMJson js;
 
   PetscFunctionBeginUser;
-  PetscCall(text_printf(&t, "{\"index\":%" PetscInt_FMT ",\"row\":%" PetscInt_FMT ",\"pos\":%" PetscInt_FMT ",\"values\":{", rec->index, rec->row, rec->pos));
-  for (int v = 0; v < NM_SWEEP_NVALUES; v++) {
-    if (v) PetscCall(text_printf(&t, ","));
-    PetscCall(text_real(&t, NMSweepValueNames[v], rec->values[v]));
-  }
-  PetscCall(text_printf(&t, "},"));
-  PetscCall(text_state(&t, &rec->best));
-  PetscCall(text_printf(&t, ","));
-  PetscCall(text_real(&t, "lambda_min_shape", rec->lambda_min_shape));
-  PetscCall(text_printf(&t, ","));
-  PetscCall(text_real(&t, "solve_time", rec->solve_time));
-  PetscCall(text_printf(&t, ",\"minima\":["));
+  nm_json_begin(&js, NULL);
+  nm_json_int(&js, "index", (long)rec->index);
+  nm_json_int(&js, "row", (long)rec->row);
+  nm_json_int(&js, "pos", (long)rec->pos);
+  nm_json_open(&js, "values", '{');
+  for (int v = 0; v < NM_SWEEP_NVALUES; v++) nm_json_real(&js, NMSweepValueNames[v], rec->values[v]);
+  nm_json_close(&js, '}');
+  state_json(&js, &rec->best);
+  nm_json_real(&js, "lambda_min_shape", rec->lambda_min_shape);
+  nm_json_real(&js, "solve_time", rec->solve_time);
+  nm_json_open(&js, "minima", '[');
   for (PetscInt k = 0; k < rec->nminima; k++) {
-    PetscCall(text_printf(&t, "%s{", k ? "," : ""));
-    PetscCall(text_state(&t, &rec->minima[k]));
-    PetscCall(text_printf(&t, "}"));
+    nm_json_open(&js, NULL, '{');
+    state_json(&js, &rec->minima[k]);
+    nm_json_close(&js, '}');
   }
-  PetscCall(text_printf(&t, "]}\n"));
-  *line = t.buf;
+  nm_json_close(&js, ']');
+  nm_json_end(&js);
+  PetscCall(NMJsonGetText(&js, line, NULL));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -7,26 +7,11 @@
 #include <petscviewer.h>
 
 #include "nemamorph.h"
+#include "nemamorph/private/output.h"
 #include "nemamorph/stability.h"
 
 typedef enum { NM_SUMMARY_HUMAN, NM_SUMMARY_JSON } NMSummaryFormat;
 PETSC_EXTERN const char *const NMSummaryFormats[];
-
-/* A minimal JSON writer on rank 0's stdout: keys and scalars, objects and lists. */
-typedef struct {
-  FILE *fp;
-  int   depth;
-  int   need_comma[32];
-} NMJson;
-
-PETSC_EXTERN void nm_json_begin(NMJson *, FILE *);
-PETSC_EXTERN void nm_json_open(NMJson *, const char *key, char bracket);
-PETSC_EXTERN void nm_json_close(NMJson *, char bracket);
-PETSC_EXTERN void nm_json_real(NMJson *, const char *key, double value);
-PETSC_EXTERN void nm_json_int(NMJson *, const char *key, long value);
-PETSC_EXTERN void nm_json_bool(NMJson *, const char *key, int value);
-PETSC_EXTERN void nm_json_string(NMJson *, const char *key, const char *value);
-PETSC_EXTERN void nm_json_end(NMJson *);
 
 PETSC_EXTERN PetscErrorCode   NMParamsJson(const NMParams *, NMJson *);
 PETSC_EXTERN PetscErrorCode   NMSolveSummaryView(NMProblem, const NMSolveResult *, NMSummaryFormat);

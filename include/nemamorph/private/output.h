@@ -1,0 +1,40 @@
+/* The output building blocks of the sys layer, below the problem: one JSON writer
+   (into a growable buffer, flushed to a FILE or handed over as text). Private: not
+   installed. */
+#ifndef NEMAMORPH_PRIVATE_OUTPUT_H
+#define NEMAMORPH_PRIVATE_OUTPUT_H
+
+#include <stdio.h>
+
+#include <petscsys.h>
+
+/* PETSc 3.18 has no PETSC_SUCCESS (3.19 does); as in nemamorph.h. */
+#if !defined(PETSC_SUCCESS)
+#  define PETSC_SUCCESS 0
+#endif
+
+/* A minimal JSON writer: keys and scalars, objects and lists, one object per
+   nm_json_begin()/nm_json_end(). The text grows in buf; nm_json_end() writes it to fp
+   (a summary on rank 0's stdout) or, when fp is NULL, keeps it for NMJsonGetText()
+   (a journal line). Reals are written with 17 significant digits ("%.17g", read back
+   exactly), non-finite ones as null. */
+typedef struct {
+  FILE          *fp;
+  char          *buf;
+  size_t         len, cap;
+  int            depth;
+  int            need_comma[32];
+  PetscErrorCode err; /* the first failure (no memory), reported by NMJsonGetText() */
+} NMJson;
+
+PETSC_EXTERN void           nm_json_begin(NMJson *, FILE *);
+PETSC_EXTERN void           nm_json_open(NMJson *, const char *key, char bracket);
+PETSC_EXTERN void           nm_json_close(NMJson *, char bracket);
+PETSC_EXTERN void           nm_json_real(NMJson *, const char *key, double value);
+PETSC_EXTERN void           nm_json_int(NMJson *, const char *key, long value);
+PETSC_EXTERN void           nm_json_bool(NMJson *, const char *key, int value);
+PETSC_EXTERN void           nm_json_string(NMJson *, const char *key, const char *value);
+PETSC_EXTERN void           nm_json_end(NMJson *);
+PETSC_EXTERN PetscErrorCode NMJsonGetText(NMJson *, char **text, size_t *len);
+
+#endif
