@@ -6,34 +6,18 @@
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include "nemamorph/private/io.h"
 
-static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* Close the viewer of rank 0 and rename its temporary file into place (removed on failure). */
-static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, const char *tmp, const char *path)
+static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, NMAtomicFile *af)
 {
   PetscMPIInt rank;
-  int         err = 0;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) {
-    PetscCall(PetscViewerDestroy(viewer));
-    if (rename(tmp, path)) {
-      err = errno;
-      remove(tmp);
-    }
-  }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Option -output: cannot rename %s to %s (%s)", tmp, path, strerror(err));
+  if (rank == 0) PetscCall(PetscViewerDestroy(viewer));
+  PetscCall(NMAtomicFileCommit(comm, af, "-output"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -43,36 +27,24 @@ static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, const char
 PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const char *path)
 {
   PetscMPIInt rank;
-  char        tmp[PETSC_MAX_PATH_LEN];
   int         err = 0;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank == 0) {
-    struct stat st;
-    FILE       *fp;
-    PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+    struct stat  st;
+    FILE        *fp;
+    NMAtomicFile af;
+    PetscCall(NMAtomicFileBegin(path, &af));
     if (!stat(path, &st) && S_ISDIR(st.st_mode)) err = EISDIR;
-    else if (!(fp = fopen(tmp, "w"))) err = errno;
+    else if (!(fp = fopen(af.tmp, "w"))) err = errno;
     else {
       fclose(fp);
-      remove(tmp);
+      PetscCall(NMAtomicFileAbort(&af));
     }
   }
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
   PetscCheck(!err, comm, PETSC_ERR_USER_INPUT, "Option %s: cannot write %s (%s)", option, path, strerror(err));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode write_array(PetscViewer viewer, const char *name, const PetscReal *values, PetscInt count)
-{
-  Vec v;
-
-  PetscFunctionBeginUser;
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, count, values, &v));
-  PetscCall(PetscObjectSetName((PetscObject)v, name));
-  PetscCall(VecView(v, viewer));
-  PetscCall(VecDestroy(&v));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -93,16 +65,9 @@ static PetscErrorCode write_cell_terms(PetscViewer viewer, const NMProfile *prof
   PetscCall(PetscMalloc1(n, &buf));
   for (size_t f = 0; f < sizeof(fields) / sizeof(fields[0]); f++) {
     for (PetscInt i = 0; i < n; i++) buf[i] = *(const double *)((const char *)&prof->terms[i] + fields[f].offset);
-    PetscCall(write_array(viewer, fields[f].name, buf, n));
+    PetscCall(NMViewerHDF5WriteReals(viewer, fields[f].name, buf, n, 1));
   }
   PetscCall(PetscFree(buf));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode write_real_attr(PetscViewer viewer, const char *group, const char *name, PetscReal value)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_REAL, &value));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -114,20 +79,20 @@ static PetscErrorCode write_state(PetscViewer viewer, const char *group, const N
 
   PetscFunctionBeginUser;
   PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-  PetscCall(write_array(viewer, "r", prof->r, n + 1));
-  PetscCall(write_array(viewer, "zeta", prof->zeta, n + 1));
-  PetscCall(write_array(viewer, "phi", prof->phi, n + 1));
-  PetscCall(write_array(viewer, "psi", prof->psi, n + 1));
-  PetscCall(write_array(viewer, "r_mid", prof->r_mid, n));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof->r, n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "zeta", prof->zeta, n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof->phi, n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof->psi, n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "r_mid", prof->r_mid, n, 1));
   PetscCall(write_cell_terms(viewer, prof));
   PetscCall(PetscViewerHDF5PopGroup(viewer));
-  PetscCall(write_real_attr(viewer, group, "energy", m->energy));
-  PetscCall(write_real_attr(viewer, group, "apex_height", m->apex_height));
-  PetscCall(write_real_attr(viewer, group, "psi_center", m->psi_center));
-  PetscCall(write_real_attr(viewer, group, "psi_edge", m->psi_edge));
-  PetscCall(write_real_attr(viewer, group, "phi_core", m->phi_core));
-  PetscCall(write_real_attr(viewer, group, "max_abs_phi", m->max_abs_phi));
-  PetscCall(write_real_attr(viewer, group, "core_energy", prof->core_energy));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "energy", m->energy));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "apex_height", m->apex_height));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "psi_center", m->psi_center));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "psi_edge", m->psi_edge));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "phi_core", m->phi_core));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "max_abs_phi", m->max_abs_phi));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "core_energy", prof->core_energy));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "state", PETSC_STRING, m->state));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "start", PETSC_STRING, m->start));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "tao_reason", PETSC_STRING, TaoConvergedReasons[m->reason]));
@@ -148,21 +113,21 @@ PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p)
   char       *options;
 
   PetscFunctionBeginUser;
-  PetscCall(write_real_attr(viewer, g, "kB", p->moduli.kB));
-  PetscCall(write_real_attr(viewer, g, "sigma", p->moduli.sigma));
-  PetscCall(write_real_attr(viewer, g, "k1", p->moduli.k1));
-  PetscCall(write_real_attr(viewer, g, "k2", p->moduli.k2));
-  PetscCall(write_real_attr(viewer, g, "k3", p->moduli.k3));
-  PetscCall(write_real_attr(viewer, g, "core_radius", p->core_radius));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "kB", p->moduli.kB));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "sigma", p->moduli.sigma));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k1", p->moduli.k1));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k2", p->moduli.k2));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k3", p->moduli.k3));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "core_radius", p->core_radius));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "n", PETSC_INT, &n));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "grid", PETSC_STRING, NMGridTypes[p->grid]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_slope", PETSC_STRING, NMSlopeBCs[p->bc_slope]));
-  PetscCall(write_real_attr(viewer, g, "slope", p->slope));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "slope", p->slope));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_phase", PETSC_STRING, NMPhaseBCs[p->bc_phase]));
-  PetscCall(write_real_attr(viewer, g, "phase_edge", p->phase_edge));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "phase_edge", p->phase_edge));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
-  PetscCall(write_real_attr(viewer, g, "phase", p->phase));
-  PetscCall(write_real_attr(viewer, g, "gauge_margin", p->gauge_margin));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "phase", p->phase));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "gauge_margin", p->gauge_margin));
   PetscCall(PetscOptionsGetAll(NULL, &options));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
   PetscCall(PetscFree(options));
@@ -196,7 +161,7 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     else PetscCall(PetscSNPrintf(group, sizeof(group), "/minima/%" PetscInt_FMT, k));
     if (rank == 0) {
       PetscCall(write_state(viewer, group, &prof, m));
-      if (k >= 0) PetscCall(write_real_attr(viewer, group, "lambda_min", m->lambda_min));
+      if (k >= 0) PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m->lambda_min));
     }
     PetscCall(NMProfileDestroy(&prof));
   }
@@ -210,23 +175,23 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
 */
 PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const char *path)
 {
-  PetscViewer viewer = NULL;
-  PetscMPIInt rank;
-  char        tmp[PETSC_MAX_PATH_LEN];
+  PetscViewer  viewer = NULL;
+  PetscMPIInt  rank;
+  NMAtomicFile af;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
-  PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+  PetscCall(NMAtomicFileBegin(path, &af));
   if (rank == 0) {
     PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
-    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
+    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
     PetscCall(write_parameters(viewer, &prob->params, res->tao_type));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   }
   PetscCall(write_states(prob, res, viewer, rank));
-  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
+  PetscCall(finish_file(prob->comm, &viewer, &af));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -238,31 +203,31 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
 */
 PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
 {
-  PetscViewer viewer = NULL;
-  PetscMPIInt rank;
-  char        tmp[PETSC_MAX_PATH_LEN];
-  NMProfile   prof;
+  PetscViewer  viewer = NULL;
+  PetscMPIInt  rank;
+  NMAtomicFile af;
+  NMProfile    prof;
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
-  PetscCall(temporary_name(path, tmp, sizeof(tmp)));
+  PetscCall(NMAtomicFileBegin(path, &af));
   PetscCall(NMProfileCompute(prob, X, &prof));
   if (rank == 0) {
     PetscReal *blocks;
     PetscInt   nconv = spec->nconv;
-    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
+    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
     PetscCall(write_parameters(viewer, &prob->params, "none"));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
     PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
-    PetscCall(write_array(viewer, "r", prof.r, prof.n + 1));
-    PetscCall(write_array(viewer, "phi", prof.phi, prof.n + 1));
-    PetscCall(write_array(viewer, "psi", prof.psi, prof.n + 1));
+    PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof.r, prof.n + 1, 1));
+    PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof.phi, prof.n + 1, 1));
+    PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof.psi, prof.n + 1, 1));
     if (nconv > 0) {
-      PetscCall(write_array(viewer, "eigenvalues", spec->eigenvalues, nconv));
-      PetscCall(write_array(viewer, "residuals", spec->residuals, nconv));
+      PetscCall(NMViewerHDF5WriteReals(viewer, "eigenvalues", spec->eigenvalues, nconv, 1));
+      PetscCall(NMViewerHDF5WriteReals(viewer, "residuals", spec->residuals, nconv, 1));
       PetscCall(PetscMalloc1(nconv, &blocks));
       for (PetscInt k = 0; k < nconv; k++) blocks[k] = (PetscReal)spec->blocks[k];
-      PetscCall(write_array(viewer, "blocks", blocks, nconv)); /* 0 shape, 1 director, 2 mixed */
+      PetscCall(NMViewerHDF5WriteReals(viewer, "blocks", blocks, nconv, 1)); /* 0 shape, 1 director, 2 mixed */
       PetscCall(PetscFree(blocks));
     }
     PetscCall(PetscViewerHDF5PopGroup(viewer));
@@ -272,8 +237,8 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
       const PetscInt converged = spec->converged;
       PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "converged", PETSC_INT, &converged));
     }
-    PetscCall(write_real_attr(viewer, "/stability", "lambda_min", spec->lambda_min));
-    PetscCall(write_real_attr(viewer, "/stability", "coupling_norm", spec->coupling_norm));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "lambda_min", spec->lambda_min));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "coupling_norm", spec->coupling_norm));
   }
   for (PetscInt k = 0; k < spec->nconv; k++) {
     NMProfile mode;
@@ -282,15 +247,15 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
     PetscCall(PetscSNPrintf(group, sizeof(group), "/stability/modes/%" PetscInt_FMT, k));
     if (rank == 0) {
       PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-      PetscCall(write_array(viewer, "phi", mode.phi, mode.n + 1));
-      PetscCall(write_array(viewer, "psi", mode.psi, mode.n + 1));
+      PetscCall(NMViewerHDF5WriteReals(viewer, "phi", mode.phi, mode.n + 1, 1));
+      PetscCall(NMViewerHDF5WriteReals(viewer, "psi", mode.psi, mode.n + 1, 1));
       PetscCall(PetscViewerHDF5PopGroup(viewer));
-      PetscCall(write_real_attr(viewer, group, "lambda", spec->eigenvalues[k]));
+      PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda", spec->eigenvalues[k]));
       PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "block", PETSC_STRING, NMBlocks[spec->blocks[k]]));
     }
     PetscCall(NMProfileDestroy(&mode));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
+  PetscCall(finish_file(prob->comm, &viewer, &af));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -21,13 +21,6 @@ typedef struct {
   PetscInt  *quads;                    /* 4 per quadrilateral */
 } NMSurface;
 
-static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* <xmf_path without .xmf>.surface.h5 */
 static PetscErrorCode default_surface_path(const char *xmf_path, char *h5, size_t len)
 {
@@ -134,19 +127,6 @@ static PetscErrorCode surface_create(const NMProfile *prof, NMSurface *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* A dataset of count reals, shape (count / bs, bs) when bs > 1 and (count) otherwise. */
-static PetscErrorCode write_reals(PetscViewer viewer, const char *name, const PetscReal *values, PetscInt count, PetscInt bs)
-{
-  Vec v;
-
-  PetscFunctionBeginUser;
-  PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, bs, count, values, &v));
-  PetscCall(PetscObjectSetName((PetscObject)v, name));
-  PetscCall(VecView(v, viewer));
-  PetscCall(VecDestroy(&v));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The connectivity, an integer dataset of shape (nquads, 4). */
 static PetscErrorCode write_quads(PetscViewer viewer, const char *name, const NMSurface *s)
 {
@@ -168,14 +148,14 @@ static PetscErrorCode write_surface_h5(const char *path, const NMSurface *s, con
 
   PetscFunctionBeginUser;
   PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, path, FILE_MODE_WRITE, &viewer));
-  PetscCall(write_reals(viewer, "geometry", s->xyz, 3 * s->nnodes, 3));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "geometry", s->xyz, 3 * s->nnodes, 3));
   PetscCall(write_quads(viewer, "connectivity", s));
-  PetscCall(write_reals(viewer, "K", s->K, s->nnodes, 1));
-  PetscCall(write_reals(viewer, "H", s->H, s->nnodes, 1));
-  PetscCall(write_reals(viewer, "zeta", s->zeta, s->nnodes, 1));
-  PetscCall(write_reals(viewer, "phi", s->phi, s->nnodes, 1));
-  PetscCall(write_reals(viewer, "psi", s->psi, s->nnodes, 1));
-  PetscCall(write_reals(viewer, "director", s->director, 3 * s->nnodes, 3));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "K", s->K, s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "H", s->H, s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "zeta", s->zeta, s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", s->phi, s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", s->psi, s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "director", s->director, 3 * s->nnodes, 3));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-surface-1"));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "state", PETSC_STRING, m->state));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "energy", PETSC_REAL, &m->energy));
@@ -282,7 +262,7 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
   const NMMinimum *best = NMSolveResultAnswer(res);
   NMProfile        prof;
   PetscMPIInt      rank;
-  char             h5[PETSC_MAX_PATH_LEN], ref[PETSC_MAX_PATH_LEN], tmp_h5[PETSC_MAX_PATH_LEN], tmp_xmf[PETSC_MAX_PATH_LEN];
+  char             h5[PETSC_MAX_PATH_LEN], ref[PETSC_MAX_PATH_LEN];
   int              err[2] = {0, 0};
 
   PetscFunctionBeginUser;
@@ -293,17 +273,19 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
   else PetscCall(default_surface_path(xmf_path, h5, sizeof(h5)));
   PetscCall(NMProfileCompute(prob, best->X, &prof));
   if (rank == 0) {
-    NMSurface surf;
+    NMSurface    surf;
+    NMAtomicFile h5_file, xmf_file;
 
     PetscCall(surface_reference(xmf_path, h5, ref, sizeof(ref)));
-    PetscCall(temporary_name(h5, tmp_h5, sizeof(tmp_h5)));
-    PetscCall(temporary_name(xmf_path, tmp_xmf, sizeof(tmp_xmf)));
+    PetscCall(NMAtomicFileBegin(h5, &h5_file));
+    PetscCall(NMAtomicFileBegin(xmf_path, &xmf_file));
     PetscCall(surface_create(&prof, &surf));
-    PetscCall(write_surface_h5(tmp_h5, &surf, best));
-    if (rename(tmp_h5, h5)) err[0] = errno;
-    else if ((err[1] = write_xmf(tmp_xmf, ref, &surf, best))) remove(tmp_xmf);
-    else if (rename(tmp_xmf, xmf_path)) err[1] = errno;
-    if (err[0]) remove(tmp_h5);
+    PetscCall(write_surface_h5(h5_file.tmp, &surf, best));
+    PetscCall(NMAtomicFileRename(&h5_file, &err[0]));
+    if (!err[0]) {
+      if ((err[1] = write_xmf(xmf_file.tmp, ref, &surf, best))) PetscCall(NMAtomicFileAbort(&xmf_file));
+      else PetscCall(NMAtomicFileRename(&xmf_file, &err[1]));
+    }
     PetscCall(surface_destroy(&surf));
   }
   PetscCall(NMProfileDestroy(&prof));

@@ -20,6 +20,12 @@ PETSC_EXTERN const NMMinimum *NMSolveResultAnswer(const NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
 PETSC_EXTERN PetscErrorCode NMSpectrumView(MPI_Comm, const NMSpectrum *);
 
+/* The pieces every HDF5 writer (solve, stability, surface, sweep) is built of, on
+   rank 0's PETSC_COMM_SELF viewer. */
+PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteReals(PetscViewer, const char *name, const PetscReal *values, PetscInt count, PetscInt bs);
+PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteRealAttribute(PetscViewer, const char *group, const char *name, PetscReal value);
+PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteIntAttribute(PetscViewer, const char *group, const char *name, PetscInt value);
+
 PETSC_EXTERN PetscErrorCode NMParamsWriteHDF5(PetscViewer, const NMParams *);
 PETSC_EXTERN PetscErrorCode NMOutputCheckWritable(MPI_Comm, const char *option, const char *path);
 PETSC_EXTERN PetscErrorCode NMSolveWriteHDF5(NMProblem, const NMSolveResult *, const char *path);

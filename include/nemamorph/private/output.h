@@ -1,6 +1,6 @@
 /* The output building blocks of the sys layer, below the problem: one JSON writer
-   (into a growable buffer, flushed to a FILE or handed over as text). Private: not
-   installed. */
+   (into a growable buffer, flushed to a FILE or handed over as text) and one atomic
+   write of a file (a temporary name renamed over the target). Private: not installed. */
 #ifndef NEMAMORPH_PRIVATE_OUTPUT_H
 #define NEMAMORPH_PRIVATE_OUTPUT_H
 
@@ -36,5 +36,17 @@ PETSC_EXTERN void           nm_json_bool(NMJson *, const char *key, int value);
 PETSC_EXTERN void           nm_json_string(NMJson *, const char *key, const char *value);
 PETSC_EXTERN void           nm_json_end(NMJson *);
 PETSC_EXTERN PetscErrorCode NMJsonGetText(NMJson *, char **text, size_t *len);
+
+/* A file written under a temporary name in the target's directory and renamed over
+   the target once complete, so that a crash leaves the old file or none. */
+typedef struct {
+  const char *path;                    /* the target (the caller's string) */
+  char        tmp[PETSC_MAX_PATH_LEN]; /* path + ".tmp-<pid>" */
+} NMAtomicFile;
+
+PETSC_EXTERN PetscErrorCode NMAtomicFileBegin(const char *path, NMAtomicFile *);
+PETSC_EXTERN PetscErrorCode NMAtomicFileRename(NMAtomicFile *, int *err);
+PETSC_EXTERN PetscErrorCode NMAtomicFileCommit(MPI_Comm, NMAtomicFile *, const char *option);
+PETSC_EXTERN PetscErrorCode NMAtomicFileAbort(NMAtomicFile *);
 
 #endif

@@ -1,13 +1,12 @@
 /* HDF5 output of a sweep: one file, written by rank 0 through PetscViewerHDF5 on
-   PETSC_COMM_SELF to a temporary name and renamed (layout: docs/sweep.md). Real
-   arrays are Vecs viewed into the file, as in hdf5.c; integer and string arrays,
-   which a Vec cannot hold, are written with the HDF5 calls on the viewer's file. */
-#include <errno.h>
+   PETSC_COMM_SELF to a temporary name and renamed (NMAtomicFile; layout:
+   docs/sweep.md). Real arrays are Vecs viewed into the file (NMViewerHDF5WriteReals,
+   as the solve's file does); integer and string arrays, which a Vec cannot hold, are
+   written with the HDF5 calls on the viewer's file. */
 #include <petscviewerhdf5.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "nemamorph/private/io.h"
 #include "nemamorph/stability.h"
@@ -30,12 +29,8 @@ static PetscErrorCode write_reals(PetscViewer viewer, const char *group, const c
 {
   PetscFunctionBeginUser;
   if (count > 0) {
-    Vec v;
     PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-    PetscCall(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, count, values, &v));
-    PetscCall(PetscObjectSetName((PetscObject)v, name));
-    PetscCall(VecView(v, viewer));
-    PetscCall(VecDestroy(&v));
+    PetscCall(NMViewerHDF5WriteReals(viewer, name, values, count, 1));
     PetscCall(PetscViewerHDF5PopGroup(viewer));
   } else {
     hid_t   file, grp, space, dset;
@@ -87,55 +82,41 @@ static PetscErrorCode write_strings(PetscViewer viewer, const char *group, const
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_real_attr(PetscViewer viewer, const char *group, const char *name, PetscReal value)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_REAL, &value));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode write_int_attr(PetscViewer viewer, const char *group, const char *name, PetscInt value)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_INT, &value));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const NMSweepGrid *grid)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-sweep-1"));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "space", PETSC_STRING, NMSweepSpaces[s->space]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "description", PETSC_STRING, grid->description));
-  PetscCall(write_int_attr(viewer, "/", "npoints", grid->npoints));
-  PetscCall(write_int_attr(viewer, "/", "nrows", grid->nrows));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "npoints", grid->npoints));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "nrows", grid->nrows));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis0", PETSC_STRING, grid->axis_names[0]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "axis1", PETSC_STRING, grid->axis_names[1]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "solve", PETSC_STRING, NMSweepSolveModes[s->solve]));
   if (s->solve == NM_SWEEP_SOLVE_NUMERIC) {
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "starts", PETSC_STRING, NMSweepStartModes[s->starts]));
-    PetscCall(write_int_attr(viewer, "/", "flat_stability", s->flat_stability));
-    PetscCall(write_int_attr(viewer, "/", "segment", s->segment));
-    PetscCall(write_int_attr(viewer, "/", "reverse", s->reverse));
+    PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "flat_stability", s->flat_stability));
+    PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "segment", s->segment));
+    PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "reverse", s->reverse));
   }
   switch (s->space) {
   case NM_SWEEP_LINE:
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "param", PETSC_STRING, NMSweepParams[s->param]));
-    PetscCall(write_real_attr(viewer, "/", "range_lo", s->range[0]));
-    PetscCall(write_real_attr(viewer, "/", "range_hi", s->range[1]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range_lo", s->range[0]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range_hi", s->range[1]));
     break;
   case NM_SWEEP_RATIO:
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "param2", PETSC_STRING, NMSweepParams[s->param2]));
-    PetscCall(write_real_attr(viewer, "/", "range_lo", s->range[0]));
-    PetscCall(write_real_attr(viewer, "/", "range_hi", s->range[1]));
-    PetscCall(write_real_attr(viewer, "/", "range2_lo", s->range2[0]));
-    PetscCall(write_real_attr(viewer, "/", "range2_hi", s->range2[1]));
-    PetscCall(write_real_attr(viewer, "/", "sum", s->sum));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range_lo", s->range[0]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range_hi", s->range[1]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range2_lo", s->range2[0]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "range2_hi", s->range2[1]));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "sum", s->sum));
     break;
   case NM_SWEEP_SIMPLEX:
   case NM_SWEEP_TRIANGLE:
-    PetscCall(write_real_attr(viewer, "/", "step", s->step));
-    PetscCall(write_real_attr(viewer, "/", "sum", s->sum));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "step", s->step));
+    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/", "sum", s->sum));
     break;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -262,23 +243,21 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
 PetscErrorCode NMSweepWriteHDF5(const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *base, const NMSweepRecord *rec, const char *path)
 {
   PetscViewer    viewer = NULL;
-  char           tmp[PETSC_MAX_PATH_LEN];
+  NMAtomicFile   af;
   PetscErrorCode ierr;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid()));
-  ierr = PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer);
+  PetscCall(NMAtomicFileBegin(path, &af));
+  ierr = PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer);
   if (!ierr) ierr = write_file(viewer, spec, grid, base, rec);
   if (viewer) {
     PetscErrorCode ierr2 = PetscViewerDestroy(&viewer);
     if (!ierr) ierr = ierr2;
   }
-  if (!ierr && rename(tmp, path)) {
-    const int e = errno;
-    remove(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Option -sweep_output: cannot rename %s to %s (%s)", tmp, path, strerror(e));
+  if (ierr) {
+    PetscCall(NMAtomicFileAbort(&af));
+    PetscCall(ierr);
   }
-  if (ierr) remove(tmp);
-  PetscCall(ierr);
+  PetscCall(NMAtomicFileCommit(PETSC_COMM_SELF, &af, "-sweep_output"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
