@@ -48,10 +48,20 @@ typedef struct {
   PetscReal   gauge_margin;
 } NMParams;
 
+/* The real parameters of a scene that a sweep or a threshold search can set, in the
+   order of the sweep's stored value columns (k last: it sets k1 = k2 = k3 = k/3 and is
+   not stored); src/problem/params.c holds their table (option, field, range, help). */
+typedef enum { NM_PARAM_K1, NM_PARAM_K2, NM_PARAM_K3, NM_PARAM_KB, NM_PARAM_SIGMA, NM_PARAM_PHASE, NM_PARAM_PHASE_EDGE, NM_PARAM_CORE_RADIUS, NM_PARAM_SLOPE, NM_PARAM_K } NMParamName;
+PETSC_EXTERN const char *const NMParamNames[];
+/* The parameters a scene stores (every NMParamName before NM_PARAM_K). */
+#define NM_PARAM_NSTORED ((int)NM_PARAM_K)
+
 PETSC_EXTERN PetscErrorCode NMParamsSetDefaults(NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsSetFromOptions(MPI_Comm, NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm, PetscBool, NMParams *);
-PETSC_EXTERN PetscErrorCode NMParamsValidate(const NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsValidate(MPI_Comm, const NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsSetValue(NMParams *, NMParamName, PetscReal);
+PETSC_EXTERN PetscReal      NMParamsGetValue(const NMParams *, NMParamName);
 PETSC_EXTERN PetscBool      NMParamsReflectionSymmetric(const NMParams *);
 PETSC_EXTERN PetscErrorCode NMOptionsCheckNumbers(MPI_Comm, const char *const[], PetscBool);
 PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);

@@ -9,7 +9,7 @@ a coarse `sweep` (-sweep_step 0.25 or 3 x 3 points, -n 40, so that the whole run
 about a minute), whose HDF5 file is dumped dataset by dataset. What a refactoring may not
 change is compared bit for bit (every number printed with 17 digits, every string);
 what varies from run to run is dropped: wall and solve times, dates, and the sweep's
-timing datasets. Used for issue 11 ("the answers of all options files are bit-identical
+timing datasets, rates. Used for issue 11 ("the answers of all options files are bit-identical
 before and after").
 """
 import json
@@ -18,7 +18,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-VOLATILE = ("time", "wall", "date", "load")
+VOLATILE = ("time", "wall", "date", "load", "per_second")
 
 
 def volatile(key):
@@ -97,7 +97,8 @@ def record(exe, outdir):
             for f in (h5, h5 + ".journal"):
                 if os.path.exists(f):
                     os.remove(f)
-            cmd = [exe, "sweep", "-options_file", opts, "-n", "40", "-sweep_quiet", "-sweep_output", h5, "-summary_format", "json"] + coarse_sweep_options(opts)
+            # a relative output name: the summary and the file then do not depend on DIR
+            cmd = [exe, "sweep", "-options_file", opts, "-n", "40", "-sweep_quiet", "-sweep_output", base + ".h5", "-summary_format", "json"] + coarse_sweep_options(opts)
             rc, out, err = run(cmd, scratch)
             result = {"returncode": rc, "summary": strip(json.loads(out)) if rc == 0 else err, "file": dump_h5(h5) if rc == 0 else None}
             write(outdir, base + ".sweep.json", result)

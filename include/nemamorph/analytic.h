@@ -19,9 +19,10 @@
   docs/analytic.md.
 */
 
-typedef struct {
-  double kB, sigma, k1, k2, k3;
-} NMAnModuli;
+#include "nemamorph/model.h"
+
+/* The moduli of the closed forms are the model's (kB, sigma, k1, k2, k3). */
+typedef NMModuli NMAnModuli;
 
 /*
   nm_an_L - the defect-core logarithm L = 2 pi log(1/Delta) (SI Section 2.1).

@@ -39,11 +39,6 @@ typedef struct {
   PetscBool shape_only; /* when decoupled, solve only the shape block */
 } NMStabilityOptions;
 
-/* The parameters a threshold search or scan can vary. */
-typedef enum { NM_PARAM_K1, NM_PARAM_K2, NM_PARAM_K3, NM_PARAM_KB, NM_PARAM_SIGMA, NM_PARAM_PHASE, NM_PARAM_CORE_RADIUS } NMParamName;
-PETSC_EXTERN const char *const NMParamNames[];
-
-PETSC_EXTERN PetscErrorCode NMParamsSetValue(NMParams *, NMParamName, PetscReal);
 PETSC_EXTERN PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm, const NMParams *, PetscReal *);
 /* How a threshold search ended (NMThresholdStatuses: converged, no_crossing, eigen_not_converged, max_iterations). */
 typedef enum { NM_THRESHOLD_CONVERGED, NM_THRESHOLD_NO_CROSSING, NM_THRESHOLD_EIGEN_NOT_CONVERGED, NM_THRESHOLD_MAX_ITERATIONS } NMThresholdStatus;

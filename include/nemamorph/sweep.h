@@ -10,9 +10,9 @@
 typedef enum { NM_SWEEP_LINE, NM_SWEEP_RATIO, NM_SWEEP_SIMPLEX, NM_SWEEP_TRIANGLE } NMSweepSpace;
 PETSC_EXTERN const char *const NMSweepSpaces[];
 
-/* The parameters a line or a ratio sweep can vary (k: one constant, k1 = k2 = k3 = k/3). */
-typedef enum { NM_SWEEP_K1, NM_SWEEP_K2, NM_SWEEP_K3, NM_SWEEP_KB, NM_SWEEP_SIGMA, NM_SWEEP_PHASE, NM_SWEEP_PHASE_EDGE, NM_SWEEP_CORE_RADIUS, NM_SWEEP_SLOPE, NM_SWEEP_K } NMSweepParam;
-PETSC_EXTERN const char *const NMSweepParams[];
+/* A line or a ratio sweep varies any NMParamName (k: one constant, k1 = k2 = k3 = k/3);
+   NMSweepParams is NMParamNames. */
+PETSC_EXTERN const char *const *const NMSweepParams;
 
 /* Where the multi-start runs: at every point; or at each row's first point only (and
    wherever continuation does not end on a stable minimum), continuing the answer
@@ -30,7 +30,7 @@ PETSC_EXTERN const char *const NMSweepSolveModes[];
 typedef struct {
   NMSweepSolve  solve;
   NMSweepSpace  space;
-  NMSweepParam  param, param2;
+  NMParamName   param, param2;
   PetscReal     range[2], range2[2];
   PetscInt      points, points2;
   PetscReal     step, sum;
@@ -41,9 +41,10 @@ typedef struct {
   PetscBool     flat_stability;
 } NMSweepSpec;
 
-/* The values stored per point, in this order (NMSweepValueNames). */
-enum { NM_SWEEP_V_K1, NM_SWEEP_V_K2, NM_SWEEP_V_K3, NM_SWEEP_V_KB, NM_SWEEP_V_SIGMA, NM_SWEEP_V_PHASE, NM_SWEEP_V_PHASE_EDGE, NM_SWEEP_V_CORE_RADIUS, NM_SWEEP_V_SLOPE, NM_SWEEP_NVALUES };
-PETSC_EXTERN const char *const NMSweepValueNames[];
+/* The values stored per point: the scene's stored parameters, value v being
+   NMParamsGetValue(p, v), named NMSweepValueNames[v] (that is NMParamNames[v]). */
+enum { NM_SWEEP_NVALUES = NM_PARAM_NSTORED };
+PETSC_EXTERN const char *const *const NMSweepValueNames;
 
 /* The closed forms recorded per point in every sweep file (NMSweepAnalyticValues),
    in this order (NMSweepAnalyticNames; docs/sweep.md). */

@@ -11,7 +11,7 @@ typedef struct {
 
 static int analytic_values(const NMParams *p, NMAnValue *v)
 {
-  const NMAnModuli m = {p->moduli.kB, p->moduli.sigma, p->moduli.k1, p->moduli.k2, p->moduli.k3};
+  const NMAnModuli m = p->moduli;
   const double     D = p->core_radius, psi = p->phase;
   const double     k = m.k1 + m.k2 + m.k3;
   const double     A = nm_an_A(k, m.kB), B = nm_an_B(m.sigma, m.kB, D);

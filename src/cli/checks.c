@@ -7,6 +7,7 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include "nemamorph/private/optionstable.h"
 #include "commands.h"
 
 /* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
@@ -160,110 +161,82 @@ int NMCheckArguments(int argc, char **argv)
   return 0;
 }
 
-/* Options that take a value; PETSc ignores them silently when it is missing. */
-static const char *const value_options[] = {"-grid",
-                                            "-bc_slope",
-                                            "-bc_phase",
-                                            "-phase_mode",
-                                            "-summary_format",
-                                            "-starts",
-                                            "-start_phases",
-                                            "-start_amplitude",
-                                            "-output",
-                                            "-output_xdmf",
-                                            "-stability_state",
-                                            "-stability_nev",
-                                            "-stability_marginal_tol",
-                                            "-threshold_param",
-                                            "-threshold_range",
-                                            "-threshold_tol",
-                                            "-threshold_core_radii",
-                                            "-threshold_scan",
-                                            "-sweep_space",
-                                            "-sweep_param",
-                                            "-sweep_param2",
-                                            "-sweep_range",
-                                            "-sweep_range2",
-                                            "-sweep_points",
-                                            "-sweep_points2",
-                                            "-sweep_step",
-                                            "-sweep_sum",
-                                            "-sweep_segment",
-                                            "-sweep_starts",
-                                            "-sweep_branches",
-                                            "-sweep_solve",
-                                            "-grid_sequence",
-                                            "-sweep_output",
-                                            "-sweep_journal",
-                                            "-tao_type",
-                                            "-polish_tao_type",
-                                            "-tao_nmanneal_t0",
-                                            "-tao_nmanneal_tmin",
-                                            "-tao_nmanneal_cooling",
-                                            "-tao_nmanneal_steps",
-                                            "-tao_nmanneal_amplitude",
-                                            "-tao_nmanneal_seed",
-                                            "-bio_kB",
-                                            "-bio_sigma",
-                                            "-bio_k",
-                                            "-bio_h",
-                                            "-bio_R",
-                                            NULL};
+/* Every option of the table that takes a value: PETSc ignores one silently when its
+   value is missing. The scene's numbers are left to NMParamsSetFromOptions. */
+static PetscErrorCode check_values_given(MPI_Comm comm, const NMOptionInfo *o)
+{
+  char      value[8];
+  PetscBool set;
+
+  PetscFunctionBeginUser;
+  if (o->kind == NM_OPTION_FLAG || (o->source == NM_OPTION_SCENE && o->kind != NM_OPTION_ENUM)) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscOptionsGetString(NULL, NULL, o->name, value, sizeof(value), &set));
+  PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", o->name);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The numbers of the table of `kind` (real or int) outside the scene, nemamorph's
+   (petsc false) or PETSc's (true), must parse: PETSc's message for "-stability_nev abc"
+   does not name the option. */
+static PetscErrorCode check_numbers(MPI_Comm comm, PetscInt n, const NMOptionInfo *table, NMOptionKind kind, PetscBool petsc)
+{
+  const char **names;
+  PetscInt     m = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(n + 1, &names));
+  for (PetscInt k = 0; k < n; k++)
+    if (table[k].kind == kind && (table[k].source == NM_OPTION_PETSC) == petsc) names[m++] = table[k].name;
+  names[m] = NULL;
+  PetscCall(NMOptionsCheckNumbers(comm, names, (PetscBool)(kind == NM_OPTION_INT)));
+  PetscCall(PetscFree(names));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 /* TAO's tolerances and limits, for the solves and their Newton polish: PETSc ignores a
    negative tolerance, takes nan and inf as given (inf: every start "converges" at once;
    nan: none ever does) and a negative limit as no iteration. */
-static const char *const tao_real_options[] = {"-tao_gatol", "-tao_grtol", "-tao_gttol", "-polish_tao_gatol", "-polish_tao_grtol", "-polish_tao_gttol", NULL};
-static const char *const tao_int_options[]  = {"-tao_max_it", "-tao_max_funcs", "-polish_tao_max_it", "-polish_tao_max_funcs", NULL};
+static PetscErrorCode check_nonnegative(MPI_Comm comm, const NMOptionInfo *o)
+{
+  PetscBool set;
 
-/* nemamorph's numbers outside the scene (the scene's are checked by NMParamsSetFromOptions):
-   PETSc's message for "-stability_nev abc" does not name the option. */
-static const char *const real_options[]    = {"-start_amplitude",
-                                              "-stability_marginal_tol",
-                                              "-threshold_tol",
-                                              "-sweep_step",
-                                              "-sweep_sum",
-                                              "-tao_nmanneal_t0",
-                                              "-tao_nmanneal_tmin",
-                                              "-tao_nmanneal_cooling",
-                                              "-tao_nmanneal_amplitude",
-                                              "-bio_kB",
-                                              "-bio_sigma",
-                                              "-bio_k",
-                                              "-bio_h",
-                                              "-bio_R",
-                                              NULL};
-static const char *const integer_options[] = {"-stability_nev", "-sweep_points", "-sweep_points2", "-sweep_segment", "-sweep_branches", "-grid_sequence", "-tao_nmanneal_steps", "-tao_nmanneal_seed", NULL};
+  PetscFunctionBeginUser;
+  if (!o->nonnegative) PetscFunctionReturn(PETSC_SUCCESS);
+  if (o->kind == NM_OPTION_REAL) {
+    PetscReal v;
+    PetscCall(PetscOptionsGetReal(NULL, NULL, o->name, &v, &set));
+    PetscCheck(!set || (!PetscIsInfOrNanReal(v) && v >= 0.0), comm, PETSC_ERR_USER_INPUT, "Option %s must be a finite number >= 0 (got %g)", o->name, (double)v);
+  } else {
+    PetscInt v;
+    PetscCall(PetscOptionsGetInt(NULL, NULL, o->name, &v, &set));
+    PetscCheck(!set || v >= 0, comm, PETSC_ERR_USER_INPUT, "Option %s must be >= 0 (got %" PetscInt_FMT ")", o->name, v);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 /*
-  NMCheckOptionValues - after PetscInitialize: every option of value_options[] that is
-  given has a value, the numbers of nemamorph and TAO parse (a message naming the
-  option), and TAO's tolerances and limits are finite and >= 0.
+  NMCheckOptionValues - after PetscInitialize, from the tables of options
+  (nemamorph/private/optionstable.h): every option that takes a value and is given has
+  one, the numbers of nemamorph and of TAO parse (a message naming the option), and
+  TAO's tolerances and limits are finite and >= 0. Collective.
 */
 PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
 {
+  const NMOptionInfo *table, *scene;
+  PetscInt            n;
+
   PetscFunctionBeginUser;
-  for (const char *const *name = value_options; *name; name++) {
-    char      value[8];
-    PetscBool set;
-    PetscCall(PetscOptionsGetString(NULL, NULL, *name, value, sizeof(value), &set));
-    PetscCheck(!set || value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", *name);
+  for (PetscInt k = 0;; k++) {
+    PetscCall(NMParamsOptionGet(k, &scene));
+    if (!scene) break;
+    PetscCall(check_values_given(comm, scene));
   }
-  PetscCall(NMOptionsCheckNumbers(comm, real_options, PETSC_FALSE));
-  PetscCall(NMOptionsCheckNumbers(comm, integer_options, PETSC_TRUE));
-  PetscCall(NMOptionsCheckNumbers(comm, tao_real_options, PETSC_FALSE));
-  PetscCall(NMOptionsCheckNumbers(comm, tao_int_options, PETSC_TRUE));
-  for (const char *const *name = tao_real_options; *name; name++) {
-    PetscReal v;
-    PetscBool set;
-    PetscCall(PetscOptionsGetReal(NULL, NULL, *name, &v, &set));
-    PetscCheck(!set || (!PetscIsInfOrNanReal(v) && v >= 0.0), comm, PETSC_ERR_USER_INPUT, "Option %s must be a finite number >= 0 (got %g)", *name, (double)v);
-  }
-  for (const char *const *name = tao_int_options; *name; name++) {
-    PetscInt  v;
-    PetscBool set;
-    PetscCall(PetscOptionsGetInt(NULL, NULL, *name, &v, &set));
-    PetscCheck(!set || v >= 0, comm, PETSC_ERR_USER_INPUT, "Option %s must be >= 0 (got %" PetscInt_FMT ")", *name, v);
-  }
+  PetscCall(NMOptionsTableGet(&n, &table));
+  for (PetscInt k = 0; k < n; k++) PetscCall(check_values_given(comm, &table[k]));
+  PetscCall(check_numbers(comm, n, table, NM_OPTION_REAL, PETSC_FALSE));
+  PetscCall(check_numbers(comm, n, table, NM_OPTION_INT, PETSC_FALSE));
+  PetscCall(check_numbers(comm, n, table, NM_OPTION_REAL, PETSC_TRUE));
+  PetscCall(check_numbers(comm, n, table, NM_OPTION_INT, PETSC_TRUE));
+  for (PetscInt k = 0; k < n; k++) PetscCall(check_nonnegative(comm, &table[k]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

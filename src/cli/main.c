@@ -86,6 +86,19 @@ static const struct {
     {"solve", NMCommandSolve}, {"stability", NMCommandStability}, {"threshold", NMCommandThreshold}, {"analytic", NMCommandAnalytic}, {"sweep", NMCommandSweep},
 };
 
+/* The error for a command that is not in commands[], listing those that are. */
+static PetscErrorCode unknown_command(const char *name)
+{
+  char list[256] = "";
+
+  PetscFunctionBeginUser;
+  for (size_t k = 0; k < sizeof(commands) / sizeof(commands[0]); k++) {
+    if (k) PetscCall(PetscStrlcat(list, ", ", sizeof(list)));
+    PetscCall(PetscStrlcat(list, commands[k].name, sizeof(list)));
+  }
+  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: %s", name, list);
+}
+
 static PetscErrorCode run(int argc, char **argv)
 {
   const char *name = command_name(argc, argv);
@@ -109,7 +122,8 @@ static PetscErrorCode run(int argc, char **argv)
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
-  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Unknown command \"%s\"; the commands are: solve, stability, threshold, analytic", name);
+  PetscCall(unknown_command(name));
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* Open MPI's start-up of a process not launched by mpiexec (a singleton) probes every

@@ -3,6 +3,7 @@
    that eigenvalue along a parameter line. */
 #include <string.h>
 
+#include "nemamorph/private/optionstable.h"
 #include "commands.h"
 
 #define NM_MAX_RADII 32
@@ -31,7 +32,7 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   opt->nradii   = NM_MAX_RADII;
   opt->radii[0] = params->core_radius;
   PetscOptionsBegin(comm, NULL, "nemamorph threshold", "");
-  PetscCall(PetscOptionsEnum("-threshold_param", "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius", "", NMParamNames, (PetscEnum)opt->param, (PetscEnum *)&opt->param, NULL));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-threshold_param", "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius", PETSC_TRUE, &opt->param, NULL));
   PetscCall(PetscOptionsRealArray("-threshold_range", "Bracket a,b of the parameter", "", opt->range, &nrange, &set_range));
   PetscCall(PetscOptionsReal("-threshold_tol", "Absolute tolerance on the critical value", "", opt->tol, &opt->tol, NULL));
   PetscCall(PetscOptionsRealArray("-threshold_core_radii", "Core radii to repeat the search for, comma separated (default: -core_radius)", "", opt->radii, &opt->nradii, NULL));
@@ -153,10 +154,7 @@ static PetscErrorCode parse_scan(MPI_Comm comm, const char *spec, NMParamName *p
   PetscFunctionBeginUser;
   const int got = sscanf(spec, "%63[^:]:%lf:%lf:%d%n", name, &a, &b, &m, &consumed);
   PetscCheck(got == 4 && spec[consumed] == '\0', comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
-  for (PetscInt k = 0; k <= NM_PARAM_CORE_RADIUS && !match; k++) {
-    PetscCall(PetscStrcmp(name, NMParamNames[k], &match));
-    if (match) *param = (NMParamName)k;
-  }
+  PetscCall(NMParamsFind(name, PETSC_TRUE, param, &match));
   PetscCheck(match, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: unknown parameter \"%s\" (k1, k2, k3, kB, sigma, phase, core_radius)", name);
   PetscCheck(m >= 2 && m <= 100000 && isfinite(a) && isfinite(b), comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: need finite ends and 2 <= count <= 100000 (got \"%s\")", spec);
   *from = a, *to = b, *count = m;
@@ -178,7 +176,7 @@ static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMTh
   for (PetscInt k = 0; k < count; k++) {
     NMParams p = *params;
     PetscCall(NMParamsSetValue(&p, param, from + (to - from) * k / (count - 1)));
-    PetscCall(NMParamsValidate(&p));
+    PetscCall(NMParamsValidate(comm, &p));
     PetscCall(NMFlatShapeEigenvalue(comm, &p, &lambda[k]));
     if (PetscIsNanReal(lambda[k])) *converged = PETSC_FALSE; /* the eigen-solve did not converge */
   }

@@ -1,20 +1,115 @@
-/* NMParams: the scene read once from the options database and validated. */
+/* NMParams: the scene read once from the options database and validated, from the
+   scene-parameter table (one entry per option: field, kind, range, help). */
+#include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 
-#include "nemamorph.h"
+#include "nemamorph/private/optionstable.h"
+
+/* The table reaches the moduli (double) and the other reals (PetscReal) alike. */
+_Static_assert(sizeof(PetscReal) == sizeof(double), "nemamorph is built with PetscReal double");
 
 const char *const NMGridTypes[]  = {"log", "uniform", "NMGridType", "NM_GRID_", NULL};
 const char *const NMSlopeBCs[]   = {"free", "clamped", "NMSlopeBC", "NM_SLOPE_", NULL};
 const char *const NMPhaseBCs[]   = {"free", "fixed", "NMPhaseBC", "NM_EDGE_PHASE_", NULL};
 const char *const NMPhaseModes[] = {"field", "prescribed", "NMPhaseMode", "NM_PHASE_", NULL};
 
-/* The numeric options of a scene. */
-static const char *const real_options[]    = {"-kB", "-sigma", "-k", "-k1", "-k2", "-k3", "-core_radius", "-slope", "-phase_edge", "-phase", "-gauge_margin", NULL};
-static const char *const integer_options[] = {"-n", NULL};
+const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope", "k", "NMParamName", "NM_PARAM_", NULL};
 
 /* The smallest and largest number of cells accepted. */
 #define NM_MIN_CELLS 4
 #define NM_MAX_CELLS 100000000
+
+/* Only the ratios of the moduli matter; a modulus times the curvatures of the grid (up
+   to n^2) must stay far from overflow: at 1e308 the energy is inf and TAO and SLEPc
+   fail without saying why (docs/robustness.md). */
+#define NM_MAX_MODULUS 1e100
+
+/* The admissible values of a scene parameter (NMParamsValidate). */
+typedef enum {
+  NM_RULE_NONE,         /* an enum: PETSc checks the name */
+  NM_RULE_FINITE,       /* any finite real */
+  NM_RULE_NONNEGATIVE,  /* finite, >= 0 */
+  NM_RULE_MODULUS,      /* finite, in [0, NM_MAX_MODULUS] */
+  NM_RULE_CORE_RADIUS,  /* in (0, 1) */
+  NM_RULE_CELLS,        /* an integer in [NM_MIN_CELLS, NM_MAX_CELLS] */
+  NM_RULE_PHASE,        /* in [0, pi/2] */
+  NM_RULE_GAUGE_MARGIN, /* in (0, pi/4) */
+} NMParamRule;
+
+static PetscBool slope_clamped(const NMParams *p)
+{
+  return (PetscBool)(p->bc_slope == NM_SLOPE_CLAMPED);
+}
+
+static PetscBool phase_edge_fixed(const NMParams *p)
+{
+  return (PetscBool)(p->bc_phase == NM_EDGE_PHASE_FIXED);
+}
+
+static PetscBool phase_prescribed(const NMParams *p)
+{
+  return (PetscBool)(p->phase_mode == NM_PHASE_PRESCRIBED);
+}
+
+/* One scene parameter: its option, where it lives in NMParams, what it accepts. */
+typedef struct {
+  NMOptionInfo       option;
+  size_t             offset;  /* of the field in NMParams (-k has none: it sets k1, k2, k3) */
+  const char *const *choices; /* NM_OPTION_ENUM: PETSc's list of names */
+  NMParamRule        rule;
+  const char        *help;
+  PetscInt           param;     /* NMParamName, or -1 when not a real parameter */
+  PetscBool          threshold; /* a threshold search or scan can vary it */
+  /* a parameter that means something only with a boundary condition: which, in words
+     ("-bc_slope clamped") and why, as a sweep says it */
+  PetscBool (*applies)(const NMParams *);
+  const char *requirement, *why;
+} NMSceneParam;
+
+#define NM_NO_FIELD ((size_t)-1)
+#define NM_SCENE(name, kind) {name, kind, NM_OPTION_SCENE, NM_CMD_ALL, PETSC_FALSE}
+
+/* The scene, in the order of -help. */
+static const NMSceneParam scene[] = {
+  {NM_SCENE("-kB", NM_OPTION_REAL), offsetof(NMParams, moduli.kB), NULL, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-sigma", NM_OPTION_REAL), offsetof(NMParams, moduli.sigma), NULL, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-k", NM_OPTION_REAL), NM_NO_FIELD, NULL, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-k1", NM_OPTION_REAL), offsetof(NMParams, moduli.k1), NULL, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-k2", NM_OPTION_REAL), offsetof(NMParams, moduli.k2), NULL, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-k3", NM_OPTION_REAL), offsetof(NMParams, moduli.k3), NULL, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-core_radius", NM_OPTION_REAL), offsetof(NMParams, core_radius), NULL, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL, NULL, NULL},
+  {NM_SCENE("-grid", NM_OPTION_ENUM), offsetof(NMParams, grid), NMGridTypes, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-n", NM_OPTION_INT), offsetof(NMParams, n), NULL, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-bc_slope", NM_OPTION_ENUM), offsetof(NMParams, bc_slope), NMSlopeBCs, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-slope", NM_OPTION_REAL), offsetof(NMParams, slope), NULL, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, slope_clamped, "-bc_slope clamped", ""},
+  {NM_SCENE("-bc_phase", NM_OPTION_ENUM), offsetof(NMParams, bc_phase), NMPhaseBCs, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-phase_edge", NM_OPTION_REAL), offsetof(NMParams, phase_edge), NULL, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, phase_edge_fixed, "-bc_phase fixed", ""},
+  {NM_SCENE("-phase_mode", NM_OPTION_ENUM), offsetof(NMParams, phase_mode), NMPhaseModes, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL, NULL, NULL},
+  {NM_SCENE("-phase", NM_OPTION_REAL), offsetof(NMParams, phase), NULL, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, phase_prescribed, "-phase_mode prescribed",
+   " (the phase is otherwise an unknown field)"},
+  {NM_SCENE("-gauge_margin", NM_OPTION_REAL), offsetof(NMParams, gauge_margin), NULL, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL, NULL, NULL},
+};
+
+#define NM_NSCENE ((PetscInt)(sizeof(scene) / sizeof(scene[0])))
+
+/* The entry of a parameter (NULL for an invalid one). */
+static const NMSceneParam *scene_param(NMParamName which)
+{
+  for (PetscInt k = 0; k < NM_NSCENE; k++)
+    if (scene[k].param == (PetscInt)which) return &scene[k];
+  return NULL;
+}
+
+static PetscReal *real_field(NMParams *p, const NMSceneParam *e)
+{
+  return (PetscReal *)((char *)p + e->offset);
+}
+
+static const PetscReal *const_real_field(const NMParams *p, const NMSceneParam *e)
+{
+  return (const PetscReal *)((const char *)p + e->offset);
+}
 
 /*
   NMParamsSetDefaults - the Fig. 2c scene of the paper on a 200-cell log grid.
@@ -56,11 +151,6 @@ static PetscErrorCode check_nonnegative(MPI_Comm comm, const char *name, PetscRe
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Only the ratios of the moduli matter; a modulus times the curvatures of the grid (up
-   to n^2) must stay far from overflow: at 1e308 the energy is inf and TAO and SLEPc
-   fail without saying why (docs/robustness.md). */
-#define NM_MAX_MODULUS 1e100
-
 static PetscErrorCode check_modulus(MPI_Comm comm, const char *name, PetscReal value)
 {
   PetscFunctionBeginUser;
@@ -85,58 +175,114 @@ static PetscErrorCode check_requires(MPI_Comm comm, const char *name, PetscBool 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/*
-  NMParamsValidate - reject every inconsistent or out-of-range scene with a sentence
-  naming the option.
-*/
-PetscErrorCode NMParamsValidate(const NMParams *p)
+/* A real value of the scene's option e against its rule. */
+static PetscErrorCode check_real(MPI_Comm comm, const NMSceneParam *e, PetscReal value)
 {
-  const MPI_Comm comm = PETSC_COMM_WORLD;
+  const char *name = e->option.name;
 
   PetscFunctionBeginUser;
-  PetscCall(check_modulus(comm, "-kB", p->moduli.kB));
-  PetscCall(check_modulus(comm, "-sigma", p->moduli.sigma));
-  PetscCall(check_modulus(comm, "-k1", p->moduli.k1));
-  PetscCall(check_modulus(comm, "-k2", p->moduli.k2));
-  PetscCall(check_modulus(comm, "-k3", p->moduli.k3));
-  PetscCall(check_finite(comm, "-core_radius", p->core_radius));
-  PetscCheck(p->core_radius > 0.0 && p->core_radius < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -core_radius must lie in (0, 1), the membrane radius being 1 (got %g)", (double)p->core_radius);
-  PetscCheck(p->n >= NM_MIN_CELLS && p->n <= NM_MAX_CELLS, comm, PETSC_ERR_USER_INPUT, "Option -n must lie in [%d, %d] cells (got %" PetscInt_FMT ")", NM_MIN_CELLS, NM_MAX_CELLS, p->n);
-  PetscCall(check_finite(comm, "-gauge_margin", p->gauge_margin));
-  PetscCheck(p->gauge_margin > 0.0 && p->gauge_margin < PETSC_PI / 4, comm, PETSC_ERR_USER_INPUT, "Option -gauge_margin must lie in (0, pi/4) radians (got %g)", (double)p->gauge_margin);
-  PetscCall(check_finite(comm, "-slope", p->slope));
+  switch (e->rule) {
+  case NM_RULE_FINITE: PetscCall(check_finite(comm, name, value)); break;
+  case NM_RULE_NONNEGATIVE: PetscCall(check_nonnegative(comm, name, value)); break;
+  case NM_RULE_MODULUS: PetscCall(check_modulus(comm, name, value)); break;
+  case NM_RULE_CORE_RADIUS:
+    PetscCall(check_finite(comm, name, value));
+    PetscCheck(value > 0.0 && value < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, 1), the membrane radius being 1 (got %g)", name, (double)value);
+    break;
+  case NM_RULE_PHASE: PetscCall(check_phase(comm, name, value)); break;
+  case NM_RULE_GAUGE_MARGIN:
+    PetscCall(check_finite(comm, name, value));
+    PetscCheck(value > 0.0 && value < PETSC_PI / 4, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, pi/4) radians (got %g)", name, (double)value);
+    break;
+  default: break;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The field of the scene's option e against its rule. */
+static PetscErrorCode check_field(MPI_Comm comm, const NMSceneParam *e, const NMParams *p)
+{
+  PetscFunctionBeginUser;
+  if (e->offset == NM_NO_FIELD) PetscFunctionReturn(PETSC_SUCCESS);
+  if (e->option.kind == NM_OPTION_REAL) PetscCall(check_real(comm, e, *const_real_field(p, e)));
+  if (e->rule == NM_RULE_CELLS) {
+    const PetscInt n = *(const PetscInt *)((const char *)p + e->offset);
+    PetscCheck(n >= NM_MIN_CELLS && n <= NM_MAX_CELLS, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in [%d, %d] cells (got %" PetscInt_FMT ")", e->option.name, NM_MIN_CELLS, NM_MAX_CELLS, n);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsValidate - reject every inconsistent or out-of-range scene with a sentence
+  naming the option. Collective on comm (every rank checks the same scene).
+
+  Input:
++ comm - where the error is raised
+- p    - the scene
+*/
+PetscErrorCode NMParamsValidate(MPI_Comm comm, const NMParams *p)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < NM_NSCENE; k++) PetscCall(check_field(comm, &scene[k], p));
   if (p->bc_slope == NM_SLOPE_CLAMPED)
     PetscCheck(PetscAbsReal(PetscAtanReal(p->slope)) <= NMParamsPhiBound(p), comm, PETSC_ERR_USER_INPUT, "Option -slope %g is steeper than the gauge allows: |atan(slope)| must be <= pi/2 - gauge_margin = %g (lower -gauge_margin)", (double)p->slope,
                (double)NMParamsPhiBound(p));
-  PetscCall(check_phase(comm, "-phase_edge", p->phase_edge));
-  PetscCall(check_phase(comm, "-phase", p->phase));
   PetscCheck(!(p->phase_mode == NM_PHASE_PRESCRIBED && p->bc_phase == NM_EDGE_PHASE_FIXED), comm, PETSC_ERR_USER_INPUT, "Option -bc_phase fixed has no meaning with -phase_mode prescribed: the phase is then fixed everywhere by -phase");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode read_moduli(NMParams *p, PetscOptionItems *PetscOptionsObject)
+/* Register and read the scene's option e into p (-k: into *k). */
+static PetscErrorCode read_option(PetscOptionItems *PetscOptionsObject, const NMSceneParam *e, NMParams *p, PetscReal *k, PetscBool *set)
 {
-  PetscReal k = 1.0;
-  PetscBool set_k, set_k1, set_k2, set_k3;
+  void *field = e->offset == NM_NO_FIELD ? (void *)k : (void *)((char *)p + e->offset);
 
   PetscFunctionBeginUser;
-  PetscCall(PetscOptionsReal("-kB", "Bending rigidity k_B", "", p->moduli.kB, &p->moduli.kB, NULL));
-  PetscCall(PetscOptionsReal("-sigma", "Surface tension sigma", "", p->moduli.sigma, &p->moduli.sigma, NULL));
-  PetscCall(PetscOptionsReal("-k", "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", "", k, &k, &set_k));
-  PetscCall(PetscOptionsReal("-k1", "Splay modulus k_1", "", p->moduli.k1, &p->moduli.k1, &set_k1));
-  PetscCall(PetscOptionsReal("-k2", "Twist modulus k_2", "", p->moduli.k2, &p->moduli.k2, &set_k2));
-  PetscCall(PetscOptionsReal("-k3", "Bend modulus k_3", "", p->moduli.k3, &p->moduli.k3, &set_k3));
-  PetscCheck(!(set_k && (set_k1 || set_k2 || set_k3)), PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "Option -k sets k1 = k2 = k3 = k/3: give either -k or -k1/-k2/-k3, not both");
+  switch (e->option.kind) {
+  case NM_OPTION_REAL: PetscCall(PetscOptionsReal(e->option.name, e->help, "", *(PetscReal *)field, (PetscReal *)field, set)); break;
+  case NM_OPTION_INT: PetscCall(PetscOptionsInt(e->option.name, e->help, "", *(PetscInt *)field, (PetscInt *)field, set)); break;
+  case NM_OPTION_ENUM: PetscCall(PetscOptionsEnum(e->option.name, e->help, "", e->choices, *(PetscEnum *)field, (PetscEnum *)field, set)); break;
+  default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s of the scene has a kind the scene does not read", e->option.name);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -k sets k1 = k2 = k3 = k/3, and excludes -k1, -k2, -k3. */
+static PetscErrorCode apply_one_constant(MPI_Comm comm, const PetscBool set[], PetscReal k, NMParams *p)
+{
+  PetscBool set_k = PETSC_FALSE, set_ki = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  for (PetscInt q = 0; q < NM_NSCENE; q++) {
+    if (scene[q].param == NM_PARAM_K) set_k = set[q];
+    if (scene[q].param == NM_PARAM_K1 || scene[q].param == NM_PARAM_K2 || scene[q].param == NM_PARAM_K3) set_ki = (PetscBool)(set_ki || set[q]);
+  }
+  PetscCheck(!(set_k && set_ki), comm, PETSC_ERR_USER_INPUT, "Option -k sets k1 = k2 = k3 = k/3: give either -k or -k1/-k2/-k3, not both");
   if (set_k) {
-    PetscCall(check_nonnegative(PETSC_COMM_WORLD, "-k", k));
-    p->moduli.k1 = p->moduli.k2 = p->moduli.k3 = k / 3.0;
+    PetscCall(check_real(comm, scene_param(NM_PARAM_K), k));
+    PetscCall(NMParamsSetValue(p, NM_PARAM_K, k));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Every number of the scene that is given must parse (reals first, then integers). */
+static PetscErrorCode check_numbers(MPI_Comm comm)
+{
+  const char *names[NM_NSCENE + 1];
+
+  PetscFunctionBeginUser;
+  for (int integer = 0; integer < 2; integer++) {
+    PetscInt n = 0;
+    for (PetscInt k = 0; k < NM_NSCENE; k++)
+      if (scene[k].option.kind == (integer ? NM_OPTION_INT : NM_OPTION_REAL)) names[n++] = scene[k].option.name;
+    names[n] = NULL;
+    PetscCall(NMOptionsCheckNumbers(comm, names, (PetscBool)integer));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
   NMParamsSetFromOptions - read the scene from the options database (unprefixed
-  physical options) and validate it.
+  physical options) and validate it. Collective.
 */
 PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
 {
@@ -148,32 +294,161 @@ PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
 /*
   NMParamsSetFromOptionsFor - as NMParamsSetFromOptions(); with flat_phase, -phase is
   also accepted with -phase_mode field, where it names the uniform phase of the flat
-  state whose stability is asked for.
+  state whose stability is asked for. Collective.
 */
 PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NMParams *p)
 {
-  PetscBool set_slope, set_phase_edge, set_phase;
+  PetscReal k = 1.0;
+  PetscBool set[NM_NSCENE];
 
   PetscFunctionBeginUser;
-  PetscCall(NMOptionsCheckNumbers(comm, real_options, PETSC_FALSE));
-  PetscCall(NMOptionsCheckNumbers(comm, integer_options, PETSC_TRUE));
+  PetscCall(check_numbers(comm));
   PetscOptionsBegin(comm, NULL, "nemamorph scene: moduli, core, grid and boundary conditions", "");
-  PetscCall(read_moduli(p, PetscOptionsObject));
-  PetscCall(PetscOptionsReal("-core_radius", "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", "", p->core_radius, &p->core_radius, NULL));
-  PetscCall(PetscOptionsEnum("-grid", "Radial grid: log (uniform in t = ln r) or uniform (in r)", "", NMGridTypes, (PetscEnum)p->grid, (PetscEnum *)&p->grid, NULL));
-  PetscCall(PetscOptionsInt("-n", "Number of grid cells (n + 1 nodes)", "", p->n, &p->n, NULL));
-  PetscCall(PetscOptionsEnum("-bc_slope", "Slope at r = 1: free (natural) or clamped to -slope", "", NMSlopeBCs, (PetscEnum)p->bc_slope, (PetscEnum *)&p->bc_slope, NULL));
-  PetscCall(PetscOptionsReal("-slope", "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", "", p->slope, &p->slope, &set_slope));
-  PetscCall(PetscOptionsEnum("-bc_phase", "Director phase at r = 1: free (natural) or fixed to -phase_edge", "", NMPhaseBCs, (PetscEnum)p->bc_phase, (PetscEnum *)&p->bc_phase, NULL));
-  PetscCall(PetscOptionsReal("-phase_edge", "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", "", p->phase_edge, &p->phase_edge, &set_phase_edge));
-  PetscCall(PetscOptionsEnum("-phase_mode", "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", "", NMPhaseModes, (PetscEnum)p->phase_mode, (PetscEnum *)&p->phase_mode, NULL));
-  PetscCall(PetscOptionsReal("-phase", "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", "", p->phase, &p->phase, &set_phase));
-  PetscCall(PetscOptionsReal("-gauge_margin", "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", "", p->gauge_margin, &p->gauge_margin, NULL));
+  for (PetscInt q = 0; q < NM_NSCENE; q++) {
+    PetscCall(read_option(PetscOptionsObject, &scene[q], p, &k, &set[q]));
+    /* the moduli come first: -k with -k1 is reported before any later option */
+    if (scene[q].param == NM_PARAM_K3) PetscCall(apply_one_constant(comm, set, k, p));
+  }
   PetscOptionsEnd();
-  PetscCall(check_requires(comm, "-slope", set_slope, p->bc_slope == NM_SLOPE_CLAMPED, "-bc_slope clamped"));
-  PetscCall(check_requires(comm, "-phase_edge", set_phase_edge, p->bc_phase == NM_EDGE_PHASE_FIXED, "-bc_phase fixed"));
-  PetscCall(check_requires(comm, "-phase", set_phase, flat_phase || p->phase_mode == NM_PHASE_PRESCRIBED, "-phase_mode prescribed"));
-  PetscCall(NMParamsValidate(p));
+  for (PetscInt q = 0; q < NM_NSCENE; q++) {
+    const NMSceneParam *e = &scene[q];
+    if (!e->applies) continue;
+    PetscCall(check_requires(comm, e->option.name, set[q], (PetscBool)(e->applies(p) || (flat_phase && e->param == NM_PARAM_PHASE)), e->requirement));
+  }
+  PetscCall(NMParamsValidate(comm, p));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsSetValue - set one parameter of a scene (then NMParamsValidate() it); k sets
+  k1 = k2 = k3 = k/3. Not collective.
+*/
+PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
+{
+  const NMSceneParam *e = scene_param(which);
+
+  PetscFunctionBeginUser;
+  PetscCheck(e, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Scene parameter %d does not exist", (int)which);
+  if (e->offset == NM_NO_FIELD) p->moduli.k1 = p->moduli.k2 = p->moduli.k3 = value / 3.0;
+  else *real_field(p, e) = value;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMParamsGetValue - one parameter of a scene (k: k1 + k2 + k3; NaN for an invalid one). Not collective. */
+PetscReal NMParamsGetValue(const NMParams *p, NMParamName which)
+{
+  const NMSceneParam *e = scene_param(which);
+
+  if (!e) return NAN;
+  if (e->offset == NM_NO_FIELD) return p->moduli.k1 + p->moduli.k2 + p->moduli.k3;
+  return *const_real_field(p, e);
+}
+
+/*
+  NMParamsOptionGet - the k-th option of the scene-parameter table, NULL past the last.
+  Not collective.
+*/
+PetscErrorCode NMParamsOptionGet(PetscInt k, const NMOptionInfo **info)
+{
+  PetscFunctionBeginUser;
+  *info = (k >= 0 && k < NM_NSCENE) ? &scene[k].option : NULL;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMParamsOptionParam - the NMParamName of the k-th option of the table (-1: none). Not collective. */
+PetscErrorCode NMParamsOptionParam(PetscInt k, PetscInt *param)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(k >= 0 && k < NM_NSCENE, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "The scene has %" PetscInt_FMT " options, not %" PetscInt_FMT, NM_NSCENE, k + 1);
+  *param = scene[k].param;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsOptionsEnum - PetscOptionsEnum() over the scene parameters, inside a
+  PetscOptionsBegin() block: every NMParamName, or with threshold only those a
+  threshold search varies. Collective.
+
+  Input:
++ PetscOptionsObject - the block's
+. opt, text          - the option and its help
+- threshold          - only the parameters of a threshold search
+
+  Output:
++ value - the parameter (unchanged when the option is not given)
+- set   - whether it was given (may be NULL)
+*/
+PetscErrorCode NMParamsOptionsEnum(PetscOptionItems *PetscOptionsObject, const char *opt, const char *text, PetscBool threshold, NMParamName *value, PetscBool *set)
+{
+  static const char *names[2][NM_PARAM_K + 4];
+  static NMParamName params[2][NM_PARAM_K + 1];
+  const int          t = threshold ? 1 : 0;
+  PetscEnum          chosen = (PetscEnum)0;
+  PetscInt           n      = 0;
+
+  PetscFunctionBeginUser;
+  for (PetscInt q = 0; q <= NM_PARAM_K; q++) {
+    if (threshold && !scene_param((NMParamName)q)->threshold) continue;
+    if (q == (PetscInt)*value) chosen = (PetscEnum)n;
+    names[t][n]    = NMParamNames[q];
+    params[t][n++] = (NMParamName)q;
+  }
+  names[t][n]     = "NMParamName";
+  names[t][n + 1] = "NM_PARAM_";
+  names[t][n + 2] = NULL;
+  PetscCall(PetscOptionsEnum(opt, text, "", names[t], chosen, &chosen, set));
+  *value = params[t][chosen];
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMParamsFind - the parameter called name (with threshold: one a threshold search varies). Not collective. */
+PetscErrorCode NMParamsFind(const char *name, PetscBool threshold, NMParamName *which, PetscBool *found)
+{
+  PetscFunctionBeginUser;
+  *found = PETSC_FALSE;
+  for (PetscInt q = 0; q <= NM_PARAM_K && !*found; q++) {
+    if (threshold && !scene_param((NMParamName)q)->threshold) continue;
+    PetscCall(PetscStrcmp(name, NMParamNames[q], found));
+    if (*found) *which = (NMParamName)q;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsCheckInterval - both ends of range[] (an interval that option gives to the
+  parameter `which`) must be admissible values of it; an upper end written as pi/2
+  with fewer digits becomes pi/2. Collective.
+*/
+PetscErrorCode NMParamsCheckInterval(MPI_Comm comm, const char *option, NMParamName which, PetscReal range[2])
+{
+  const NMSceneParam *e = scene_param(which);
+
+  PetscFunctionBeginUser;
+  PetscCheck(e, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene parameter %d does not exist", (int)which);
+  switch (e->rule) {
+  case NM_RULE_PHASE:
+    PetscCheck(range[0] >= 0.0 && range[1] <= PETSC_PI / 2 + 1e-12, comm, PETSC_ERR_USER_INPUT, "Option %s: a phase must lie in [0, pi/2] (got %g,%g)", option, (double)range[0], (double)range[1]);
+    range[1] = PetscMin(range[1], PETSC_PI / 2); /* pi/2 written with fewer digits */
+    break;
+  case NM_RULE_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]); break;
+  case NM_RULE_FINITE: break;
+  default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsCheckApplies - a parameter that means something only with a boundary
+  condition (slope, phase_edge, phase) can vary (through option) only when the scene
+  `base` has it. Collective.
+*/
+PetscErrorCode NMParamsCheckApplies(MPI_Comm comm, const char *option, NMParamName which, const NMParams *base)
+{
+  const NMSceneParam *e = scene_param(which);
+
+  PetscFunctionBeginUser;
+  PetscCheck(e, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene parameter %d does not exist", (int)which);
+  PetscCheck(!e->applies || e->applies(base), comm, PETSC_ERR_USER_INPUT, "Option %s %s needs %s%s", option, NMParamNames[which], e->requirement, e->why);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -4,26 +4,6 @@
 #include "nemamorph/analytic.h"
 #include "nemamorph/private/stability.h"
 
-const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "core_radius", "NMParamName", "NM_PARAM_", NULL};
-
-/*
-  NMParamsSetValue - set one parameter of a scene (then NMParamsValidate() it).
-*/
-PetscErrorCode NMParamsSetValue(NMParams *p, NMParamName which, PetscReal value)
-{
-  PetscFunctionBeginUser;
-  switch (which) {
-  case NM_PARAM_K1: p->moduli.k1 = value; break;
-  case NM_PARAM_K2: p->moduli.k2 = value; break;
-  case NM_PARAM_K3: p->moduli.k3 = value; break;
-  case NM_PARAM_KB: p->moduli.kB = value; break;
-  case NM_PARAM_SIGMA: p->moduli.sigma = value; break;
-  case NM_PARAM_PHASE: p->phase = value; break;
-  case NM_PARAM_CORE_RADIUS: p->core_radius = value; break;
-  }
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /*
   NMFlatShapeEigenvalue - the lowest eigenvalue of the shape block of the Hessian at the
   flat state phi = 0, psi = p->phase; NaN when the eigen-solve did not converge (no
@@ -55,7 +35,7 @@ static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, N
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetValue(&p, which, value));
-  PetscCall(NMParamsValidate(&p));
+  PetscCall(NMParamsValidate(comm, &p));
   PetscCall(NMFlatShapeEigenvalue(comm, &p, lambda));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -119,12 +99,10 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
 
 static double analytic_margin(const NMParams *base, NMParamName which, double value)
 {
-  NMParams   p = *base;
-  NMAnModuli m;
+  NMParams p = *base;
 
-  NMParamsSetValue(&p, which, value);
-  m = (NMAnModuli){p.moduli.kB, p.moduli.sigma, p.moduli.k1, p.moduli.k2, p.moduli.k3};
-  return nm_an_stability_margin(&m, p.phase);
+  if (NMParamsSetValue(&p, which, value)) return NAN;
+  return nm_an_stability_margin(&p.moduli, p.phase);
 }
 
 /*

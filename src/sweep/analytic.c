@@ -32,11 +32,12 @@ const char *const NMSweepAnalyticNames[] = {"analytic_phase", "cone_slope2", "co
 */
 PetscErrorCode NMSweepAnalyticValues(const NMParams *p, PetscBool delta0, PetscReal values[])
 {
-  const NMAnModuli m = {p->moduli.kB, delta0 ? 0.0 : p->moduli.sigma, p->moduli.k1, p->moduli.k2, p->moduli.k3};
+  NMAnModuli   m = p->moduli;
   const double     D = p->core_radius;
   PetscReal        psi;
 
   PetscFunctionBeginUser;
+  if (delta0) m.sigma = 0.0;
   PetscCall(NMSweepFlatPhase(p, &psi));
   const double m2                     = nm_an_cone_slope2(&m, D, psi);
   values[NM_SWEEP_A_PHASE]            = psi;

@@ -4,13 +4,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nemamorph/stability.h"
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/sweep.h"
 
 const char *const NMSweepSpaces[]     = {"line", "ratio", "simplex", "triangle", "NMSweepSpace", "NM_SWEEP_", NULL};
-const char *const NMSweepParams[]     = {"k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope", "k", "NMSweepParam", "NM_SWEEP_", NULL};
 const char *const NMSweepStartModes[] = {"full", "first", "track", "NMSweepStarts", "NM_SWEEP_STARTS_", NULL};
-const char *const NMSweepValueNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope", NULL};
+/* the parameters and the stored values are the scene's (src/problem/params.c) */
+const char *const *const NMSweepParams     = NMParamNames;
+const char *const *const NMSweepValueNames = NMParamNames;
 
 /* Limits on the size of a sweep. */
 #define NM_SWEEP_MAX_POINTS 10000000
@@ -41,32 +42,13 @@ static PetscErrorCode check_requires(MPI_Comm comm, const char *name, PetscBool 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* A parameter can be swept only when the scene's boundary conditions give it a meaning. */
-static PetscErrorCode check_param_applies(MPI_Comm comm, const char *option, NMSweepParam which, const NMParams *base)
-{
-  PetscFunctionBeginUser;
-  PetscCheck(which != NM_SWEEP_PHASE || base->phase_mode == NM_PHASE_PRESCRIBED, comm, PETSC_ERR_USER_INPUT, "Option %s phase needs -phase_mode prescribed (the phase is otherwise an unknown field)", option);
-  PetscCheck(which != NM_SWEEP_PHASE_EDGE || base->bc_phase == NM_EDGE_PHASE_FIXED, comm, PETSC_ERR_USER_INPUT, "Option %s phase_edge needs -bc_phase fixed", option);
-  PetscCheck(which != NM_SWEEP_SLOPE || base->bc_slope == NM_SLOPE_CLAMPED, comm, PETSC_ERR_USER_INPUT, "Option %s slope needs -bc_slope clamped", option);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The ends of a range must be admissible values of the parameter. */
-static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMSweepParam which, PetscReal range[2], PetscInt points)
+static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMParamName which, PetscReal range[2], PetscInt points)
 {
   PetscFunctionBeginUser;
   for (int e = 0; e < 2; e++) PetscCheck(!PetscIsInfOrNanReal(range[e]), comm, PETSC_ERR_USER_INPUT, "Option %s needs finite values (got %g,%g)", option, (double)range[0], (double)range[1]);
   PetscCheck(points == 1 ? range[0] <= range[1] : range[0] < range[1], comm, PETSC_ERR_USER_INPUT, "Option %s needs a < b (got %g,%g)", option, (double)range[0], (double)range[1]);
-  switch (which) {
-  case NM_SWEEP_PHASE:
-  case NM_SWEEP_PHASE_EDGE:
-    PetscCheck(range[0] >= 0.0 && range[1] <= PETSC_PI / 2 + 1e-12, comm, PETSC_ERR_USER_INPUT, "Option %s: a phase must lie in [0, pi/2] (got %g,%g)", option, (double)range[0], (double)range[1]);
-    range[1] = PetscMin(range[1], PETSC_PI / 2); /* pi/2 written with fewer digits */
-    break;
-  case NM_SWEEP_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]); break;
-  case NM_SWEEP_SLOPE: break;
-  default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
-  }
+  PetscCall(NMParamsCheckInterval(comm, option, which, range));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -88,9 +70,9 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(check_real_list(comm, "-sweep_range"));
   PetscCall(check_real_list(comm, "-sweep_range2"));
   s->space = NM_SWEEP_LINE;
-  s->param = NM_SWEEP_K1;
+  s->param = NM_PARAM_K1;
   /* the second axis of a ratio sweep: the phase the scene fixes (Fig. 1c, Fig. 3a-b) */
-  s->param2         = base->bc_phase == NM_EDGE_PHASE_FIXED ? NM_SWEEP_PHASE_EDGE : NM_SWEEP_PHASE;
+  s->param2         = base->bc_phase == NM_EDGE_PHASE_FIXED ? NM_PARAM_PHASE_EDGE : NM_PARAM_PHASE;
   s->range[0]       = 0.0;
   s->range[1]       = 1.0;
   s->range2[0]      = 0.0;
@@ -109,11 +91,11 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
                              (PetscEnum)s->solve, (PetscEnum *)&s->solve, NULL));
   PetscCall(PetscOptionsEnum("-sweep_space", "Parameter space: line (one parameter), ratio (k1/(k1+k3) x a second parameter), simplex (k1+k2+k3 = sum), triangle (k+kB+sigma = sum, k1=k2=k3=k/3)", "", NMSweepSpaces, (PetscEnum)s->space,
                              (PetscEnum *)&s->space, NULL));
-  PetscCall(PetscOptionsEnum("-sweep_param", "Parameter of a line sweep: k1, k2, k3, kB, sigma, phase, phase_edge, core_radius, slope, or k (k1=k2=k3=k/3)", "", NMSweepParams, (PetscEnum)s->param, (PetscEnum *)&s->param, &set_param));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param", "Parameter of a line sweep: k1, k2, k3, kB, sigma, phase, phase_edge, core_radius, slope, or k (k1=k2=k3=k/3)", PETSC_FALSE, &s->param, &set_param));
   PetscCall(PetscOptionsRealArray("-sweep_range", "Range a,b of the line's parameter, or of k1/(k1+k3) for ratio (default 0,1)", "", s->range, &nrange, &set_range));
   PetscCall(PetscOptionsInt("-sweep_points", "Points along the line, or along the k1/(k1+k3) axis for ratio (ends included)", "", s->points, &s->points, &set_points));
-  PetscCall(PetscOptionsEnum("-sweep_param2", "Second axis of a ratio sweep: phase (prescribed), phase_edge (psi_R), k2, kB, sigma, core_radius, slope (default: phase_edge with -bc_phase fixed, else phase)", "", NMSweepParams, (PetscEnum)s->param2,
-                             (PetscEnum *)&s->param2, &set_param2));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param2", "Second axis of a ratio sweep: phase (prescribed), phase_edge (psi_R), k2, kB, sigma, core_radius, slope (default: phase_edge with -bc_phase fixed, else phase)", PETSC_FALSE,
+                                &s->param2, &set_param2));
   PetscCall(PetscOptionsRealArray("-sweep_range2", "Range a,b of the second axis of a ratio sweep (default 0,pi/2)", "", s->range2, &nrange2, &set_range2));
   PetscCall(PetscOptionsInt("-sweep_points2", "Points along the second axis of a ratio sweep (ends included); one row each", "", s->points2, &s->points2, &set_points2));
   PetscCall(PetscOptionsReal("-sweep_step", "Grid step of simplex and triangle sweeps; 1/step must be an integer (0.02: 1326 points)", "", s->step, &s->step, &set_step));
@@ -148,15 +130,15 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCheck(!set_branches || s->starts == NM_SWEEP_STARTS_TRACK, comm, PETSC_ERR_USER_INPUT, "Option -sweep_branches is only meaningful with -sweep_starts track");
   PetscCheck(s->branches >= 0, comm, PETSC_ERR_USER_INPUT, "Option -sweep_branches must be >= 0 (got %" PetscInt_FMT ")", s->branches);
   if (line) {
-    PetscCall(check_param_applies(comm, "-sweep_param", s->param, base));
+    PetscCall(NMParamsCheckApplies(comm, "-sweep_param", s->param, base));
     PetscCall(check_range(comm, "-sweep_range", s->param, s->range, s->points));
   }
   if (ratio) {
-    PetscCheck(s->param2 != NM_SWEEP_K1 && s->param2 != NM_SWEEP_K3 && s->param2 != NM_SWEEP_K, comm, PETSC_ERR_USER_INPUT, "Option -sweep_param2 cannot be %s: the ratio axis sets k1 and k3", NMSweepParams[s->param2]);
-    PetscCall(check_param_applies(comm, "-sweep_param2", s->param2, base));
+    PetscCheck(s->param2 != NM_PARAM_K1 && s->param2 != NM_PARAM_K3 && s->param2 != NM_PARAM_K, comm, PETSC_ERR_USER_INPUT, "Option -sweep_param2 cannot be %s: the ratio axis sets k1 and k3", NMSweepParams[s->param2]);
+    PetscCall(NMParamsCheckApplies(comm, "-sweep_param2", s->param2, base));
     PetscCheck(!PetscIsInfOrNanReal(s->range[0]) && !PetscIsInfOrNanReal(s->range[1]) && s->range[0] >= 0.0 && s->range[1] <= 1.0, comm, PETSC_ERR_USER_INPUT, "Option -sweep_range: the ratio k1/(k1+k3) must lie in [0, 1] (got %g,%g)",
                (double)s->range[0], (double)s->range[1]);
-    PetscCall(check_range(comm, "-sweep_range", NM_SWEEP_K1, s->range, s->points));
+    PetscCall(check_range(comm, "-sweep_range", NM_PARAM_K1, s->range, s->points));
     PetscCall(check_range(comm, "-sweep_range2", s->param2, s->range2, s->points2));
     PetscCheck((double)s->points * (double)s->points2 <= NM_SWEEP_MAX_POINTS, comm, PETSC_ERR_USER_INPUT, "Options -sweep_points x -sweep_points2 make more than %d points", NM_SWEEP_MAX_POINTS);
     if (!set_sum) s->sum = base->moduli.k1 + base->moduli.k3;
@@ -173,41 +155,12 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static void set_param(NMParams *p, NMSweepParam which, PetscReal v)
-{
-  switch (which) {
-  case NM_SWEEP_K1: NMParamsSetValue(p, NM_PARAM_K1, v); break;
-  case NM_SWEEP_K2: NMParamsSetValue(p, NM_PARAM_K2, v); break;
-  case NM_SWEEP_K3: NMParamsSetValue(p, NM_PARAM_K3, v); break;
-  case NM_SWEEP_KB: NMParamsSetValue(p, NM_PARAM_KB, v); break;
-  case NM_SWEEP_SIGMA: NMParamsSetValue(p, NM_PARAM_SIGMA, v); break;
-  case NM_SWEEP_PHASE: NMParamsSetValue(p, NM_PARAM_PHASE, v); break;
-  case NM_SWEEP_CORE_RADIUS: NMParamsSetValue(p, NM_PARAM_CORE_RADIUS, v); break;
-  case NM_SWEEP_PHASE_EDGE: p->phase_edge = v; break;
-  case NM_SWEEP_SLOPE: p->slope = v; break;
-  case NM_SWEEP_K: p->moduli.k1 = p->moduli.k2 = p->moduli.k3 = v / 3.0; break;
-  }
-}
-
 /* The i-th of `count` equally spaced values over [a, b] (ends exact). */
 static PetscReal linspace(const PetscReal r[2], PetscInt i, PetscInt count)
 {
   if (count == 1 || i == 0) return r[0];
   if (i == count - 1) return r[1];
   return r[0] + (r[1] - r[0]) * (PetscReal)i / (PetscReal)(count - 1);
-}
-
-static void store_values(const NMParams *p, PetscReal *v)
-{
-  v[NM_SWEEP_V_K1]          = p->moduli.k1;
-  v[NM_SWEEP_V_K2]          = p->moduli.k2;
-  v[NM_SWEEP_V_K3]          = p->moduli.k3;
-  v[NM_SWEEP_V_KB]          = p->moduli.kB;
-  v[NM_SWEEP_V_SIGMA]       = p->moduli.sigma;
-  v[NM_SWEEP_V_PHASE]       = p->phase;
-  v[NM_SWEEP_V_PHASE_EDGE]  = p->phase_edge;
-  v[NM_SWEEP_V_CORE_RADIUS] = p->core_radius;
-  v[NM_SWEEP_V_SLOPE]       = p->slope;
 }
 
 /* The points before segmenting, row after row. */
@@ -238,7 +191,7 @@ static PetscErrorCode build_raw(const NMSweepSpec *s, const NMParams *base, RawG
     for (PetscInt i = 0; i < s->points; i++, k++) {
       const PetscReal v = linspace(s->range, i, s->points);
       g->params[k]      = *base;
-      set_param(&g->params[k], s->param, v);
+      PetscCall(NMParamsSetValue(&g->params[k], s->param, v));
       g->axes[2 * k]     = v;
       g->axes[2 * k + 1] = 0.0;
     }
@@ -254,7 +207,7 @@ static PetscErrorCode build_raw(const NMSweepSpec *s, const NMParams *base, RawG
       for (PetscInt i = 0; i < s->points; i++, k++) {
         const PetscReal rho = linspace(s->range, i, s->points);
         g->params[k]        = *base;
-        set_param(&g->params[k], s->param2, v2);
+        PetscCall(NMParamsSetValue(&g->params[k], s->param2, v2));
         g->params[k].moduli.k1 = rho * s->sum;
         g->params[k].moduli.k3 = (1.0 - rho) * s->sum;
         g->axes[2 * k]         = rho;
@@ -285,7 +238,7 @@ static PetscErrorCode build_raw(const NMSweepSpec *s, const NMParams *base, RawG
           /* kB = a, sigma = b, k = the rest */
           g->params[k].moduli.kB    = a;
           g->params[k].moduli.sigma = b;
-          set_param(&g->params[k], NM_SWEEP_K, c);
+          PetscCall(NMParamsSetValue(&g->params[k], NM_PARAM_K, c));
         }
         g->axes[2 * k]     = a;
         g->axes[2 * k + 1] = b;
@@ -347,11 +300,10 @@ PetscErrorCode NMSweepGridCreate(MPI_Comm comm, const NMSweepSpec *s, const NMPa
     grid->params[k]       = raw.params[k];
     grid->axes[2 * k]     = raw.axes[2 * k];
     grid->axes[2 * k + 1] = raw.axes[2 * k + 1];
-    store_values(&grid->params[k], &grid->values[k * NM_SWEEP_NVALUES]);
-    PetscCall(NMParamsValidate(&grid->params[k]));
+    for (int v = 0; v < NM_SWEEP_NVALUES; v++) grid->values[k * NM_SWEEP_NVALUES + v] = NMParamsGetValue(&grid->params[k], (NMParamName)v);
+    PetscCall(NMParamsValidate(comm, &grid->params[k]));
   }
   PetscCall(PetscFree3(raw.row_start, raw.params, raw.axes));
-  (void)comm;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

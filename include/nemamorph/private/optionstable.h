@@ -1,0 +1,50 @@
+/* The tables of nemamorph's options: every option the program reads or checks, with
+   what it takes and which commands list it in -help. src/cli/checks.c checks the values
+   from them, tests/cli/options_doc.py compares them with -help and docs/options.md. */
+#ifndef NEMAMORPH_PRIVATE_OPTIONSTABLE_H
+#define NEMAMORPH_PRIVATE_OPTIONSTABLE_H
+
+#include "nemamorph.h"
+
+/* What an option takes: nothing (a PetscBool flag), a real, an integer, one of a list
+   of names, or a string (a path, a comma-separated list). */
+typedef enum { NM_OPTION_FLAG, NM_OPTION_REAL, NM_OPTION_INT, NM_OPTION_ENUM, NM_OPTION_STRING } NMOptionKind;
+PETSC_EXTERN const char *const NMOptionKinds[];
+
+/* Who registers it: the scene (NMParamsSetFromOptions, which also checks its numbers),
+   a command or its solvers (in a "nemamorph ..." section of -help), the TAO type
+   nmanneal (listed with -tao_type nmanneal), or PETSc (options nemamorph checks). */
+typedef enum { NM_OPTION_SCENE, NM_OPTION_COMMAND, NM_OPTION_TAO_TYPE, NM_OPTION_PETSC } NMOptionSource;
+PETSC_EXTERN const char *const NMOptionSources[];
+
+/* The commands whose -help lists an option (a bit each, in NMOptionCommandNames order). */
+enum { NM_CMD_SOLVE = 1, NM_CMD_STABILITY = 2, NM_CMD_THRESHOLD = 4, NM_CMD_ANALYTIC = 8, NM_CMD_SWEEP = 16, NM_CMD_ALL = 31 };
+PETSC_EXTERN const char *const NMOptionCommandNames[];
+
+/* One option. */
+typedef struct {
+  const char    *name;
+  NMOptionKind   kind;
+  NMOptionSource source;
+  unsigned       commands;
+  PetscBool      nonnegative; /* a PETSc number nemamorph requires finite and >= 0 */
+} NMOptionInfo;
+
+/* The options outside the scene (src/sys/options_table.c). Not collective. */
+PETSC_EXTERN PetscErrorCode NMOptionsTableGet(PetscInt *, const NMOptionInfo **);
+
+/* The scene-parameter table (src/problem/params.c): */
+/* its k-th option (NULL past the last one). Not collective. */
+PETSC_EXTERN PetscErrorCode NMParamsOptionGet(PetscInt, const NMOptionInfo **);
+/* its NMParamName, or -1 when the option is not a real parameter (-grid, -n, -bc_*, ...) */
+PETSC_EXTERN PetscErrorCode NMParamsOptionParam(PetscInt, PetscInt *);
+/* PetscOptionsEnum() over the parameters (with threshold, only those a threshold search varies) */
+PETSC_EXTERN PetscErrorCode NMParamsOptionsEnum(PetscOptionItems *, const char *, const char *, PetscBool threshold, NMParamName *, PetscBool *);
+/* the parameter of a name (with threshold, only one a threshold search varies) */
+PETSC_EXTERN PetscErrorCode NMParamsFind(const char *, PetscBool threshold, NMParamName *, PetscBool *);
+/* the ends of a sweep's interval must be admissible values of the parameter (range[1] just above pi/2 becomes pi/2) */
+PETSC_EXTERN PetscErrorCode NMParamsCheckInterval(MPI_Comm, const char *, NMParamName, PetscReal[2]);
+/* a parameter can vary only when the scene's boundary conditions give it a meaning */
+PETSC_EXTERN PetscErrorCode NMParamsCheckApplies(MPI_Comm, const char *, NMParamName, const NMParams *);
+
+#endif
