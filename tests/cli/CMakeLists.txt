@@ -30,4 +30,10 @@ endif()
 set_tests_properties(${_cli_tests} PROPERTIES LABELS "cli" TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # about 150 bad runs, three at a time
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 300)
+# The tables of options against -help and docs/options.md.
+add_executable(test_options_table ${CMAKE_SOURCE_DIR}/tests/test_options_table.c)
+target_link_libraries(test_options_table PRIVATE nemamorph)
+add_test(NAME options_doc COMMAND ${NM_PYTHON} ${_cli}/options_doc.py ${NM_EXE} $<TARGET_FILE:test_options_table> ${CMAKE_SOURCE_DIR}/docs/options.md)
+set_tests_properties(options_doc PROPERTIES LABELS "cli" TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 nm_sanitize_tests()
+
