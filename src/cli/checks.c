@@ -7,8 +7,8 @@
 #include <strings.h>
 #include <sys/stat.h>
 
-#include "nemamorph/private/optionstable.h"
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 
 /* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
 #define NM_MAX_VALUE_LEN (PETSC_MAX_PATH_LEN - 1)
@@ -175,24 +175,6 @@ static PetscErrorCode check_values_given(MPI_Comm comm, const NMOptionInfo *o)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The numbers of the table of `kind` (real or int) outside the scene, nemamorph's
-   (petsc false) or PETSc's (true), must parse: PETSc's message for "-stability_nev abc"
-   does not name the option. */
-static PetscErrorCode check_numbers(MPI_Comm comm, PetscInt n, const NMOptionInfo *table, NMOptionKind kind, PetscBool petsc)
-{
-  const char **names;
-  PetscInt     m = 0;
-
-  PetscFunctionBeginUser;
-  PetscCall(PetscMalloc1(n + 1, &names));
-  for (PetscInt k = 0; k < n; k++)
-    if (table[k].kind == kind && (table[k].source == NM_OPTION_PETSC) == petsc) names[m++] = table[k].name;
-  names[m] = NULL;
-  PetscCall(NMOptionsCheckNumbers(comm, names, (PetscBool)(kind == NM_OPTION_INT)));
-  PetscCall(PetscFree(names));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* TAO's tolerances and limits, for the solves and their Newton polish: PETSc ignores a
    negative tolerance, takes nan and inf as given (inf: every start "converges" at once;
    nan: none ever does) and a negative limit as no iteration. */
@@ -233,10 +215,9 @@ PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
   }
   PetscCall(NMOptionsTableGet(&n, &table));
   for (PetscInt k = 0; k < n; k++) PetscCall(check_values_given(comm, &table[k]));
-  PetscCall(check_numbers(comm, n, table, NM_OPTION_REAL, PETSC_FALSE));
-  PetscCall(check_numbers(comm, n, table, NM_OPTION_INT, PETSC_FALSE));
-  PetscCall(check_numbers(comm, n, table, NM_OPTION_REAL, PETSC_TRUE));
-  PetscCall(check_numbers(comm, n, table, NM_OPTION_INT, PETSC_TRUE));
+  /* PETSc's message for "-stability_nev abc" does not name the option */
+  PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_FALSE));
+  PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_TRUE));
   for (PetscInt k = 0; k < n; k++) PetscCall(check_nonnegative(comm, &table[k]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

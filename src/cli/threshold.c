@@ -3,8 +3,8 @@
    that eigenvalue along a parameter line. */
 #include <string.h>
 
-#include "nemamorph/private/optionstable.h"
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 
 #define NM_MAX_RADII 32
 

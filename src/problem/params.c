@@ -52,6 +52,17 @@ static PetscBool phase_prescribed(const NMParams *p)
   return (PetscBool)(p->phase_mode == NM_PHASE_PRESCRIBED);
 }
 
+/* A boundary condition that gives a parameter its meaning: the test, in words
+   ("-bc_slope clamped"), and why, as a sweep says it. */
+typedef struct {
+  PetscBool (*applies)(const NMParams *);
+  const char *requirement, *why;
+} NMRequirement;
+
+static const NMRequirement with_clamped_slope    = {slope_clamped, "-bc_slope clamped", ""};
+static const NMRequirement with_fixed_edge_phase = {phase_edge_fixed, "-bc_phase fixed", ""};
+static const NMRequirement with_prescribed_phase = {phase_prescribed, "-phase_mode prescribed", " (the phase is otherwise an unknown field)"};
+
 /* One scene parameter: its option, where it lives in NMParams, what it accepts. */
 typedef struct {
   NMOptionInfo       option;
@@ -59,36 +70,34 @@ typedef struct {
   const char *const *choices; /* NM_OPTION_ENUM: PETSc's list of names */
   NMParamRule        rule;
   const char        *help;
-  PetscInt           param;     /* NMParamName, or -1 when not a real parameter */
-  PetscBool          threshold; /* a threshold search or scan can vary it */
-  /* a parameter that means something only with a boundary condition: which, in words
-     ("-bc_slope clamped") and why, as a sweep says it */
-  PetscBool (*applies)(const NMParams *);
-  const char *requirement, *why;
+  PetscInt           param;      /* NMParamName, or -1 when not a real parameter */
+  PetscBool          threshold;  /* a threshold search or scan can vary it */
+  const NMRequirement *requires; /* NULL: meaningful in every scene */
 } NMSceneParam;
 
+/* An entry's option (every command reads the scene) and its field. */
+#define NM_SCENE_OPTION NM_OPTION_SCENE, NM_CMD_ALL, PETSC_FALSE
+#define NM_FIELD(f) offsetof(NMParams, f)
 #define NM_NO_FIELD ((size_t)-1)
-#define NM_SCENE(name, kind) {name, kind, NM_OPTION_SCENE, NM_CMD_ALL, PETSC_FALSE}
 
 /* The scene, in the order of -help. */
 static const NMSceneParam scene[] = {
-  {NM_SCENE("-kB", NM_OPTION_REAL), offsetof(NMParams, moduli.kB), NULL, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-sigma", NM_OPTION_REAL), offsetof(NMParams, moduli.sigma), NULL, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-k", NM_OPTION_REAL), NM_NO_FIELD, NULL, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-k1", NM_OPTION_REAL), offsetof(NMParams, moduli.k1), NULL, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-k2", NM_OPTION_REAL), offsetof(NMParams, moduli.k2), NULL, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-k3", NM_OPTION_REAL), offsetof(NMParams, moduli.k3), NULL, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-core_radius", NM_OPTION_REAL), offsetof(NMParams, core_radius), NULL, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL, NULL, NULL},
-  {NM_SCENE("-grid", NM_OPTION_ENUM), offsetof(NMParams, grid), NMGridTypes, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-n", NM_OPTION_INT), offsetof(NMParams, n), NULL, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-bc_slope", NM_OPTION_ENUM), offsetof(NMParams, bc_slope), NMSlopeBCs, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-slope", NM_OPTION_REAL), offsetof(NMParams, slope), NULL, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, slope_clamped, "-bc_slope clamped", ""},
-  {NM_SCENE("-bc_phase", NM_OPTION_ENUM), offsetof(NMParams, bc_phase), NMPhaseBCs, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-phase_edge", NM_OPTION_REAL), offsetof(NMParams, phase_edge), NULL, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, phase_edge_fixed, "-bc_phase fixed", ""},
-  {NM_SCENE("-phase_mode", NM_OPTION_ENUM), offsetof(NMParams, phase_mode), NMPhaseModes, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL, NULL, NULL},
-  {NM_SCENE("-phase", NM_OPTION_REAL), offsetof(NMParams, phase), NULL, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, phase_prescribed, "-phase_mode prescribed",
-   " (the phase is otherwise an unknown field)"},
-  {NM_SCENE("-gauge_margin", NM_OPTION_REAL), offsetof(NMParams, gauge_margin), NULL, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL, NULL, NULL},
+    {{"-kB", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.kB), NULL, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL},
+    {{"-sigma", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.sigma), NULL, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL},
+    {{"-k", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_NO_FIELD, NULL, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL},
+    {{"-k1", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k1), NULL, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL},
+    {{"-k2", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k2), NULL, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL},
+    {{"-k3", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k3), NULL, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL},
+    {{"-core_radius", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(core_radius), NULL, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL},
+    {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(grid), NMGridTypes, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL},
+    {{"-n", NM_OPTION_INT, NM_SCENE_OPTION}, NM_FIELD(n), NULL, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL},
+    {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_slope), NMSlopeBCs, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL},
+    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
+    {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_phase), NMPhaseBCs, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL},
+    {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase_edge), NULL, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
+    {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(phase_mode), NMPhaseModes, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL},
+    {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase), NULL, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
+    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(gauge_margin), NULL, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL},
 };
 
 #define NM_NSCENE ((PetscInt)(sizeof(scene) / sizeof(scene[0])))
@@ -312,8 +321,8 @@ PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NM
   PetscOptionsEnd();
   for (PetscInt q = 0; q < NM_NSCENE; q++) {
     const NMSceneParam *e = &scene[q];
-    if (!e->applies) continue;
-    PetscCall(check_requires(comm, e->option.name, set[q], (PetscBool)(e->applies(p) || (flat_phase && e->param == NM_PARAM_PHASE)), e->requirement));
+    if (!e->requires) continue;
+    PetscCall(check_requires(comm, e->option.name, set[q], (PetscBool)(e->requires->applies(p) || (flat_phase && e->param == NM_PARAM_PHASE)), e->requires->requirement));
   }
   PetscCall(NMParamsValidate(comm, p));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -382,7 +391,7 @@ PetscErrorCode NMParamsOptionsEnum(PetscOptionItems *PetscOptionsObject, const c
 {
   static const char *names[2][NM_PARAM_K + 4];
   static NMParamName params[2][NM_PARAM_K + 1];
-  const int          t = threshold ? 1 : 0;
+  const int          t      = threshold ? 1 : 0;
   PetscEnum          chosen = (PetscEnum)0;
   PetscInt           n      = 0;
 
@@ -448,28 +457,7 @@ PetscErrorCode NMParamsCheckApplies(MPI_Comm comm, const char *option, NMParamNa
 
   PetscFunctionBeginUser;
   PetscCheck(e, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene parameter %d does not exist", (int)which);
-  PetscCheck(!e->applies || e->applies(base), comm, PETSC_ERR_USER_INPUT, "Option %s %s needs %s%s", option, NMParamNames[which], e->requirement, e->why);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/*
-  NMOptionsCheckNumbers - every option of `names` that is given must carry a number
-  (an integer when `integer`): PETSc's own message for "-n abc" does not name the
-  option, and a missing value ("-kB -sigma 1") would silently keep the default.
-*/
-PetscErrorCode NMOptionsCheckNumbers(MPI_Comm comm, const char *const names[], PetscBool integer)
-{
-  PetscFunctionBeginUser;
-  for (const char *const *name = names; *name; name++) {
-    char      value[256] = "", *end;
-    PetscBool set;
-    PetscCall(PetscOptionsGetString(NULL, NULL, *name, value, sizeof(value), &set));
-    if (!set) continue;
-    PetscCheck(value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", *name);
-    if (integer) (void)strtol(value, &end, 10);
-    else (void)strtod(value, &end);
-    PetscCheck(end != value && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option %s needs %s (got \"%s\")", *name, integer ? "an integer" : "a number", value);
-  }
+  PetscCheck(!e->requires || e->requires->applies(base), comm, PETSC_ERR_USER_INPUT, "Option %s %s needs %s%s", option, NMParamNames[which], e->requires->requirement, e->requires->why);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

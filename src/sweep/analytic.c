@@ -33,8 +33,8 @@ const char *const NMSweepAnalyticNames[] = {"analytic_phase", "cone_slope2", "co
 PetscErrorCode NMSweepAnalyticValues(const NMParams *p, PetscBool delta0, PetscReal values[])
 {
   NMAnModuli   m = p->moduli;
-  const double     D = p->core_radius;
-  PetscReal        psi;
+  const double D = p->core_radius;
+  PetscReal    psi;
 
   PetscFunctionBeginUser;
   if (delta0) m.sigma = 0.0;

@@ -58,15 +58,12 @@ static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMParamName
 */
 PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NMSweepSpec *s)
 {
-  static const char *const reals[] = {"-sweep_step", "-sweep_sum", NULL};
-  static const char *const ints[]  = {"-sweep_points", "-sweep_points2", "-sweep_segment", NULL};
-  PetscInt                 nrange = 2, nrange2 = 2;
-  PetscBool                set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
+  PetscInt  nrange = 2, nrange2 = 2;
+  PetscBool set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(s, sizeof(*s)));
-  PetscCall(NMOptionsCheckNumbers(comm, reals, PETSC_FALSE));
-  PetscCall(NMOptionsCheckNumbers(comm, ints, PETSC_TRUE));
+  PetscCall(NMOptionsTableCheckNumbers(comm, "-sweep_", PETSC_FALSE));
   PetscCall(check_real_list(comm, "-sweep_range"));
   PetscCall(check_real_list(comm, "-sweep_range2"));
   s->space = NM_SWEEP_LINE;

@@ -32,6 +32,8 @@ typedef struct {
 
 /* The options outside the scene (src/sys/options_table.c). Not collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableGet(PetscInt *, const NMOptionInfo **);
+/* Its numbers whose names start with a prefix must parse (PETSc's, or nemamorph's). Collective. */
+PETSC_EXTERN PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm, const char *, PetscBool);
 
 /* The scene-parameter table (src/problem/params.c): */
 /* its k-th option (NULL past the last one). Not collective. */
