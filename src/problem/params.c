@@ -66,8 +66,9 @@ static const NMRequirement with_prescribed_phase = {phase_prescribed, "-phase_mo
 /* One scene parameter: its option, where it lives in NMParams, what it accepts. */
 typedef struct {
   NMOptionInfo       option;
-  size_t             offset;  /* of the field in NMParams (-k has none: it sets k1, k2, k3) */
-  const char *const *choices; /* NM_OPTION_ENUM: PETSc's list of names */
+  size_t             offset;        /* of the field in NMParams (-k has none: it sets k1, k2, k3) */
+  const char *const *choices;       /* NM_OPTION_ENUM: PETSc's list of names */
+  PetscReal          default_value; /* NMParamsSetDefaults (an enum or an integer: its value) */
   NMParamRule        rule;
   const char        *help;
   PetscInt           param;      /* NMParamName, or -1 when not a real parameter */
@@ -82,22 +83,22 @@ typedef struct {
 
 /* The scene, in the order of -help. */
 static const NMSceneParam scene[] = {
-    {{"-kB", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.kB), NULL, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL},
-    {{"-sigma", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.sigma), NULL, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL},
-    {{"-k", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_NO_FIELD, NULL, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL},
-    {{"-k1", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k1), NULL, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL},
-    {{"-k2", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k2), NULL, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL},
-    {{"-k3", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k3), NULL, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL},
-    {{"-core_radius", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(core_radius), NULL, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL},
-    {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(grid), NMGridTypes, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL},
-    {{"-n", NM_OPTION_INT, NM_SCENE_OPTION}, NM_FIELD(n), NULL, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL},
-    {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_slope), NMSlopeBCs, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL},
-    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
-    {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_phase), NMPhaseBCs, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL},
-    {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase_edge), NULL, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
-    {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(phase_mode), NMPhaseModes, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL},
-    {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase), NULL, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
-    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(gauge_margin), NULL, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL},
+    {{"-kB", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.kB), NULL, 0.1, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL},
+    {{"-sigma", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.sigma), NULL, 0.1, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL},
+    {{"-k", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_NO_FIELD, NULL, 1.0, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL},
+    {{"-k1", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k1), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL},
+    {{"-k2", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k2), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL},
+    {{"-k3", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k3), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL},
+    {{"-core_radius", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(core_radius), NULL, 0.01, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL},
+    {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(grid), NMGridTypes, NM_GRID_LOG, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL},
+    {{"-n", NM_OPTION_INT, NM_SCENE_OPTION}, NM_FIELD(n), NULL, 200, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL},
+    {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_slope), NMSlopeBCs, NM_SLOPE_FREE, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL},
+    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, 0.0, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
+    {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_phase), NMPhaseBCs, NM_EDGE_PHASE_FREE, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL},
+    {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase_edge), NULL, 0.0, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
+    {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(phase_mode), NMPhaseModes, NM_PHASE_FIELD, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL},
+    {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase), NULL, 0.0, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
+    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(gauge_margin), NULL, 1e-3, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL},
 };
 
 #define NM_NSCENE ((PetscInt)(sizeof(scene) / sizeof(scene[0])))
@@ -121,27 +122,22 @@ static const PetscReal *const_real_field(const NMParams *p, const NMSceneParam *
 }
 
 /*
-  NMParamsSetDefaults - the Fig. 2c scene of the paper on a 200-cell log grid.
+  NMParamsSetDefaults - the Fig. 2c scene of the paper on a 200-cell log grid (the
+  defaults of the scene-parameter table). Not collective.
 */
 PetscErrorCode NMParamsSetDefaults(NMParams *p)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(p, sizeof(*p)));
-  p->moduli.kB    = 0.1;
-  p->moduli.sigma = 0.1;
-  p->moduli.k1    = 1.0 / 3.0;
-  p->moduli.k2    = 1.0 / 3.0;
-  p->moduli.k3    = 1.0 / 3.0;
-  p->core_radius  = 0.01;
-  p->grid         = NM_GRID_LOG;
-  p->n            = 200;
-  p->bc_slope     = NM_SLOPE_FREE;
-  p->slope        = 0.0;
-  p->bc_phase     = NM_EDGE_PHASE_FREE;
-  p->phase_edge   = 0.0;
-  p->phase_mode   = NM_PHASE_FIELD;
-  p->phase        = 0.0;
-  p->gauge_margin = 1e-3;
+  for (PetscInt k = 0; k < NM_NSCENE; k++) {
+    const NMSceneParam *e = &scene[k];
+    if (e->offset == NM_NO_FIELD) continue;
+    switch (e->option.kind) {
+    case NM_OPTION_REAL: *real_field(p, e) = e->default_value; break;
+    case NM_OPTION_INT: *(PetscInt *)((char *)p + e->offset) = (PetscInt)e->default_value; break;
+    default: *(PetscEnum *)((char *)p + e->offset) = (PetscEnum)e->default_value;
+    }
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -307,7 +303,7 @@ PetscErrorCode NMParamsSetFromOptions(MPI_Comm comm, NMParams *p)
 */
 PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NMParams *p)
 {
-  PetscReal k = 1.0;
+  PetscReal k = scene_param(NM_PARAM_K)->default_value;
   PetscBool set[NM_NSCENE];
 
   PetscFunctionBeginUser;
