@@ -24,17 +24,18 @@ def fail(msg):
     print("FAIL: " + msg)
 
 
-def run(argv):
+def run(argv, stderr=True):
+    """The output of argv (with stderr: stdout then stderr); a non-zero exit fails."""
     p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=120)
     if p.returncode != 0:
         fail("%s exited %d: %s" % (" ".join(argv), p.returncode, p.stderr[-500:]))
-    return p.stdout + p.stderr
+    return p.stdout + p.stderr if stderr else p.stdout
 
 
 def table_options(exe):
     """{name: (kind, source, set of commands)}"""
     out = {}
-    for line in run([exe]).splitlines():
+    for line in run([exe], stderr=False).splitlines():
         parts = line.split()
         if len(parts) != 4:
             fail("test_options_table printed %r" % line)
