@@ -28,13 +28,13 @@ const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "p
 /* The admissible values of a scene parameter (NMParamsValidate). */
 typedef enum {
   NM_RULE_NONE,         /* an enum: PETSc checks the name */
-  NM_RULE_FINITE,       /* any finite real */
   NM_RULE_NONNEGATIVE,  /* finite, >= 0 */
   NM_RULE_MODULUS,      /* finite, in [0, NM_MAX_MODULUS] */
   NM_RULE_CORE_RADIUS,  /* in (0, 1) */
   NM_RULE_CELLS,        /* an integer in [NM_MIN_CELLS, NM_MAX_CELLS] */
   NM_RULE_PHASE,        /* in [0, pi/2] */
   NM_RULE_GAUGE_MARGIN, /* in (0, pi/4) */
+  NM_RULE_SLOPE,        /* finite; clamped, no steeper than the gauge allows (the gauge margin checked first) */
 } NMParamRule;
 
 static PetscBool slope_clamped(const NMParams *p)
@@ -93,7 +93,7 @@ static const NMSceneParam scene[] = {
     {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(grid), NMGridTypes, NM_GRID_LOG, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL},
     {{"-n", NM_OPTION_INT, NM_SCENE_OPTION}, NM_FIELD(n), NULL, 200, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL},
     {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_slope), NMSlopeBCs, NM_SLOPE_FREE, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL},
-    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, 0.0, NM_RULE_FINITE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
+    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, 0.0, NM_RULE_SLOPE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
     {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_phase), NMPhaseBCs, NM_EDGE_PHASE_FREE, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL},
     {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase_edge), NULL, 0.0, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
     {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(phase_mode), NMPhaseModes, NM_PHASE_FIELD, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL},
@@ -187,7 +187,6 @@ static PetscErrorCode check_real(MPI_Comm comm, const NMSceneParam *e, PetscReal
 
   PetscFunctionBeginUser;
   switch (e->rule) {
-  case NM_RULE_FINITE: PetscCall(check_finite(comm, name, value)); break;
   case NM_RULE_NONNEGATIVE: PetscCall(check_nonnegative(comm, name, value)); break;
   case NM_RULE_MODULUS: PetscCall(check_modulus(comm, name, value)); break;
   case NM_RULE_CORE_RADIUS:
@@ -209,6 +208,15 @@ static PetscErrorCode check_field(MPI_Comm comm, const NMSceneParam *e, const NM
 {
   PetscFunctionBeginUser;
   if (e->offset == NM_NO_FIELD) PetscFunctionReturn(PETSC_SUCCESS);
+  if (e->rule == NM_RULE_SLOPE) {
+    for (PetscInt k = 0; k < NM_NSCENE; k++)
+      if (scene[k].rule == NM_RULE_GAUGE_MARGIN) PetscCall(check_field(comm, &scene[k], p));
+    PetscCall(check_finite(comm, e->option.name, p->slope));
+    if (p->bc_slope == NM_SLOPE_CLAMPED)
+      PetscCheck(PetscAbsReal(PetscAtanReal(p->slope)) <= NMParamsPhiBound(p), comm, PETSC_ERR_USER_INPUT, "Option -slope %g is steeper than the gauge allows: |atan(slope)| must be <= pi/2 - gauge_margin = %g (lower -gauge_margin)", (double)p->slope,
+                 (double)NMParamsPhiBound(p));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   if (e->option.kind == NM_OPTION_REAL) PetscCall(check_real(comm, e, *const_real_field(p, e)));
   if (e->rule == NM_RULE_CELLS) {
     const PetscInt n = *(const PetscInt *)((const char *)p + e->offset);
@@ -229,9 +237,6 @@ PetscErrorCode NMParamsValidate(MPI_Comm comm, const NMParams *p)
 {
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < NM_NSCENE; k++) PetscCall(check_field(comm, &scene[k], p));
-  if (p->bc_slope == NM_SLOPE_CLAMPED)
-    PetscCheck(PetscAbsReal(PetscAtanReal(p->slope)) <= NMParamsPhiBound(p), comm, PETSC_ERR_USER_INPUT, "Option -slope %g is steeper than the gauge allows: |atan(slope)| must be <= pi/2 - gauge_margin = %g (lower -gauge_margin)", (double)p->slope,
-               (double)NMParamsPhiBound(p));
   PetscCheck(!(p->phase_mode == NM_PHASE_PRESCRIBED && p->bc_phase == NM_EDGE_PHASE_FIXED), comm, PETSC_ERR_USER_INPUT, "Option -bc_phase fixed has no meaning with -phase_mode prescribed: the phase is then fixed everywhere by -phase");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -436,7 +441,7 @@ PetscErrorCode NMParamsCheckInterval(MPI_Comm comm, const char *option, NMParamN
     range[1] = PetscMin(range[1], PETSC_PI / 2); /* pi/2 written with fewer digits */
     break;
   case NM_RULE_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]); break;
-  case NM_RULE_FINITE: break;
+  case NM_RULE_SLOPE: break;
   default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
