@@ -32,7 +32,7 @@ target_link_libraries(nemamorph_model PUBLIC m)
 
 # Every C file of these directories belongs to the library (new files are picked up).
 file(GLOB NM_LIBRARY_SOURCES CONFIGURE_DEPENDS
-  src/problem/*.c src/solve/*.c src/stability/*.c src/sweep/*.c src/io/*.c)
+  src/problem/*.c src/solve/*.c src/stability/*.c src/sweep/*.c src/io/*.c src/sys/*.c src/tao/*.c)
 add_library(nemamorph ${NM_LIBRARY_SOURCES})
 target_include_directories(nemamorph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(nemamorph PRIVATE ${NM_WARNINGS})

@@ -7,10 +7,8 @@
 #include <petsctao.h>
 
 #include "nemamorph/model.h"
-
-#if !defined(PETSC_SUCCESS)
-#  define PETSC_SUCCESS 0
-#endif
+#include "nemamorph/sys.h"
+#include "nemamorph/tao.h"
 
 /* Grid of the radial nodes: uniform in t = ln r (default) or uniform in r. */
 typedef enum { NM_GRID_LOG, NM_GRID_UNIFORM } NMGridType;
@@ -99,8 +97,6 @@ PETSC_EXTERN PetscErrorCode NMProblemToTao(NMProblem, Vec, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemFromTao(NMProblem, Vec, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemSetTaoSpaceCallbacks(NMProblem, Tao);
 PETSC_EXTERN PetscErrorCode NMProblemGradientFloor(NMProblem, Vec, PetscBool, PetscReal *);
-PETSC_EXTERN PetscErrorCode NMRegisterLogEvents(void);
-PETSC_EXTERN PetscErrorCode NMRegisterTaoTypes(void);
 
 /* A gathered copy of a state on every rank, with the derived fields. Node arrays have
    n + 1 entries; cell arrays (midpoint quantities, as the energy uses them) have n. */

@@ -1,4 +1,4 @@
-/* The TAO type nmanneal (the paper's simulated annealing, src/solve/anneal.c) on the
+/* The TAO type nmanneal (the paper's simulated annealing, src/tao/anneal.c) on the
    Fig. 1d scene (kB = sigma = 0.1, k1 = k3 = 0.5, k2 = 0, prescribed phase 0) at
    n = 50, from a cone start: it ends within 1e-3 (relative) of the energy blmvm and
    bnls (exact Hessian) find (they agree to 1e-9), without a single gradient evaluation and without moving
@@ -123,9 +123,7 @@ int main(int argc, char **argv)
   PetscInt  seed = 0; /* the default seed; -test_seed to try another */
   char      what[160];
 
-  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMRegisterTaoTypes());
+  PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-test_seed", &seed, NULL));
 
   /* Fig. 1d: an aster on a conical surface */
@@ -170,6 +168,6 @@ int main(int argc, char **argv)
   PetscCall(VecDestroy(&again.X));
   PetscCall(VecDestroy(&other.X));
   PetscCall(NMProblemDestroy(&prob));
-  PetscCall(PetscFinalize());
+  PetscCall(SlepcFinalize());
   return nm_test_finish();
 }

@@ -155,10 +155,9 @@ static PetscErrorCode closed_form_tests(void)
 
 int main(int argc, char **argv)
 {
-  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
-  PetscCall(NMRegisterLogEvents());
+  PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(taylor_tests());
   PetscCall(closed_form_tests());
-  PetscCall(PetscFinalize());
+  PetscCall(SlepcFinalize());
   return nm_test_finish();
 }

@@ -173,8 +173,6 @@ static PetscErrorCode sylvester_count(void)
 int main(int argc, char **argv)
 {
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMStabilityInitialize());
   PetscCall(hessian_vs_gradient_differences());
   PetscCall(eigenvalue_convergence());
   PetscCall(sylvester_count());

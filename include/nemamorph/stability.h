@@ -56,6 +56,5 @@ PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityO
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMFlatState(NMProblem, PetscReal, Vec);
-PETSC_EXTERN PetscErrorCode NMStabilityInitialize(void);
 
 #endif

@@ -92,9 +92,6 @@ static PetscErrorCode run(int argc, char **argv)
   PetscBool   match, help;
 
   PetscFunctionBeginUser;
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMRegisterTaoTypes());
-  PetscCall(NMStabilityInitialize());
   PetscCall(NMCheckOptionValues(PETSC_COMM_WORLD));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help && !(argc > 1 && argv[1][0] != '-')) {

@@ -3,22 +3,7 @@
    evaluated once, at the midpoint, with the averages of the nodal values and their
    difference quotients; the core cap is added at node 0. */
 #include "nemamorph.h"
-
-static PetscLogEvent NM_EVENT_ENERGY, NM_EVENT_HESSIAN;
-
-PetscErrorCode NMRegisterLogEvents(void)
-{
-  static PetscBool registered = PETSC_FALSE;
-  PetscClassId     classid;
-
-  PetscFunctionBeginUser;
-  if (registered) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscClassIdRegister("nemamorph", &classid));
-  PetscCall(PetscLogEventRegister("NMEnergyGrad", classid, &NM_EVENT_ENERGY));
-  PetscCall(PetscLogEventRegister("NMHessian", classid, &NM_EVENT_HESSIAN));
-  registered = PETSC_TRUE;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
+#include "nemamorph/private/sysimpl.h"
 
 /* Number of element unknowns: (phi_i, psi_i, phi_{i+1}, psi_{i+1}). */
 #define NM_ELEM 4

@@ -93,6 +93,7 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
   DM da;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   PetscCall(NMParamsValidate(params));
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
   PetscCall(DMSetFromOptions(da));

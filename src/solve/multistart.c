@@ -342,6 +342,7 @@ PetscErrorCode NMSolveFromState(NMProblem prob, Vec X0, const char *name, NMMini
   Vec            mode;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   PetscCall(read_solve_options(prob, &opt));
   PetscCall(PetscMemzero(m, sizeof(*m)));
   PetscCall(PetscStrncpy(m->start, name, sizeof(m->start)));
@@ -596,6 +597,7 @@ PetscErrorCode NMSolveOptionsView(NMProblem prob)
   NMStabilityOptions sopt;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   PetscCall(NMStartListFromOptions(prob, &starts, &nstarts));
   PetscCall(PetscFree(starts));
   PetscCall(read_solve_options(prob, &opt));
@@ -621,6 +623,7 @@ PetscErrorCode NMSolveMultiStart(NMProblem prob, NMSolveResult *res)
   NMSolveOptions opt;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   PetscCall(PetscMemzero(res, sizeof(*res)));
   PetscCall(NMStartListFromOptions(prob, &starts, &res->nstarts));
   /* every start, and two escapes from each saddle, can add one entry */

@@ -4,27 +4,10 @@
 #include <slepceps.h>
 
 #include "nemamorph/private/stability.h"
+#include "nemamorph/private/sysimpl.h"
 
 const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
 const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "NMVerdict", "NM_", NULL};
-
-static PetscLogEvent NM_EVENT_EIGEN;
-
-/*
-  NMStabilityInitialize - register the log event of the eigensolves (SLEPc must be initialized).
-*/
-PetscErrorCode NMStabilityInitialize(void)
-{
-  static PetscBool registered = PETSC_FALSE;
-  PetscClassId     classid;
-
-  PetscFunctionBeginUser;
-  if (registered) PetscFunctionReturn(PETSC_SUCCESS);
-  registered = PETSC_TRUE;
-  PetscCall(PetscClassIdRegister("nemamorph stability", &classid));
-  PetscCall(PetscLogEventRegister("NMEigenSolve", classid, &NM_EVENT_EIGEN));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
 
 PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
 {
@@ -452,6 +435,7 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   PetscReal total, t0, t1, t2;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   PetscCall(PetscMemzero(spec, sizeof(*spec)));
   spec->marginal_tol = opt->marginal_tol;
   PetscCall(PetscTime(&t0));

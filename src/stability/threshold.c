@@ -78,6 +78,7 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
   PetscReal a = range[0], b = range[1], fa, fb, c, fc, d, e;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   *critical = NAN;
   *status   = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
   PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));

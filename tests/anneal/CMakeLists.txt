@@ -1,4 +1,4 @@
-# nmanneal, the paper's simulated annealing as a TAO type (src/solve/anneal.c):
+# nmanneal, the paper's simulated annealing as a TAO type (src/tao/anneal.c):
 # accuracy against bnls on the Fig. 1d scene at n = 50, and seed reproducibility.
 add_executable(test_anneal ${CMAKE_CURRENT_SOURCE_DIR}/../test_anneal.c)
 target_include_directories(test_anneal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -88,7 +88,7 @@
    from global indices, and rank 0's trial energy is broadcast before the Metropolis
    decision, so every rank takes the same decisions and the sequence of states does
    not depend on the distribution beyond the rounding of the objective's own sum. */
-#include "nemamorph.h"
+#include "nemamorph/tao.h"
 #include <petsc/private/taoimpl.h>
 
 /* The SI's sampling ranges (Section 3.2). */
@@ -416,7 +416,7 @@ static PetscErrorCode TaoDestroy_NMAnneal(Tao tao)
 . -tao_nmanneal_tmin <1e-6>     - final temperature
 - -tao_nmanneal_amplitude <0.1> - largest bump amplitude
 M*/
-static PetscErrorCode TaoCreate_NMAnneal(Tao tao)
+PETSC_EXTERN PetscErrorCode TaoCreate_NMAnneal(Tao tao)
 {
   TAO_NMAnneal *sa;
 
@@ -439,18 +439,5 @@ static PetscErrorCode TaoCreate_NMAnneal(Tao tao)
   /* the schedule, not TAO's generic limits, ends a run unless they are set */
   if (!tao->max_it_changed) tao->max_it = 100000;
   if (!tao->max_funcs_changed) tao->max_funcs = -1;
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/*
-  NMRegisterTaoTypes - register nemamorph's TAO types (nmanneal) with TaoRegister(), so
-  that TaoSetType(tao, "nmanneal") and -tao_type nmanneal select them. Call after
-  PetscInitialize() and before the first TaoSetFromOptions(); calling it again only
-  replaces the entry with itself.
-*/
-PetscErrorCode NMRegisterTaoTypes(void)
-{
-  PetscFunctionBeginUser;
-  PetscCall(TaoRegister("nmanneal", TaoCreate_NMAnneal));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
