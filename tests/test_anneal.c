@@ -7,6 +7,7 @@
    options (e.g. -tao_nmanneal_steps 20, to see the accuracy check fail) are honoured,
    as are -tao_* options by the bnls reference solve. */
 #include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA, radii and Hessian matrix */
 #include "nm_test.h"
 
 typedef struct {

@@ -3,6 +3,7 @@
    the closed forms of model.md with errors that shrink like n^-2. */
 #include "nemamorph.h"
 #include "nemamorph/analytic.h"
+#include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA, radii and Hessian matrix */
 #include "nm_test.h"
 
 static PetscErrorCode make_problem(NMGridType grid, PetscInt n, NMProblem *prob)

@@ -4,7 +4,8 @@
    (3) the Sylvester count agrees with the eigenvalues found. */
 #include <slepcsys.h>
 
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA and Hessian matrix */
+#include "nemamorph/private/stabilityimpl.h"
 #include "nm_test.h"
 #include <petscblaslapack.h>
 

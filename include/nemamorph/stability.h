@@ -4,7 +4,7 @@
 #ifndef NEMAMORPH_STABILITY_H
 #define NEMAMORPH_STABILITY_H
 
-#include "nemamorph.h"
+#include "nemamorph/problem.h"
 
 typedef enum { NM_BLOCK_SHAPE, NM_BLOCK_DIRECTOR, NM_BLOCK_MIXED } NMBlock;
 PETSC_EXTERN const char *const NMBlocks[];

@@ -4,7 +4,7 @@
 #ifndef NEMAMORPH_SWEEP_H
 #define NEMAMORPH_SWEEP_H
 
-#include "nemamorph.h"
+#include "nemamorph/solve.h"
 
 /* The parameter spaces of -sweep_space. */
 typedef enum { NM_SWEEP_LINE, NM_SWEEP_RATIO, NM_SWEEP_SIMPLEX, NM_SWEEP_TRIANGLE } NMSweepSpace;

@@ -35,6 +35,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   NMParams       params;
   NMSolveOptions opt;
   NMProblem      prob;
+  NMSolver       solver;
   NMSolveResult  res;
   PetscBool      help;
 
@@ -48,9 +49,11 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   /* read every solver option now (with -help: list them), so that a bad one, such as a
      -polish_tao_type that is only used when a start stalls, stops the run before any work */
-  PetscCall(NMSolveOptionsView(prob));
+  PetscCall(NMSolverCreate(comm, &solver));
+  PetscCall(NMSolverSetFromOptions(solver));
+  PetscCall(NMSolverSetUp(solver, prob));
   if (!help) {
-    PetscCall(NMSolveMultiStart(prob, &res));
+    PetscCall(NMSolverSolve(solver, prob, &res));
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
     if (opt.write_xdmf) PetscCall(NMSolveWriteXDMF(prob, &res, opt.output_xdmf, NULL));
@@ -61,6 +64,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
       PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the answer is not a converged minimum (see the summary)");
     }
   }
+  PetscCall(NMSolverDestroy(&solver));
   PetscCall(NMProblemDestroy(&prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -7,11 +7,15 @@ static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilitySt
 
 static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state, PetscBool state_converged)
 {
-  PetscMPIInt rank;
-  NMJson      js;
+  PetscMPIInt     rank;
+  NMJson          js;
+  const NMParams *params;
+  MPI_Comm        comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank) PetscFunctionReturn(PETSC_SUCCESS);
   nm_json_begin(&js, PETSC_STDOUT);
   nm_json_string(&js, "command", "stability");
@@ -19,11 +23,11 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
   nm_json_string(&js, "state", state);
   nm_json_bool(&js, "converged", spec->converged && state_converged);
   nm_json_bool(&js, "state_converged", state_converged);
-  nm_json_int(&js, "n", (long)prob->params.n);
-  nm_json_string(&js, "grid", NMGridTypes[prob->params.grid]);
-  nm_json_real(&js, "core_radius", prob->params.core_radius);
+  nm_json_int(&js, "n", (long)params->n);
+  nm_json_string(&js, "grid", NMGridTypes[params->grid]);
+  nm_json_real(&js, "core_radius", params->core_radius);
   PetscCall(NMSpectrumJson(spec, &js));
-  PetscCall(NMParamsJson(&prob->params, &js));
+  PetscCall(NMParamsJson(params, &js));
   nm_json_end(&js);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -39,11 +43,13 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   NMSummaryFormat    format = NM_SUMMARY_HUMAN;
   NMStabilityState   which  = NM_STABILITY_FLAT;
   NMProblem          prob;
+  NMSolver           solver = NULL;
   NMSpectrum         spec;
   NMSolveResult      res;
   Vec                X;
   char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "";
   PetscBool          help, solved = PETSC_FALSE, write_output, strict = PETSC_FALSE, state_converged = PETSC_TRUE, spectrum_converged;
+  DM                 da;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
@@ -59,16 +65,22 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
-  if (help || which == NM_STABILITY_SOLVED) PetscCall(NMSolveOptionsView(prob)); /* every solver option read before any work */
+  if (help || which == NM_STABILITY_SOLVED) { /* every solver option read before any work */
+    PetscCall(NMSolverCreate(comm, &solver));
+    PetscCall(NMSolverSetFromOptions(solver));
+    PetscCall(NMSolverSetUp(solver, prob));
+  }
   if (help) {
+    PetscCall(NMSolverDestroy(&solver));
     PetscCall(NMProblemDestroy(&prob));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &X));
   if (which == NM_STABILITY_FLAT) PetscCall(NMFlatState(prob, params.phase, X));
   else {
     const NMMinimum *m;
-    PetscCall(NMSolveMultiStart(prob, &res));
+    PetscCall(NMSolverSolve(solver, prob, &res));
     /* the answer; when every converged state was a saddle, the lowest saddle */
     m = res.nminima ? &res.minima[0] : (res.nsaddles ? &res.saddles[0] : NMSolveResultAnswer(&res));
     PetscCheck(m, comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
@@ -91,6 +103,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMSpectrumDestroy(&spec));
   if (solved) PetscCall(NMSolveResultDestroy(&res));
   PetscCall(VecDestroy(&X));
+  PetscCall(NMSolverDestroy(&solver));
   PetscCall(NMProblemDestroy(&prob));
   PetscCheck(!strict || state_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the solved state is not converged, so its spectrum is not that of a stationary state (see the report)");
   PetscCheck(!strict || spectrum_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the eigen-solve did not converge (see the report)");

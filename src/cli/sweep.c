@@ -184,6 +184,23 @@ static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt
   NMCommandSweep - read the scene and the sweep, solve every point over the ranks,
   write the HDF5 file and print the summary. With -help it lists the options.
 */
+/* Read every solver option (with -help: list them) on a problem of the scene, so
+   that a bad one fails before any point. */
+static PetscErrorCode solve_options_view(MPI_Comm comm, const NMParams *params)
+{
+  NMProblem prob;
+  NMSolver  solver;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemCreate(comm, params, &prob));
+  PetscCall(NMSolverCreate(comm, &solver));
+  PetscCall(NMSolverSetFromOptions(solver));
+  PetscCall(NMSolverSetUp(solver, prob));
+  PetscCall(NMSolverDestroy(&solver));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode NMCommandSweep(MPI_Comm comm)
 {
   NMParams          params;
@@ -201,10 +218,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   PetscCall(sweep_run_options(comm, &spec, &opt));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
-    NMProblem prob;
-    PetscCall(NMProblemCreate(comm, &params, &prob));
-    PetscCall(NMSolveOptionsView(prob));
-    PetscCall(NMProblemDestroy(&prob));
+    PetscCall(solve_options_view(comm, &params));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(NMOutputCheckWritable(comm, "-sweep_output", opt.run.output));
@@ -216,10 +230,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   }
   {
     /* the solve options are read now, once, so that a bad one fails before any point */
-    NMProblem prob;
-    PetscCall(NMProblemCreate(comm, &grid.params[0], &prob));
-    PetscCall(NMSolveOptionsView(prob));
-    PetscCall(NMProblemDestroy(&prob));
+    PetscCall(solve_options_view(comm, &grid.params[0]));
   }
   PetscCall(NMSweepRun(comm, &spec, &grid, &params, &opt.run, &records, &sum));
   PetscCall(summary(comm, &opt, &spec, &grid, &params, records, &sum));

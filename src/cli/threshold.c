@@ -178,7 +178,7 @@ static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMTh
   for (PetscInt k = 0; k < count; k++) {
     NMParams p = *params;
     PetscCall(NMParamsSetValue(&p, param, from + (to - from) * k / (count - 1)));
-    PetscCall(NMParamsValidate(&p));
+    PetscCall(NMParamsValidate(comm, &p));
     PetscCall(NMFlatShapeEigenvalue(comm, &p, &lambda[k]));
     if (PetscIsNanReal(lambda[k])) *converged = PETSC_FALSE; /* the eigen-solve did not converge */
   }

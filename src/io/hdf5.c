@@ -210,23 +210,27 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
 */
 PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const char *path)
 {
-  PetscViewer viewer = NULL;
-  PetscMPIInt rank;
-  char        tmp[PETSC_MAX_PATH_LEN];
+  PetscViewer     viewer = NULL;
+  PetscMPIInt     rank;
+  char            tmp[PETSC_MAX_PATH_LEN];
+  const NMParams *params;
+  MPI_Comm        comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(temporary_name(path, tmp, sizeof(tmp)));
   if (rank == 0) {
     PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
     PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, &prob->params, res->tao_type));
+    PetscCall(write_parameters(viewer, params, res->tao_type));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   }
   PetscCall(write_states(prob, res, viewer, rank));
-  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
+  PetscCall(finish_file(comm, &viewer, tmp, path));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -238,20 +242,24 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
 */
 PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
 {
-  PetscViewer viewer = NULL;
-  PetscMPIInt rank;
-  char        tmp[PETSC_MAX_PATH_LEN];
-  NMProfile   prof;
+  PetscViewer     viewer = NULL;
+  PetscMPIInt     rank;
+  char            tmp[PETSC_MAX_PATH_LEN];
+  NMProfile       prof;
+  const NMParams *params;
+  MPI_Comm        comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(temporary_name(path, tmp, sizeof(tmp)));
   PetscCall(NMProfileCompute(prob, X, &prof));
   if (rank == 0) {
     PetscReal *blocks;
     PetscInt   nconv = spec->nconv;
     PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, &prob->params, "none"));
+    PetscCall(write_parameters(viewer, params, "none"));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
     PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
     PetscCall(write_array(viewer, "r", prof.r, prof.n + 1));
@@ -291,6 +299,6 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
     PetscCall(NMProfileDestroy(&mode));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCall(finish_file(prob->comm, &viewer, tmp, path));
+  PetscCall(finish_file(comm, &viewer, tmp, path));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

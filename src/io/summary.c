@@ -62,11 +62,12 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
 
 static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
 {
-  const NMParams  *p    = &prob->params;
+  const NMParams  *p;
   const NMMinimum *best = NMSolveResultAnswer(res);
   NMJson           js;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetParams(prob, &p));
   nm_json_begin(&js, PETSC_STDOUT);
   nm_json_string(&js, "command", "solve");
   nm_json_bool(&js, "converged", best && best->converged);
@@ -110,11 +111,13 @@ static PetscErrorCode minimum_row(MPI_Comm comm, PetscInt k, const NMMinimum *m)
 
 static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
 {
-  const NMParams  *p    = &prob->params;
+  const NMParams  *p;
   const NMMinimum *best = NMSolveResultAnswer(res);
-  const MPI_Comm   comm = prob->comm;
+  MPI_Comm         comm;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMProblemGetComm(prob, &comm));
   PetscCall(PetscPrintf(comm, "nemamorph solve: kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g\n", (double)p->moduli.kB, (double)p->moduli.sigma, (double)p->moduli.k1, (double)p->moduli.k2, (double)p->moduli.k3, (double)p->core_radius));
   PetscCall(PetscPrintf(comm, "  grid %s, n %" PetscInt_FMT "; slope %s", NMGridTypes[p->grid], p->n, NMSlopeBCs[p->bc_slope]));
   if (p->bc_slope == NM_SLOPE_CLAMPED) PetscCall(PetscPrintf(comm, " %g", (double)p->slope));
@@ -154,9 +157,11 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
 PetscErrorCode NMSolveSummaryView(NMProblem prob, const NMSolveResult *res, NMSummaryFormat format)
 {
   PetscMPIInt rank;
+  MPI_Comm    comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (format == NM_SUMMARY_HUMAN) PetscCall(summary_human(prob, res));
   else if (rank == 0) PetscCall(summary_json(prob, res));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -264,7 +264,7 @@ static int write_xmf(const char *path, const char *ref, const NMSurface *s, cons
 
   Input:
 + prob     - the problem
-. res      - the result of NMSolveMultiStart(); its answer (NMSolveResultAnswer()) is written
+. res      - the result of NMSolverSolve(); its answer (NMSolveResultAnswer()) is written
 . xmf_path - the XDMF 3 file
 - h5_path  - the HDF5 file holding the data, or NULL (or "") for <xmf_path without .xmf>.surface.h5
 
@@ -284,11 +284,13 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
   PetscMPIInt      rank;
   char             h5[PETSC_MAX_PATH_LEN], ref[PETSC_MAX_PATH_LEN], tmp_h5[PETSC_MAX_PATH_LEN], tmp_xmf[PETSC_MAX_PATH_LEN];
   int              err[2] = {0, 0};
+  MPI_Comm         comm;
 
   PetscFunctionBeginUser;
-  PetscCheck(best, prob->comm, PETSC_ERR_ARG_WRONGSTATE, "Option -output_xdmf: the solve has no state to write");
-  PetscCheck(xmf_path && xmf_path[0], prob->comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCheck(best, comm, PETSC_ERR_ARG_WRONGSTATE, "Option -output_xdmf: the solve has no state to write");
+  PetscCheck(xmf_path && xmf_path[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (h5_path && h5_path[0]) PetscCall(PetscStrncpy(h5, h5_path, sizeof(h5)));
   else PetscCall(default_surface_path(xmf_path, h5, sizeof(h5)));
   PetscCall(NMProfileCompute(prob, best->X, &prof));
@@ -307,8 +309,8 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
     PetscCall(surface_destroy(&surf));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCallMPI(MPI_Bcast(err, 2, MPI_INT, 0, prob->comm));
-  PetscCheck(!err[0], prob->comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", h5, strerror(err[0]));
-  PetscCheck(!err[1], prob->comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", xmf_path, strerror(err[1]));
+  PetscCallMPI(MPI_Bcast(err, 2, MPI_INT, 0, comm));
+  PetscCheck(!err[0], comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", h5, strerror(err[0]));
+  PetscCheck(!err[1], comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", xmf_path, strerror(err[1]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -2,7 +2,7 @@
    from the pointwise density nm_density(). On cell i (nodes i, i+1) the density is
    evaluated once, at the midpoint, with the averages of the nodal values and their
    difference quotients; the core cap is added at node 0. */
-#include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
 /* Number of element unknowns: (phi_i, psi_i, phi_{i+1}, psi_{i+1}). */
@@ -86,13 +86,8 @@ static PetscBool owns_core_node(NMProblem prob)
   return (PetscBool)(xs == 0);
 }
 
-/*
-  NMProblemEnergy - the discrete energy F(X) and, when G is not NULL, its gradient.
-
-  Collective. Returns PETSC_INFINITY when a tangent angle leaves the Monge gauge
-  (|phi| >= pi/2), so that line searches back off.
-*/
-PetscErrorCode NMProblemEnergy(NMProblem prob, Vec X, PetscReal *energy, Vec G)
+/* The energy and its gradient (NMProblemEnergy); PETSC_INFINITY outside the Monge gauge. */
+PetscErrorCode NMProblemEnergy_MongeP1(NMProblem prob, Vec X, PetscReal *energy, Vec G)
 {
   const NMModuli *mod   = &prob->params.moduli;
   const int       order = G ? 1 : 0;
@@ -146,7 +141,7 @@ PetscErrorCode NMProblemEnergy(NMProblem prob, Vec X, PetscReal *energy, Vec G)
   NMProblemHessian - assemble the exact Hessian of the discrete energy at X into H
   (block tridiagonal, 2x2 blocks, from DMCreateMatrix).
 */
-PetscErrorCode NMProblemHessian(NMProblem prob, Vec X, Mat H)
+PetscErrorCode NMProblemHessian_MongeP1(NMProblem prob, Vec X, Mat H)
 {
   const NMModuli *mod = &prob->params.moduli;
   const NMNode   *x;

@@ -1,7 +1,7 @@
 /* NMParams: the scene read once from the options database and validated. */
 #include <stdlib.h>
 
-#include "nemamorph.h"
+#include "nemamorph/problem.h"
 
 const char *const NMGridTypes[]  = {"log", "uniform", "NMGridType", "NM_GRID_", NULL};
 const char *const NMSlopeBCs[]   = {"free", "clamped", "NMSlopeBC", "NM_SLOPE_", NULL};
@@ -88,11 +88,11 @@ static PetscErrorCode check_requires(MPI_Comm comm, const char *name, PetscBool 
 /*
   NMParamsValidate - reject every inconsistent or out-of-range scene with a sentence
   naming the option.
-*/
-PetscErrorCode NMParamsValidate(const NMParams *p)
-{
-  const MPI_Comm comm = PETSC_COMM_WORLD;
 
+  Collective on comm (the communicator of the error).
+*/
+PetscErrorCode NMParamsValidate(MPI_Comm comm, const NMParams *p)
+{
   PetscFunctionBeginUser;
   PetscCall(check_modulus(comm, "-kB", p->moduli.kB));
   PetscCall(check_modulus(comm, "-sigma", p->moduli.sigma));
@@ -173,7 +173,7 @@ PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm comm, PetscBool flat_phase, NM
   PetscCall(check_requires(comm, "-slope", set_slope, p->bc_slope == NM_SLOPE_CLAMPED, "-bc_slope clamped"));
   PetscCall(check_requires(comm, "-phase_edge", set_phase_edge, p->bc_phase == NM_EDGE_PHASE_FIXED, "-bc_phase fixed"));
   PetscCall(check_requires(comm, "-phase", set_phase, flat_phase || p->phase_mode == NM_PHASE_PRESCRIBED, "-phase_mode prescribed"));
-  PetscCall(NMParamsValidate(p));
+  PetscCall(NMParamsValidate(comm, p));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

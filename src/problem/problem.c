@@ -1,61 +1,90 @@
 /* NMProblem: the radial grid, the DMDA of the nodal fields (phi, psi), the bounds
    that carry the boundary conditions, and the Hessian matrix. */
-#include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h"
 
-static PetscErrorCode build_grid(NMProblem prob)
+static PetscFunctionList NMProblemList       = NULL;
+static PetscBool         NMProblemRegistered = PETSC_FALSE;
+
+static PetscErrorCode NMProblemFinalizeTypes(void)
 {
-  const NMParams *p = &prob->params;
-  const PetscInt  n = p->n;
-
   PetscFunctionBeginUser;
-  PetscCall(PetscMalloc2(n + 1, &prob->x, n + 1, &prob->r));
-  for (PetscInt i = 0; i <= n; i++) {
-    const PetscReal frac = (PetscReal)i / (PetscReal)n;
-    if (p->grid == NM_GRID_LOG) {
-      prob->x[i] = PetscLogReal(p->core_radius) * (1.0 - frac);
-      prob->r[i] = PetscExpReal(prob->x[i]);
-    } else {
-      prob->x[i] = p->core_radius + (1.0 - p->core_radius) * frac;
-      prob->r[i] = prob->x[i];
-    }
-  }
-  /* the ends exactly */
-  prob->r[0] = p->core_radius;
-  prob->r[n] = 1.0;
-  prob->x[n] = p->grid == NM_GRID_LOG ? 0.0 : 1.0;
+  PetscCall(PetscFunctionListDestroy(&NMProblemList));
+  NMProblemRegistered = PETSC_FALSE;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Bounds: |phi| <= pi/2 - gauge_margin, psi in [0, pi/2]; fixed values as equal bounds. */
-static PetscErrorCode build_bounds(NMProblem prob)
+/* The types of the library, registered on first use (as PETSc's XXRegisterAll). */
+static PetscErrorCode NMProblemRegisterAll(void)
 {
-  const NMParams *p       = &prob->params;
-  const PetscReal phi_max = NMParamsPhiBound(p);
-  NMNode         *lo, *hi;
-  PetscInt        xs, xm;
-
   PetscFunctionBeginUser;
-  PetscCall(DMCreateGlobalVector(prob->da, &prob->lower));
-  PetscCall(VecDuplicate(prob->lower, &prob->upper));
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecGetArray(prob->da, prob->upper, &hi));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    lo[i].phi = -phi_max;
-    hi[i].phi = phi_max;
-    lo[i].psi = 0.0;
-    hi[i].psi = PETSC_PI / 2;
-    if (p->phase_mode == NM_PHASE_PRESCRIBED) lo[i].psi = hi[i].psi = p->phase;
-    if (i == p->n && p->bc_slope == NM_SLOPE_CLAMPED) lo[i].phi = hi[i].phi = PetscAtanReal(p->slope);
-    if (i == p->n && p->bc_phase == NM_EDGE_PHASE_FIXED) lo[i].psi = hi[i].psi = p->phase_edge;
-  }
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->upper, &hi));
+  if (NMProblemRegistered) PetscFunctionReturn(PETSC_SUCCESS);
+  NMProblemRegistered = PETSC_TRUE;
+  PetscCall(NMProblemRegister(NMPROBLEMMONGEP1, NMProblemCreate_MongeP1));
+  PetscCall(PetscRegisterFinalize(NMProblemFinalizeTypes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over). */
-static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, DM da, NMProblem *prob)
+/*
+  NMProblemRegister - add a discretization type: `create` fills the problem's ops
+  (NMProblemOps, include/nemamorph/private/problemimpl.h) and may set its data.
+
+  Not collective.
+*/
+PetscErrorCode NMProblemRegister(const char name[], PetscErrorCode (*create)(NMProblem))
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
+  PetscCall(PetscFunctionListAdd(&NMProblemList, name, create));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Free what a type set up: its data, the grid and the bounds. */
+static PetscErrorCode reset_type(NMProblem prob)
+{
+  PetscFunctionBeginUser;
+  if (prob->ops.destroy) PetscCall((*prob->ops.destroy)(prob));
+  PetscCall(PetscFree2(prob->x, prob->r));
+  PetscCall(VecDestroy(&prob->lower));
+  PetscCall(VecDestroy(&prob->upper));
+  PetscCall(PetscMemzero(&prob->ops, sizeof(prob->ops)));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemSetType - choose the discretization of the problem (NMPROBLEMMONGEP1, the
+  default, or a type added with NMProblemRegister()) and set up its grid and bounds.
+
+  Collective.
+*/
+PetscErrorCode NMProblemSetType(NMProblem prob, NMProblemType type)
+{
+  PetscErrorCode (*create)(NMProblem);
+  PetscBool same;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemRegisterAll());
+  PetscCall(PetscStrcmp(prob->type_name, type, &same));
+  if (same) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscFunctionListFind(NMProblemList, type, &create));
+  PetscCheck(create, prob->comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown NMProblem type %s", type);
+  PetscCheck(!prob->tao_space.setup, prob->comm, PETSC_ERR_ORDER, "NMProblemSetType: the TAO space of the problem is already set up");
+  PetscCall(reset_type(prob));
+  PetscCall((*create)(prob));
+  PetscCall(PetscStrncpy(prob->type_name, type, sizeof(prob->type_name)));
+  PetscCall((*prob->ops.setup)(prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetType - the discretization type of the problem. Not collective. */
+PetscErrorCode NMProblemGetType(NMProblem prob, NMProblemType *type)
+{
+  PetscFunctionBeginUser;
+  *type = prob->type_name;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over), of the given type. */
+static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProblemType type, DM da, NMProblem *prob)
 {
   NMProblem p;
   PetscInt  nodes;
@@ -67,13 +96,12 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, DM da,
   p->comm   = comm;
   p->params = *params;
   p->da     = da;
-  PetscCall(build_grid(p));
   PetscCall(DMDASetFieldName(p->da, 0, "phi"));
   PetscCall(DMDASetFieldName(p->da, 1, "psi"));
   PetscCall(DMCreateMatrix(p->da, &p->hessian));
   PetscCall(DMCreateLocalVector(p->da, &p->local_x));
   PetscCall(VecDuplicate(p->local_x, &p->local_g));
-  PetscCall(build_bounds(p));
+  PetscCall(NMProblemSetType(p, type));
   *prob = p;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -94,11 +122,11 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
 
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
-  PetscCall(NMParamsValidate(params));
+  PetscCall(NMParamsValidate(comm, params));
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
   PetscCall(DMSetFromOptions(da));
   PetscCall(DMSetUp(da));
-  PetscCall(create_on_da(comm, params, da, prob));
+  PetscCall(create_on_da(comm, params, NMPROBLEMMONGEP1, da, prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -120,7 +148,7 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
                "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
     params.n = prob->params.n / 2;
     PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
-    PetscCall(create_on_da(prob->comm, &params, cda, &prob->coarse));
+    PetscCall(create_on_da(prob->comm, &params, prob->type_name, cda, &prob->coarse));
     PetscCall(DMCreateInterpolation(cda, prob->da, &prob->coarse->interpolation, NULL));
   }
   *coarse = prob->coarse;
@@ -128,18 +156,120 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
 }
 
 /*
-  NMProblemCellMetric - width (in the grid coordinate x) of cell i, and the radius and
-  dr/dx at its midpoint, where the energy is evaluated.
-*/
-NMMetric NMProblemCellMetric(NMProblem prob, PetscInt i, PetscReal *width)
-{
-  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
-  NMMetric        met;
+  NMProblemEnergy - the discrete energy F(X) and, when G is not NULL, its gradient.
 
-  *width   = prob->x[i + 1] - prob->x[i];
-  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
-  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
-  return met;
+  Collective. Returns PETSC_INFINITY when a tangent angle leaves the Monge gauge
+  (|phi| >= pi/2), so that line searches back off.
+*/
+PetscErrorCode NMProblemEnergy(NMProblem prob, Vec X, PetscReal *energy, Vec G)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*prob->ops.energy)(prob, X, energy, G));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemHessian - assemble the Hessian of the discrete energy at X into H. Collective. */
+PetscErrorCode NMProblemHessian(NMProblem prob, Vec X, Mat H)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*prob->ops.hessian)(prob, X, H));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProfileCompute - gather X and compute the derived fields on every rank.
+
+  Collective. Free with NMProfileDestroy().
+*/
+PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*prob->ops.profile)(prob, X, prof));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMFlatState - the flat state phi = 0 with the uniform phase psi (projected into the
+  bounds, which sets any fixed value).
+
+  Collective.
+*/
+PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*prob->ops.flat_state)(prob, psi, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetComm - the communicator of the problem. Not collective. */
+PetscErrorCode NMProblemGetComm(NMProblem prob, MPI_Comm *comm)
+{
+  PetscFunctionBeginUser;
+  *comm = prob->comm;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetParams - the scene of the problem (owned by it). Not collective. */
+PetscErrorCode NMProblemGetParams(NMProblem prob, const NMParams **params)
+{
+  PetscFunctionBeginUser;
+  *params = &prob->params;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetDM - the DMDA of the nodal fields (phi, psi), owned by the problem. Not collective. */
+PetscErrorCode NMProblemGetDM(NMProblem prob, DM *da)
+{
+  PetscFunctionBeginUser;
+  *da = prob->da;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetRadii - the radius of every node (n + 1 entries, on every rank; owned by the problem). Not collective. */
+PetscErrorCode NMProblemGetRadii(NMProblem prob, const PetscReal **r)
+{
+  PetscFunctionBeginUser;
+  *r = prob->r;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetBounds - the lower and upper bounds of the state (fixed values as equal bounds; owned by the problem). Not collective. */
+PetscErrorCode NMProblemGetBounds(NMProblem prob, Vec *lower, Vec *upper)
+{
+  PetscFunctionBeginUser;
+  if (lower) *lower = prob->lower;
+  if (upper) *upper = prob->upper;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetHessianMatrix - the problem's matrix for the Hessian on the full state (owned by the problem). Not collective. */
+PetscErrorCode NMProblemGetHessianMatrix(NMProblem prob, Mat *H)
+{
+  PetscFunctionBeginUser;
+  *H = prob->hessian;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetHessianAssemblies - how many times NMProblemHessian() assembled into the problem's matrix (tells whether it changed). Not collective. */
+PetscErrorCode NMProblemGetHessianAssemblies(NMProblem prob, PetscInt *count)
+{
+  PetscFunctionBeginUser;
+  *count = prob->hessian_assemblies;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemInterpolate - interpolate a state Xc of a coarse problem (from
+  NMProblemGetCoarse()) to the grid of the finer problem it came from, into Xf.
+
+  Collective.
+*/
+PetscErrorCode NMProblemInterpolate(NMProblem coarse, Vec Xc, Vec Xf)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(coarse->interpolation, coarse->comm, PETSC_ERR_ARG_WRONG, "NMProblemInterpolate needs a coarse problem from NMProblemGetCoarse()");
+  PetscCall(MatInterpolate(coarse->interpolation, Xc, Xf));
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* NMProblemProject - clip a state into the bounds, which also sets every fixed value. */
@@ -150,13 +280,16 @@ PetscErrorCode NMProblemProject(NMProblem prob, Vec X)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemDestroy - free a problem, its coarse problems and its TAO space.
+
+  Collective.
+*/
 PetscErrorCode NMProblemDestroy(NMProblem *prob)
 {
   PetscFunctionBeginUser;
   if (!*prob) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscFree2((*prob)->x, (*prob)->r));
-  PetscCall(VecDestroy(&(*prob)->lower));
-  PetscCall(VecDestroy(&(*prob)->upper));
+  PetscCall(reset_type(*prob));
   PetscCall(VecDestroy(&(*prob)->local_x));
   PetscCall(VecDestroy(&(*prob)->local_g));
   PetscCall(MatDestroy(&(*prob)->hessian));
@@ -167,7 +300,6 @@ PetscErrorCode NMProblemDestroy(NMProblem *prob)
   PetscCall(VecDestroy(&(*prob)->tao_space.full_x));
   PetscCall(VecDestroy(&(*prob)->tao_space.full_g));
   PetscCall(MatDestroy(&(*prob)->tao_space.hessian));
-  for (int k = 0; k < 2; k++) PetscCall(NMTaoSolverDestroy(&(*prob)->solver[k]));
   PetscCall(MatDestroy(&(*prob)->interpolation));
   PetscCall(NMProblemDestroy(&(*prob)->coarse));
   PetscCall(DMDestroy(&(*prob)->da));

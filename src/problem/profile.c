@@ -1,6 +1,6 @@
 /* NMProfile: a state gathered on every rank with its derived fields: the height by
    quadrature of tan(phi), the apex with the core cap, curvatures and energy terms. */
-#include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h"
 
 static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
 {
@@ -23,12 +23,8 @@ static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/*
-  NMProfileCompute - gather X and compute the derived fields on every rank.
-
-  Collective. Free with NMProfileDestroy().
-*/
-PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
+/* The profile of X (NMProfileCompute): cell quantities at the midpoints. */
+PetscErrorCode NMProfileCompute_MongeP1(NMProblem prob, Vec X, NMProfile *prof)
 {
   const PetscInt  n   = prob->params.n;
   const NMModuli *mod = &prob->params.moduli;

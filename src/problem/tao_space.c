@@ -4,7 +4,7 @@
    Hessian the phi-phi block of the full Hessian. Every value still comes from the
    full-space energy of energy.c; this file only gathers and scatters. Otherwise TAO's
    space is the full vector (a copy, so that one TAO object serves every start). */
-#include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h"
 
 /*
   NMProblemTaoSpaceSetUp - choose TAO's space once: reduced (phi only) when the phase
@@ -148,5 +148,38 @@ PetscErrorCode NMProblemGradientFloor(NMProblem prob, Vec X, PetscBool assemble,
   PetscCall(MPIU_Allreduce(&local, &sum, 1, MPIU_REAL, MPIU_SUM, prob->comm));
   PetscCall(VecNorm(X, NORM_INFINITY, &xmax));
   *gradient_floor = PETSC_MACHINE_EPSILON * PetscMax(xmax, 1.0) * PetscSqrtReal(sum);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemGetTaoSolution - TAO's solution vector in TAO's space (NMProblemTaoSpaceSetUp
+  first; owned by the problem).
+
+  Not collective.
+*/
+PetscErrorCode NMProblemGetTaoSolution(NMProblem prob, Vec *Xt)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(prob->tao_space.setup, prob->comm, PETSC_ERR_ARG_WRONGSTATE, "NMProblemTaoSpaceSetUp() must be called before NMProblemGetTaoSolution()");
+  *Xt = prob->tao_space.x;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemTaoGradientFloor - NMProblemGradientFloor() at TAO's iterate Xt (in TAO's
+  space): at the full state it stands for.
+
+  Collective.
+*/
+PetscErrorCode NMProblemTaoGradientFloor(NMProblem prob, Vec Xt, PetscBool assemble, PetscReal *gradient_floor)
+{
+  Vec X = Xt;
+
+  PetscFunctionBeginUser;
+  if (prob->tao_space.reduced) {
+    PetscCall(NMProblemFromTao(prob, Xt, prob->tao_space.full_x));
+    X = prob->tao_space.full_x;
+  }
+  PetscCall(NMProblemGradientFloor(prob, X, assemble, gradient_floor));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,6 +1,6 @@
 /* The documented set of starting states of a multi-start solve: tangent-angle
    profiles (flat, cone, dome, pointy, inverted) crossed with uniform phases. */
-#include "nemamorph/private/solve.h"
+#include "nemamorph/private/solveimpl.h"
 
 /* Tangent angle (radians) at the core of the perturbed flat start. */
 #define NM_FLAT_START_PERTURBATION 1e-3
@@ -28,19 +28,24 @@ static PetscReal start_phi(NMStartShape shape, PetscReal s, PetscReal a)
 */
 PetscErrorCode NMStartFill(NMProblem prob, const NMStart *start, Vec X)
 {
-  const NMParams *p = &prob->params;
-  NMNode         *x;
-  PetscInt        xs, xm;
+  const NMParams  *p;
+  const PetscReal *r;
+  NMNode          *x;
+  PetscInt         xs, xm;
+  DM               da;
 
   PetscFunctionBeginUser;
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMProblemGetRadii(prob, &r));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMDAGetCorners(da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(da, X, &x));
   for (PetscInt i = xs; i < xs + xm; i++) {
-    const PetscReal s = (prob->r[i] - p->core_radius) / (1.0 - p->core_radius);
+    const PetscReal s = (r[i] - p->core_radius) / (1.0 - p->core_radius);
     x[i].phi          = -start->sign * start_phi(start->shape, s, start->amplitude);
     x[i].psi          = start->phase;
   }
-  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(DMDAVecRestoreArray(da, X, &x));
   PetscCall(NMProblemProject(prob, X));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -54,33 +59,53 @@ PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
 }
 
 /*
-  NMStartListFromOptions - the starts of a multi-start solve from -starts, -start_phases
-  and -start_amplitude. With the reflection symmetry only apex-up starts are made.
+  NMStartOptionsFromOptions - the start options of a multi-start solve: -starts,
+  -start_phases and -start_amplitude.
 */
-PetscErrorCode NMStartListFromOptions(NMProblem prob, NMStart **starts, PetscInt *nstarts)
+PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
 {
-  const NMParams *p          = &prob->params;
-  NMStartShape    shapes[16] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
-  PetscReal       phases[16] = {0.0, 0.8, 1.5}, amplitude = 1.0;
-  PetscInt        nshapes = 16, nphases = 16, count = 0;
-  PetscBool       set_shapes, set_phases;
+  NMStartShape shapes[16] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
+  PetscReal    phases[16] = {0.0, 0.8, 1.5}, amplitude = 1.0;
+  PetscInt     nshapes = 16, nphases = 16;
+  PetscBool    set_shapes, set_phases;
 
   static const char *const numbers[] = {"-start_amplitude", NULL};
 
   PetscFunctionBeginUser;
-  PetscCall(NMOptionsCheckNumbers(prob->comm, numbers, PETSC_FALSE));
-  PetscOptionsBegin(prob->comm, NULL, "nemamorph multi-start", "");
+  PetscCall(NMOptionsCheckNumbers(comm, numbers, PETSC_FALSE));
+  PetscOptionsBegin(comm, NULL, "nemamorph multi-start", "");
   PetscCall(PetscOptionsEnumArray("-starts", "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted", "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
   PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
   PetscCall(PetscOptionsReal("-start_amplitude", "Tangent-angle amplitude of the non-flat starts (radians)", "", amplitude, &amplitude, NULL));
   PetscOptionsEnd();
   if (!set_shapes) nshapes = 5;
   if (!set_phases) nphases = 3;
-  PetscCheck(nshapes > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
-  PetscCheck(nphases > 0, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
-  PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);
-  for (PetscInt k = 0; k < nphases; k++)
-    PetscCheck(!PetscIsInfOrNanReal(phases[k]) && phases[k] >= 0.0 && phases[k] <= PETSC_PI / 2, prob->comm, PETSC_ERR_USER_INPUT, "Option -start_phases: each phase must lie in [0, pi/2] (got %g)", (double)phases[k]);
+  PetscCheck(nshapes > 0, comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
+  PetscCheck(nphases > 0, comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
+  PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);
+  for (PetscInt k = 0; k < nphases; k++) PetscCheck(!PetscIsInfOrNanReal(phases[k]) && phases[k] >= 0.0 && phases[k] <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_phases: each phase must lie in [0, pi/2] (got %g)", (double)phases[k]);
+  PetscCall(PetscArraycpy(opt->shapes, shapes, nshapes));
+  PetscCall(PetscArraycpy(opt->phases, phases, nphases));
+  opt->nshapes   = nshapes;
+  opt->nphases   = nphases;
+  opt->amplitude = amplitude;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMStartListCreate - the starts of a multi-start solve of the scene p from the start
+  options. With the reflection symmetry only apex-up starts are made. Free with PetscFree().
+*/
+PetscErrorCode NMStartListCreate(const NMStartOptions *opt, const NMParams *p, NMStart **starts, PetscInt *nstarts)
+{
+  const NMStartShape *shapes    = opt->shapes;
+  const PetscReal     amplitude = opt->amplitude;
+  const PetscInt      nshapes   = opt->nshapes;
+  PetscReal           phases[16];
+  PetscInt            nphases = opt->nphases, count = 0;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscArraycpy(phases, opt->phases, nphases));
   /* a prescribed phase makes every phase of a start the same */
   if (p->phase_mode == NM_PHASE_PRESCRIBED) {
     nphases   = 1;

@@ -2,7 +2,7 @@
    law of inertia: the count of negative pivots of a banded LDL^T of A - shift B
    (the matrices of nemamorph are block tridiagonal, bandwidth at most 3). Rank 0 does
    the factorization on a gathered copy; O(N b^2). */
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/stabilityimpl.h"
 
 /* the whole of A on rank 0, nothing elsewhere */
 static PetscErrorCode gather_to_zero(Mat A, Mat *seq)

@@ -3,7 +3,7 @@
    a Sylvester count checks that no eigenvalue below the lowest one found was missed. */
 #include <slepceps.h>
 
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/stabilityimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
 const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
@@ -25,27 +25,6 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/*
-  NMFlatState - the flat state phi = 0 with the uniform phase psi (projected into the
-  bounds, which sets any fixed value).
-*/
-PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
-{
-  NMNode  *x;
-  PetscInt xs, xm;
-
-  PetscFunctionBeginUser;
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, X, &x));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    x[i].phi = 0.0;
-    x[i].psi = psi;
-  }
-  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
-  PetscCall(NMProblemProject(prob, X));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* A bound is active (and its unknown left out of the spectrum, since the bound's
    multiplier, not the Hessian, decides there) when the unknown sits on it and the
    gradient pushes outward by more than this; an unknown on a bound with a vanishing
@@ -58,11 +37,15 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
 {
   const PetscScalar *lo, *hi, *x, *g;
   PetscInt           start, end, count = 0, *idx;
+  MPI_Comm           comm;
+  Vec                lower, upper;
 
   PetscFunctionBeginUser;
-  PetscCall(VecGetOwnershipRange(prob->lower, &start, &end));
-  PetscCall(VecGetArrayRead(prob->lower, &lo));
-  PetscCall(VecGetArrayRead(prob->upper, &hi));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCall(NMProblemGetBounds(prob, &lower, &upper));
+  PetscCall(VecGetOwnershipRange(lower, &start, &end));
+  PetscCall(VecGetArrayRead(lower, &lo));
+  PetscCall(VecGetArrayRead(upper, &hi));
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayRead(G, &g));
   PetscCall(PetscMalloc1(end - start, &idx));
@@ -75,11 +58,11 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
     if (xj >= PetscRealPart(hi[j]) && gj < -NM_ACTIVE_GRADIENT) continue;
     idx[count++] = k;
   }
-  PetscCall(VecRestoreArrayRead(prob->lower, &lo));
-  PetscCall(VecRestoreArrayRead(prob->upper, &hi));
+  PetscCall(VecRestoreArrayRead(lower, &lo));
+  PetscCall(VecRestoreArrayRead(upper, &hi));
   PetscCall(VecRestoreArrayRead(X, &x));
   PetscCall(VecRestoreArrayRead(G, &g));
-  PetscCall(ISCreateGeneral(prob->comm, count, idx, PETSC_OWN_POINTER, is));
+  PetscCall(ISCreateGeneral(comm, count, idx, PETSC_OWN_POINTER, is));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -90,23 +73,27 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
    2 log10(1/Delta) decades (docs/stability.md). */
 static PetscErrorCode mass_vector(NMProblem prob, Vec m)
 {
-  NMNode  *w;
-  PetscInt xs, xm;
+  NMNode         *w;
+  PetscInt        xs, xm;
+  const NMParams *params;
+  DM              da;
 
   PetscFunctionBeginUser;
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, m, &w));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMDAGetCorners(da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(da, m, &w));
   for (PetscInt i = xs; i < xs + xm; i++) {
     PetscReal weight = 0.0;
     for (PetscInt c = i - 1; c <= i; c++) {
-      if (c < 0 || c >= prob->params.n) continue;
+      if (c < 0 || c >= params->n) continue;
       PetscReal      width;
       const NMMetric met = NMProblemCellMetric(prob, c, &width);
       weight += 0.5 * width * met.drdx / met.r;
     }
     w[i].phi = w[i].psi = 2.0 * PETSC_PI * weight;
   }
-  PetscCall(DMDAVecRestoreArray(prob->da, m, &w));
+  PetscCall(DMDAVecRestoreArray(da, m, &w));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -330,10 +317,13 @@ static PetscErrorCode shape_fraction(Vec v, Vec m, PetscReal *fraction)
 /* Append the pairs of one pencil on the unknowns `is` to the spectrum, as full-layout modes. */
 static PetscErrorCode append_pairs(NMProblem prob, IS is, Vec m, const NMPairs *pairs, PetscInt block, NMSpectrum *spec)
 {
+  DM da;
+
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetDM(prob, &da));
   for (PetscInt k = 0; k < pairs->nconv; k++) {
     const PetscInt j = spec->nconv++;
-    PetscCall(DMCreateGlobalVector(prob->da, &spec->modes[j]));
+    PetscCall(DMCreateGlobalVector(da, &spec->modes[j]));
     PetscCall(VecSet(spec->modes[j], 0.0));
     PetscCall(VecISCopy(spec->modes[j], is, SCATTER_FORWARD, pairs->vectors[k]));
     spec->eigenvalues[j] = pairs->values[k];
@@ -354,11 +344,13 @@ static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, PetscInt nev, Pe
   PetscInt size, below;
   Mat      A, B;
   NMPairs  pairs;
+  Mat      hessian;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
   PetscCall(ISGetSize(is, &size));
   if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(restricted_pencil(prob->hessian, m, is, &A, &B));
+  PetscCall(restricted_pencil(hessian, m, is, &A, &B));
   PetscCall(lowest_pairs(A, B, nev, &pairs, &below));
   spec->below_count += below;
   if (pairs.nconv == 0) spec->failed_blocks++;
@@ -433,15 +425,19 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   IS        isall, isphi, ispsi;
   Vec       m;
   PetscReal total, t0, t1, t2;
+  DM        da;
+  Mat       hessian;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
   PetscCall(NMInitializePackage());
   PetscCall(PetscMemzero(spec, sizeof(*spec)));
   spec->marginal_tol = opt->marginal_tol;
   PetscCall(PetscTime(&t0));
-  PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  PetscCall(NMProblemHessian(prob, X, hessian));
   PetscCall(PetscTime(&t1));
-  PetscCall(DMCreateGlobalVector(prob->da, &m));
+  PetscCall(DMCreateGlobalVector(da, &m));
   PetscCall(mass_vector(prob, m));
   {
     Vec       G;
@@ -453,7 +449,7 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
     PetscCall(free_unknowns(prob, X, G, 1, &ispsi));
     PetscCall(VecDestroy(&G));
   }
-  PetscCall(coupling_norm(prob->hessian, isphi, ispsi, &spec->coupling_norm, &total));
+  PetscCall(coupling_norm(hessian, isphi, ispsi, &spec->coupling_norm, &total));
   spec->decoupled = (PetscBool)(spec->coupling_norm <= opt->decouple_tol * total);
   PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
   if (spec->decoupled) {

@@ -2,7 +2,7 @@
    varies: a bracketing root finder (Brent) on lambda_shape(p), and the SI eq:43
    prediction beside it. */
 #include "nemamorph/analytic.h"
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/stabilityimpl.h"
 
 const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "core_radius", "NMParamName", "NM_PARAM_", NULL};
 
@@ -35,10 +35,12 @@ PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal
   NMProblem          prob;
   NMSpectrum         spec;
   Vec                X;
+  DM                 da;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemCreate(comm, p, &prob));
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &X));
   PetscCall(NMFlatState(prob, p->phase, X));
   PetscCall(NMSpectrumCompute(prob, X, &opt, &spec));
   PetscCheck(spec.decoupled, comm, PETSC_ERR_PLIB, "The flat state's Hessian couples shape and director (norm %g): the reflection symmetry is broken", (double)spec.coupling_norm);
@@ -55,7 +57,7 @@ static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, N
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetValue(&p, which, value));
-  PetscCall(NMParamsValidate(&p));
+  PetscCall(NMParamsValidate(comm, &p));
   PetscCall(NMFlatShapeEigenvalue(comm, &p, lambda));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -348,7 +348,7 @@ PetscErrorCode NMSweepGridCreate(MPI_Comm comm, const NMSweepSpec *s, const NMPa
     grid->axes[2 * k]     = raw.axes[2 * k];
     grid->axes[2 * k + 1] = raw.axes[2 * k + 1];
     store_values(&grid->params[k], &grid->values[k * NM_SWEEP_NVALUES]);
-    PetscCall(NMParamsValidate(&grid->params[k]));
+    PetscCall(NMParamsValidate(comm, &grid->params[k]));
   }
   PetscCall(PetscFree3(raw.row_start, raw.params, raw.axes));
   (void)comm;

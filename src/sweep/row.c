@@ -8,12 +8,6 @@
 #include "nemamorph/stability.h"
 #include "nemamorph/sweep.h"
 
-/* Two states are the same minimum when their energies agree to this relative
-   tolerance and their nodal fields to this absolute one: the rule of `solve`
-   (src/solve/multistart.c, docs/model.md "Distinct minima"). */
-#define NM_SWEEP_SAME_ENERGY_RTOL 1e-7
-#define NM_SWEEP_SAME_FIELD_ATOL 1e-3
-
 /* A state with its nodal values (2 (n + 1) reals, the DMDA layout); `forward`: it was
    first found by forward continuation from the previous point (track mode does not
    continue it back there, where it came from). */
@@ -58,25 +52,21 @@ static PetscErrorCode candidate_from(const NMMinimum *m, PetscInt size, Candidat
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscBool same_state(const Candidate *a, const Candidate *b, PetscInt size)
-{
-  if (PetscAbsReal(a->info.energy - b->info.energy) > NM_SWEEP_SAME_ENERGY_RTOL * PetscMax(1.0, PetscAbsReal(a->info.energy))) return PETSC_FALSE;
-  for (PetscInt k = 0; k < size; k++)
-    if (PetscAbsScalar(a->x[k] - b->x[k]) > NM_SWEEP_SAME_FIELD_ATOL) return PETSC_FALSE;
-  return PETSC_TRUE;
-}
-
 /* Take c (its array is owned by the point afterwards or freed); returns in *index
    the position of the minimum c is, new or already known. */
 static PetscErrorCode add_minimum(Point *pt, Candidate *c, PetscInt size, PetscInt *index)
 {
   PetscFunctionBeginUser;
-  for (PetscInt k = 0; k < pt->nmin; k++)
-    if (same_state(&pt->min[k], c, size)) {
+  for (PetscInt k = 0; k < pt->nmin; k++) {
+    PetscBool same;
+    /* solve's rule (NMSameState) on the whole arrays */
+    PetscCall(NMSameState(PETSC_COMM_SELF, pt->min[k].info.energy, pt->min[k].x, c->info.energy, c->x, size, &same));
+    if (same) {
       PetscCall(PetscFree(c->x));
       *index = k;
       PetscFunctionReturn(PETSC_SUCCESS);
     }
+  }
   if (pt->nmin == pt->cap) {
     Candidate *grown;
     pt->cap = pt->cap ? 2 * pt->cap : 8;
@@ -171,13 +161,13 @@ static PetscErrorCode offer_error(Point *pt, PetscErrorCode code)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
+static PetscErrorCode multistart(NMSolver solver, NMProblem prob, Point *pt, PetscInt size)
 {
   NMSolveResult res;
   PetscInt      index;
 
   PetscFunctionBeginUser;
-  PetscCall(NMSolveMultiStart(prob, &res));
+  PetscCall(NMSolverSolve(solver, prob, &res));
   for (PetscInt k = 0; k < res.nminima; k++) PetscCall(offer(pt, &res.minima[k], size, KIND_MINIMUM, &index));
   if (res.nsaddles > 0) PetscCall(offer(pt, &res.saddles[0], size, KIND_SADDLE, &index));
   if (res.nfailed > 0) PetscCall(offer(pt, &res.failed[0], size, KIND_FAILED, &index));
@@ -190,14 +180,14 @@ static PetscErrorCode multistart(NMProblem prob, Point *pt, PetscInt size)
    by solve's escape step (NMSaddleEscapeStart), and minimized again: this follows the
    branch that bifurcates there. */
 
-static PetscErrorCode escape_continued(NMProblem prob, const NMMinimum *saddle, const char *name, Point *pt, PetscInt size)
+static PetscErrorCode escape_continued(NMSolver solver, NMProblem prob, const NMMinimum *saddle, const char *name, Point *pt, PetscInt size)
 {
   NMStabilityOptions opt;
   NMSpectrum         spec;
   PetscBool          ok = PETSC_FALSE;
 
   PetscFunctionBeginUser;
-  PetscCall(NMStabilityOptionsFromOptions(PETSC_COMM_SELF, &opt));
+  PetscCall(NMSolverGetStabilityOptions(solver, &opt));
   opt.nev = 1;
   PetscCall(NMSpectrumCompute(prob, saddle->X, &opt, &spec));
   ok = (PetscBool)(spec.nconv > 0 && spec.lambda_min < 0.0);
@@ -214,7 +204,7 @@ static PetscErrorCode escape_continued(NMProblem prob, const NMMinimum *saddle, 
       break;
     }
     PetscCall(PetscSNPrintf(start, sizeof(start), "escape%c %s", sign > 0 ? '+' : '-', name));
-    PetscCall(NMSolveFromState(prob, X0, start, &m));
+    PetscCall(NMSolverSolveFromState(solver, prob, X0, start, &m));
     PetscCall(offer(pt, &m, size, kind_of(&m), &index));
     PetscCall(VecDestroy(&m.X));
     PetscCall(VecDestroy(&X0));
@@ -225,20 +215,22 @@ static PetscErrorCode escape_continued(NMProblem prob, const NMMinimum *saddle, 
 
 /* Minimize at prob from the state x of a neighbour; *index: the minimum it gave, or -1.
    With `escape`, a saddle reached is left along its unstable mode. */
-static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
+static PetscErrorCode continue_from(NMSolver solver, NMProblem prob, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
 {
   NMMinimum    m;
   Vec          X0;
   PetscScalar *a;
+  DM           da;
 
   PetscFunctionBeginUser;
-  PetscCall(DMCreateGlobalVector(prob->da, &X0));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &X0));
   PetscCall(VecGetArray(X0, &a));
   PetscCall(PetscArraycpy(a, x, size));
   PetscCall(VecRestoreArray(X0, &a));
-  PetscCall(NMSolveFromState(prob, X0, name, &m));
+  PetscCall(NMSolverSolveFromState(solver, prob, X0, name, &m));
   PetscCall(offer(pt, &m, size, kind_of(&m), index));
-  if (escape && kind_of(&m) == KIND_SADDLE) PetscCall(escape_continued(prob, &m, name, pt, size));
+  if (escape && kind_of(&m) == KIND_SADDLE) PetscCall(escape_continued(solver, prob, &m, name, pt, size));
   PetscCall(VecDestroy(&m.X));
   PetscCall(VecDestroy(&X0));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -247,7 +239,7 @@ static PetscErrorCode continue_from(NMProblem prob, const PetscScalar *x, const 
 /* One multi-start (x NULL) or one continuation from x, on a problem of its own, with
    a PETSc error caught and filed as an error candidate (the objects of the broken
    solve are leaked). *index: the minimum found, or -1. */
-static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
+static PetscErrorCode solve_guarded(NMSolver solver, const NMParams *p, const PetscScalar *x, const char *name, PetscBool escape, Point *pt, PetscInt size, PetscInt *index)
 {
   NMProblem      prob = NULL;
   PetscErrorCode ierr;
@@ -257,7 +249,7 @@ static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, con
   trap_message[0] = '\0';
   PetscCall(PetscPushErrorHandler(trap_handler, NULL));
   ierr = NMProblemCreate(PETSC_COMM_SELF, p, &prob);
-  if (!ierr) ierr = x ? continue_from(prob, x, name, escape, pt, size, index) : multistart(prob, pt, size);
+  if (!ierr) ierr = x ? continue_from(solver, prob, x, name, escape, pt, size, index) : multistart(solver, prob, pt, size);
   if (!ierr) ierr = NMProblemDestroy(&prob);
   PetscCall(PetscPopErrorHandler());
   if (ierr) PetscCall(offer_error(pt, ierr));
@@ -267,7 +259,7 @@ static PetscErrorCode solve_guarded(const NMParams *p, const PetscScalar *x, con
 /* Track mode: continue every branch of a neighbour, its `branches` lowest stable
    minima (all of them when branches is 0), skipping those marked `forward` when
    going backward (they came from this point). */
-static PetscErrorCode continue_branches(const NMSweepSpec *spec, const NMParams *p, const Point *from, const char *name, Point *pt, PetscInt size)
+static PetscErrorCode continue_branches(NMSolver solver, const NMSweepSpec *spec, const NMParams *p, const Point *from, const char *name, Point *pt, PetscInt size)
 {
   PetscInt *order, nbranch = 0;
 
@@ -290,7 +282,7 @@ static PetscErrorCode continue_branches(const NMSweepSpec *spec, const NMParams 
 
     PetscCall(PetscStrcmp(name, "backward", &backward));
     if (backward && c->forward) continue;
-    PetscCall(solve_guarded(p, c->x, name, PETSC_TRUE, pt, size, &index));
+    PetscCall(solve_guarded(solver, p, c->x, name, PETSC_TRUE, pt, size, &index));
   }
   PetscCall(PetscFree(order));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -301,7 +293,7 @@ static PetscErrorCode continue_branches(const NMSweepSpec *spec, const NMParams 
    (the neighbour's answer may be another flat state of a degenerate family): continue
    from the flat state itself, exact and stationary at every point, so that its saddle
    escape follows the new branch. */
-static PetscErrorCode seed_flat_at_crossing(const NMSweepSpec *spec, const NMParams *p, const Point *neighbour, Point *pt, PetscInt size)
+static PetscErrorCode seed_flat_at_crossing(NMSolver solver, const NMSweepSpec *spec, const NMParams *p, const Point *neighbour, Point *pt, PetscInt size)
 {
   PetscScalar *x;
   PetscReal    phase;
@@ -313,7 +305,7 @@ static PetscErrorCode seed_flat_at_crossing(const NMSweepSpec *spec, const NMPar
   PetscCall(NMSweepFlatPhase(p, &phase));
   PetscCall(PetscMalloc1(size, &x));
   for (PetscInt k = 0; k < size; k += 2) x[k] = 0.0, x[k + 1] = phase; /* (phi, psi) per node */
-  PetscCall(solve_guarded(p, x, "flat seed", PETSC_TRUE, pt, size, &index));
+  PetscCall(solve_guarded(solver, p, x, "flat seed", PETSC_TRUE, pt, size, &index));
   PetscCall(PetscFree(x));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -395,8 +387,12 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
 {
   Point         *pts;
   const PetscInt size = 2 * (grid->params[first].n + 1);
+  NMSolver       solver;
 
   PetscFunctionBeginUser;
+  /* the solve options are read once per segment; every point's problem is on PETSC_COMM_SELF */
+  PetscCall(NMSolverCreate(PETSC_COMM_SELF, &solver));
+  PetscCall(NMSolverSetFromOptions(solver));
   for (PetscInt i = 1; i < count; i++) PetscCheck(grid->params[first + i].n == grid->params[first].n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Points of one row must have the same grid");
   PetscCall(PetscCalloc1(count, &pts));
   for (PetscInt i = 0; i < count; i++) {
@@ -412,16 +408,16 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
 
     PetscCall(PetscTime(&t0));
     PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
-    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     if (i > 0 && spec->starts == NM_SWEEP_STARTS_TRACK) {
-      PetscCall(continue_branches(spec, p, &pts[i - 1], "forward", pt, size));
-      PetscCall(seed_flat_at_crossing(spec, p, &pts[i - 1], pt, size));
-      if (pt->nmin == 0) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+      PetscCall(continue_branches(solver, spec, p, &pts[i - 1], "forward", pt, size));
+      PetscCall(seed_flat_at_crossing(solver, spec, p, &pts[i - 1], pt, size));
+      if (pt->nmin == 0) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     } else if (i > 0) {
       const PetscScalar *prev = continuation_state(&pts[i - 1]);
       index                   = -1;
-      if (prev) PetscCall(solve_guarded(p, prev, "forward", PETSC_FALSE, pt, size, &index));
-      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+      if (prev) PetscCall(solve_guarded(solver, p, prev, "forward", PETSC_FALSE, pt, size, &index));
+      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     }
     pt->best = lowest(pt);
     PetscCall(PetscTime(&t1));
@@ -438,11 +434,11 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     if (!next) continue;
     PetscCall(PetscTime(&t0));
     if (spec->starts == NM_SWEEP_STARTS_TRACK) {
-      PetscCall(continue_branches(spec, &grid->params[first + i], &pts[i + 1], "backward", pt, size));
-      PetscCall(seed_flat_at_crossing(spec, &grid->params[first + i], &pts[i + 1], pt, size));
+      PetscCall(continue_branches(solver, spec, &grid->params[first + i], &pts[i + 1], "backward", pt, size));
+      PetscCall(seed_flat_at_crossing(solver, spec, &grid->params[first + i], &pts[i + 1], pt, size));
       pt->best = lowest(pt);
     } else {
-      PetscCall(solve_guarded(&grid->params[first + i], next, "backward", PETSC_FALSE, pt, size, &index));
+      PetscCall(solve_guarded(solver, &grid->params[first + i], next, "backward", PETSC_FALSE, pt, size, &index));
       if (index >= 0 && (pt->best < 0 || pt->min[index].info.energy < pt->min[pt->best].info.energy)) pt->best = index;
     }
     PetscCall(PetscTime(&t1));
@@ -456,5 +452,6 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     PetscCall(PetscFree(pts[i].fallback.x));
   }
   PetscCall(PetscFree(pts));
+  PetscCall(NMSolverDestroy(&solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -6,8 +6,7 @@
 
 #include <petscviewer.h>
 
-#include "nemamorph.h"
-#include "nemamorph/stability.h"
+#include "nemamorph/solve.h"
 
 typedef enum { NM_SUMMARY_HUMAN, NM_SUMMARY_JSON } NMSummaryFormat;
 PETSC_EXTERN const char *const NMSummaryFormats[];

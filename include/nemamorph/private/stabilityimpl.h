@@ -1,6 +1,6 @@
 /* Private declarations of the stability module. */
-#ifndef NEMAMORPH_PRIVATE_STABILITY_H
-#define NEMAMORPH_PRIVATE_STABILITY_H
+#ifndef NEMAMORPH_PRIVATE_STABILITYIMPL_H
+#define NEMAMORPH_PRIVATE_STABILITYIMPL_H
 
 #include "nemamorph/stability.h"
 

@@ -1,0 +1,80 @@
+/* Private declarations of the solve layer: the solver's struct, its TAO solvers with
+   nemamorph's stopping tests (tao_setup.c), the starts (starts.c), the multi-start
+   (multistart.c) and the saddles (saddle.c). */
+#ifndef NEMAMORPH_PRIVATE_SOLVEIMPL_H
+#define NEMAMORPH_PRIVATE_SOLVEIMPL_H
+
+#include "nemamorph/solve.h"
+
+typedef enum { NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED } NMStartShape;
+PETSC_EXTERN const char *const NMStartShapes[];
+
+/* One start: a tangent-angle profile with its sign and amplitude, and a uniform phase. */
+typedef struct {
+  NMStartShape shape;
+  PetscReal    sign, amplitude, phase;
+} NMStart;
+
+/* The start options (-starts, -start_phases, -start_amplitude); the list of a scene
+   follows from them and the scene (NMStartListCreate). */
+typedef struct {
+  NMStartShape shapes[16];
+  PetscReal    phases[16], amplitude;
+  PetscInt     nshapes, nphases;
+} NMStartOptions;
+
+PETSC_INTERN PetscErrorCode NMStartOptionsFromOptions(MPI_Comm, NMStartOptions *);
+PETSC_INTERN PetscErrorCode NMStartListCreate(const NMStartOptions *, const NMParams *, NMStart **, PetscInt *);
+PETSC_INTERN PetscErrorCode NMStartFill(NMProblem, const NMStart *, Vec);
+PETSC_INTERN PetscErrorCode NMStartName(const NMStart *, char *, size_t);
+
+/* The options of a solve (-solve_*, -grid_sequence). */
+typedef struct {
+  PetscBool polish, check, escape; /* Newton polish, saddle check, saddle escapes */
+  PetscBool reduce, reuse;         /* phi-only TAO space, one TAO per role for every start */
+  PetscInt  levels;                /* -grid_sequence */
+} NMSolveOptions;
+
+/* The two roles of a TAO solver in a solve. */
+typedef enum { NM_ROLE_PRIMARY, NM_ROLE_POLISH } NMTaoRole;
+
+/* A TAO solver of one problem and one role, and the state of nemamorph's stopping tests. */
+typedef struct _n_NMTaoSolver {
+  NMProblem prob;
+  PetscInt  prob_id; /* the object id of the problem's DM: which problem it serves */
+  NMTaoRole role;
+  Tao       tao;
+  PetscReal best_energy; /* stagnation: lowest energy so far, and its iteration */
+  PetscInt  best_it;
+  PetscReal floor, floor_gnorm;               /* rounding floor of the gradient, and TAO's gnorm when it was computed */
+  PetscInt  run_assemblies, floor_assemblies; /* the problem's Hessian assemblies at the run's start, after the last floor */
+  PetscBool reuse;                            /* kept for the next start (-solve_reuse_tao) */
+} NMTaoSolver;
+
+/* The most TAO solvers a solver keeps: both roles on every grid of a -grid_sequence. */
+#define NM_MAX_TAO_SOLVERS 64
+
+struct _n_NMSolver {
+  MPI_Comm           comm;
+  PetscBool          setfromoptions_called;
+  NMSolveOptions     opt;
+  NMStartOptions     starts;
+  NMStabilityOptions stability; /* of the saddle check (nev 1) */
+  PetscInt           bound_id;  /* the DM id of the problem the TAO solvers serve (-1: none) */
+  PetscInt           ntao;
+  NMTaoSolver       *tao[NM_MAX_TAO_SOLVERS]; /* of the bound problem and its coarse problems */
+};
+
+PETSC_INTERN PetscErrorCode NMSolverBind(NMSolver, NMProblem);
+PETSC_INTERN PetscErrorCode NMSolverCheckGridSequence(NMSolver, NMProblem);
+PETSC_INTERN PetscErrorCode NMTaoSolverGet(NMSolver, NMProblem, NMTaoRole, NMTaoSolver **);
+PETSC_INTERN PetscErrorCode NMTaoSolverRun(NMSolver, NMProblem, NMTaoRole, NMMinimum *);
+PETSC_INTERN PetscErrorCode NMTaoSolverDestroy(NMTaoSolver **);
+
+PETSC_INTERN PetscErrorCode NMMinimize(NMSolver, NMProblem, NMMinimum *);
+PETSC_INTERN PetscErrorCode NMReflectIntoBounds(NMProblem, Vec);
+PETSC_INTERN PetscErrorCode NMKeepDistinct(NMMinimum *, PetscInt *, NMMinimum *, PetscBool *);
+PETSC_INTERN PetscErrorCode NMClassify(NMSolver, NMProblem, NMMinimum *, Vec *);
+PETSC_INTERN PetscErrorCode NMSeparateSaddles(NMSolver, NMProblem, NMSolveResult *);
+
+#endif

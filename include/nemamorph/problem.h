@@ -1,0 +1,106 @@
+/* The scene (NMParams) and its discretized problem (NMProblem): grid, DMDA, bounds,
+   energy, Hessian, profile, and the unknowns TAO iterates on. */
+#ifndef NEMAMORPH_PROBLEM_H
+#define NEMAMORPH_PROBLEM_H
+
+#include <petscdmda.h>
+#include <petsctao.h>
+
+#include "nemamorph/model.h"
+#include "nemamorph/sys.h"
+
+/* Grid of the radial nodes: uniform in t = ln r (default) or uniform in r. */
+typedef enum { NM_GRID_LOG, NM_GRID_UNIFORM } NMGridType;
+PETSC_EXTERN const char *const NMGridTypes[];
+
+/* Slope at r = 1: natural (free) or clamped to zeta_r(1) = slope. */
+typedef enum { NM_SLOPE_FREE, NM_SLOPE_CLAMPED } NMSlopeBC;
+PETSC_EXTERN const char *const NMSlopeBCs[];
+
+/* Director phase at r = 1: natural (free) or fixed to phase_edge. */
+typedef enum { NM_EDGE_PHASE_FREE, NM_EDGE_PHASE_FIXED } NMPhaseBC;
+PETSC_EXTERN const char *const NMPhaseBCs[];
+
+/* psi(r) an unknown field, or prescribed uniform. */
+typedef enum { NM_PHASE_FIELD, NM_PHASE_PRESCRIBED } NMPhaseMode;
+PETSC_EXTERN const char *const NMPhaseModes[];
+
+/* Field layout of a node in the DMDA (dof 2). */
+typedef struct {
+  PetscScalar phi, psi;
+} NMNode;
+
+/* Everything that defines a scene: moduli, core, grid, boundary conditions, gauge. */
+typedef struct {
+  NMModuli    moduli;
+  PetscReal   core_radius;
+  NMGridType  grid;
+  PetscInt    n; /* cells; the DMDA has n + 1 nodes */
+  NMSlopeBC   bc_slope;
+  PetscReal   slope;
+  NMPhaseBC   bc_phase;
+  PetscReal   phase_edge;
+  NMPhaseMode phase_mode;
+  PetscReal   phase;
+  PetscReal   gauge_margin;
+} NMParams;
+
+PETSC_EXTERN PetscErrorCode NMParamsSetDefaults(NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsSetFromOptions(MPI_Comm, NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsSetFromOptionsFor(MPI_Comm, PetscBool, NMParams *);
+PETSC_EXTERN PetscErrorCode NMParamsValidate(MPI_Comm, const NMParams *);
+PETSC_EXTERN PetscBool      NMParamsReflectionSymmetric(const NMParams *);
+PETSC_EXTERN PetscErrorCode NMOptionsCheckNumbers(MPI_Comm, const char *const[], PetscBool);
+PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
+
+/* The discretized problem: grid, DMDA, bounds, Hessian matrix. */
+typedef struct _n_NMProblem *NMProblem;
+
+/* The discretizations behind NMProblem (NMProblemRegister): today one, the Monge
+   gauge with P1 elements and midpoint quadrature (src/problem/monge_p1.c). */
+typedef const char *NMProblemType;
+#define NMPROBLEMMONGEP1 "monge_p1"
+
+PETSC_EXTERN PetscErrorCode NMProblemCreate(MPI_Comm, const NMParams *, NMProblem *);
+PETSC_EXTERN PetscErrorCode NMProblemRegister(const char[], PetscErrorCode (*)(NMProblem));
+PETSC_EXTERN PetscErrorCode NMProblemSetType(NMProblem, NMProblemType);
+PETSC_EXTERN PetscErrorCode NMProblemGetType(NMProblem, NMProblemType *);
+PETSC_EXTERN PetscErrorCode NMProblemGetComm(NMProblem, MPI_Comm *);
+PETSC_EXTERN PetscErrorCode NMProblemGetParams(NMProblem, const NMParams **);
+PETSC_EXTERN PetscErrorCode NMProblemGetDM(NMProblem, DM *);
+PETSC_EXTERN PetscErrorCode NMProblemGetRadii(NMProblem, const PetscReal **);
+PETSC_EXTERN PetscErrorCode NMProblemGetBounds(NMProblem, Vec *, Vec *);
+PETSC_EXTERN PetscErrorCode NMProblemGetHessianMatrix(NMProblem, Mat *);
+PETSC_EXTERN PetscErrorCode NMProblemGetHessianAssemblies(NMProblem, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMProblemInterpolate(NMProblem, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMFlatState(NMProblem, PetscReal, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemDestroy(NMProblem *);
+PETSC_EXTERN PetscErrorCode NMProblemGetCoarse(NMProblem, NMProblem *);
+PETSC_EXTERN PetscErrorCode NMProblemEnergy(NMProblem, Vec, PetscReal *, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemHessian(NMProblem, Vec, Mat);
+PETSC_EXTERN PetscErrorCode NMProblemProject(NMProblem, Vec);
+PETSC_EXTERN NMMetric       NMProblemCellMetric(NMProblem, PetscInt, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMProblemSetTaoCallbacks(NMProblem, Tao);
+PETSC_EXTERN PetscErrorCode NMProblemTaoSpaceSetUp(NMProblem, PetscBool);
+PETSC_EXTERN PetscErrorCode NMProblemToTao(NMProblem, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemFromTao(NMProblem, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMProblemSetTaoSpaceCallbacks(NMProblem, Tao);
+PETSC_EXTERN PetscErrorCode NMProblemGradientFloor(NMProblem, Vec, PetscBool, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMProblemGetTaoSolution(NMProblem, Vec *);
+PETSC_EXTERN PetscErrorCode NMProblemTaoGradientFloor(NMProblem, Vec, PetscBool, PetscReal *);
+
+/* A gathered copy of a state on every rank, with the derived fields. Node arrays have
+   n + 1 entries; cell arrays (midpoint quantities, as the energy uses them) have n. */
+typedef struct {
+  PetscInt        n;
+  PetscReal      *r, *phi, *psi, *zeta; /* nodes */
+  PetscReal      *r_mid;                /* cells */
+  NMDensityTerms *terms;                /* cells */
+  PetscReal       apex_height, psi_center, psi_edge, phi_core, max_abs_phi;
+  PetscReal       core_energy;
+} NMProfile;
+
+PETSC_EXTERN PetscErrorCode NMProfileCompute(NMProblem, Vec, NMProfile *);
+PETSC_EXTERN PetscErrorCode NMProfileDestroy(NMProfile *);
+
+#endif

@@ -1,0 +1,108 @@
+/* Saddles: the lowest Hessian eigenvalue of each converged state (the saddle check),
+   and the escapes from a saddle along its unstable mode. */
+#include "nemamorph/private/solveimpl.h"
+
+/* The lowest Hessian eigenvalue of a converged state and its mode (caller destroys it). */
+PetscErrorCode NMClassify(NMSolver solver, NMProblem prob, NMMinimum *m, Vec *mode)
+{
+  NMStabilityOptions opt = solver->stability;
+  NMSpectrum         spec;
+
+  PetscFunctionBeginUser;
+  opt.nev = 1;
+  PetscCall(NMSpectrumCompute(prob, m->X, &opt, &spec));
+  m->lambda_min = spec.lambda_min;
+  m->stable     = (PetscBool)(spec.verdict != NM_UNSTABLE);
+  *mode         = NULL;
+  if (spec.nconv > 0) {
+    PetscCall(VecDuplicate(spec.modes[0], mode));
+    PetscCall(VecCopy(spec.modes[0], *mode));
+  }
+  /* a spectrum that did not converge proves nothing: the state stays a minimum
+     candidate, but its label says so (lambda_min is NaN, null in JSON) */
+  if (spec.verdict == NM_UNKNOWN) PetscCall(PetscStrlcat(m->state, " (stability unknown)", sizeof(m->state)));
+  PetscCall(NMSpectrumDestroy(&spec));
+  if (!m->stable) PetscCall(PetscStrlcat(m->state, " (saddle)", sizeof(m->state)));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Step from a saddle along its unstable mode (scaled to NM_ESCAPE_STEP rad in max norm),
+   both ways, and minimize again; new stable states join the minima, new saddles the saddles. */
+#define NM_ESCAPE_STEP 0.05
+
+/*
+  NMSaddleEscapeStart - the start X0 one step of NM_ESCAPE_STEP rad (max norm) from the
+  saddle X along its unstable mode, forward (sign 1) or backward (-1); *ok is false
+  (X0 untouched) when the mode is zero. Used by solve's escapes and the sweep's track mode.
+*/
+PetscErrorCode NMSaddleEscapeStart(Vec X, Vec mode, PetscInt sign, Vec X0, PetscBool *ok)
+{
+  PetscReal vmax;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecNorm(mode, NORM_INFINITY, &vmax));
+  *ok = (PetscBool)(vmax > 0.0);
+  if (*ok) PetscCall(VecWAXPY(X0, sign * NM_ESCAPE_STEP / vmax, mode, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode escape_saddle(NMSolver solver, NMProblem prob, const NMMinimum *saddle, Vec mode, NMSolveResult *res)
+{
+  PetscFunctionBeginUser;
+  for (PetscInt sign = 1; sign >= -1; sign -= 2) {
+    NMMinimum m;
+    Vec       next_mode;
+    PetscBool kept, ok;
+
+    PetscCall(PetscMemzero(&m, sizeof(m)));
+    PetscCall(PetscSNPrintf(m.start, sizeof(m.start), "escape%c from %s", sign > 0 ? '+' : '-', saddle->start));
+    PetscCall(VecDuplicate(saddle->X, &m.X));
+    PetscCall(NMSaddleEscapeStart(saddle->X, mode, sign, m.X, &ok));
+    if (!ok) {
+      PetscCall(VecDestroy(&m.X));
+      break;
+    }
+    PetscCall(NMReflectIntoBounds(prob, m.X));
+    PetscCall(NMMinimize(solver, prob, &m));
+    if (!m.converged) {
+      res->failed[res->nfailed++] = m;
+      continue;
+    }
+    PetscCall(NMClassify(solver, prob, &m, &next_mode));
+    PetscCall(VecDestroy(&next_mode));
+    if (m.stable) PetscCall(NMKeepDistinct(res->minima, &res->nminima, &m, &kept));
+    else PetscCall(NMKeepDistinct(res->saddles, &res->nsaddles, &m, &kept));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Classify every distinct converged state; saddles leave the minima, and (with
+   escape) each of the first saddles is left along its unstable mode once. */
+PetscErrorCode NMSeparateSaddles(NMSolver solver, NMProblem prob, NMSolveResult *res)
+{
+  PetscInt kept = 0, nfirst;
+  Vec     *modes;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(res->nminima, &modes));
+  for (PetscInt k = 0; k < res->nminima; k++) {
+    NMMinimum *m = &res->minima[k];
+    Vec        mode;
+    PetscCall(NMClassify(solver, prob, m, &mode));
+    if (m->stable) {
+      res->minima[kept++] = *m;
+      PetscCall(VecDestroy(&mode));
+    } else {
+      modes[res->nsaddles]          = mode;
+      res->saddles[res->nsaddles++] = *m;
+    }
+  }
+  res->nminima = kept;
+  nfirst       = res->nsaddles;
+  for (PetscInt k = 0; k < nfirst; k++) {
+    if (solver->opt.escape && modes[k]) PetscCall(escape_saddle(solver, prob, &res->saddles[k], modes[k], res));
+    PetscCall(VecDestroy(&modes[k]));
+  }
+  PetscCall(PetscFree(modes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

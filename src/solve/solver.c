@@ -1,0 +1,128 @@
+/* NMSolver: the options of a solve, of its starts and of its saddle check, read once
+   (NMSolverSetFromOptions), and the TAO solvers it owns (tao_setup.c). */
+#include "nemamorph/private/solveimpl.h"
+
+/*
+  NMSolverCreate - a solver with the default options (NMSolverSetFromOptions() reads
+  the options database).
+
+  Collective.
+
+  Input:
+. comm - the communicator of its options and messages (the problems it solves carry their own)
+
+  Output:
+. solver - the solver
+*/
+PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
+{
+  NMSolver s;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
+  PetscCall(PetscNew(&s));
+  s->comm       = comm;
+  s->bound_id   = -1;
+  s->opt.polish = s->opt.check = s->opt.escape = s->opt.reduce = s->opt.reuse = PETSC_TRUE;
+  s->opt.levels                                                               = 0;
+  /* the defaults of NMStartOptionsFromOptions() and NMStabilityOptionsFromOptions() */
+  s->starts.nshapes = 5;
+  s->starts.nphases = 3;
+  for (PetscInt k = 0; k < 5; k++) s->starts.shapes[k] = (NMStartShape)k;
+  s->starts.phases[0]       = 0.0;
+  s->starts.phases[1]       = 0.8;
+  s->starts.phases[2]       = 1.5;
+  s->starts.amplitude       = 1.0;
+  s->stability.nev          = 6;
+  s->stability.marginal_tol = 1e-8;
+  s->stability.decouple_tol = 1e-12;
+  s->stability.shape_only   = PETSC_FALSE;
+  *solver                   = s;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode read_solve_options(MPI_Comm comm, NMSolveOptions *opt)
+{
+  PetscFunctionBeginUser;
+  opt->polish = opt->check = opt->escape = opt->reduce = opt->reuse = PETSC_TRUE;
+  opt->levels                                                       = 0;
+  PetscOptionsBegin(comm, NULL, "nemamorph solve", "");
+  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", opt->polish, &opt->polish, NULL));
+  PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", opt->check, &opt->check, NULL));
+  PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", opt->escape, &opt->escape, NULL));
+  PetscCall(PetscOptionsBool("-solve_reduce_phase", "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)", "", opt->reduce, &opt->reduce, NULL));
+  PetscCall(PetscOptionsInt("-grid_sequence", "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)", "", opt->levels, &opt->levels, NULL));
+  PetscCall(PetscOptionsBool("-solve_reuse_tao", "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start", "", opt->reuse, &opt->reuse, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolverSetFromOptions - read, once, the options of the starts (-starts,
+  -start_phases, -start_amplitude), of the solve (-solve_*, -grid_sequence) and of
+  the saddle check (-stability_*); with -help they are listed.
+
+  Collective.
+*/
+PetscErrorCode NMSolverSetFromOptions(NMSolver solver)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMStartOptionsFromOptions(solver->comm, &solver->starts));
+  PetscCall(read_solve_options(solver->comm, &solver->opt));
+  PetscCall(NMStabilityOptionsFromOptions(solver->comm, &solver->stability));
+  solver->setfromoptions_called = PETSC_TRUE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The levels of -grid_sequence must fit the finest grid of the solve. */
+PetscErrorCode NMSolverCheckGridSequence(NMSolver solver, NMProblem prob)
+{
+  const PetscInt  levels = solver->opt.levels;
+  const NMParams *params;
+  MPI_Comm        comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCheck(levels >= 0, comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence: the number of coarser levels must be >= 0 (got %" PetscInt_FMT ")", levels);
+  PetscCheck(levels < 30 && params->n % ((PetscInt)1 << levels) == 0 && params->n >> levels >= 4, comm, PETSC_ERR_USER_INPUT,
+             "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " with at least 4 cells on the coarsest grid", levels, params->n, levels);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolverSetUp - prepare the solver for prob: check -grid_sequence against its grid
+  and create the TAO objects of both roles (reading their options, so that with -help
+  they are listed and a bad one stops the run before any work).
+
+  Collective.
+*/
+PetscErrorCode NMSolverSetUp(NMSolver solver, NMProblem prob)
+{
+  NMTaoSolver *s;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMSolverBind(solver, prob));
+  PetscCall(NMSolverCheckGridSequence(solver, prob));
+  PetscCall(NMTaoSolverGet(solver, prob, NM_ROLE_PRIMARY, &s));
+  PetscCall(NMTaoSolverGet(solver, prob, NM_ROLE_POLISH, &s));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMSolverGetStabilityOptions - the -stability_* options the solver read. Not collective. */
+PetscErrorCode NMSolverGetStabilityOptions(NMSolver solver, NMStabilityOptions *opt)
+{
+  PetscFunctionBeginUser;
+  *opt = solver->stability;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMSolverDestroy - free the solver and its TAO objects. Collective. */
+PetscErrorCode NMSolverDestroy(NMSolver *solver)
+{
+  PetscFunctionBeginUser;
+  if (!*solver) PetscFunctionReturn(PETSC_SUCCESS);
+  for (PetscInt k = 0; k < (*solver)->ntao; k++) PetscCall(NMTaoSolverDestroy(&(*solver)->tao[k]));
+  PetscCall(PetscFree(*solver));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
