@@ -44,6 +44,10 @@ add_test(NAME discrete COMMAND test_discrete)
 
 set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 120)
 
+# The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).
+add_test(NAME layers COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS "unit" TIMEOUT 60)
+
 add_test(NAME reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_reference.py ${NM_EXE})
 set_tests_properties(reference PROPERTIES LABELS "reference" TIMEOUT 300)
 

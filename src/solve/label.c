@@ -1,7 +1,7 @@
 /* State labels in the paper's vocabulary, from documented rules (docs/model.md,
    "State labels"): a shape word from the tangent-angle profile and a director word
    from the phase at the edge and at the centre. */
-#include "nemamorph.h"
+#include "nemamorph/solve.h"
 
 /* Thresholds of the rules; radians for angles. */
 #define NM_LABEL_FLAT_PHI 1e-3          /* max |phi| below this: flat */
