@@ -72,6 +72,13 @@ set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME crash_safety COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_crash_safety.py ${NM_EXE})
 set_tests_properties(crash_safety PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
 
+# NMInitializePackage: the SLEPc check, registration, a second initialize/finalize cycle.
+add_executable(test_package test_package.c)
+target_include_directories(test_package PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_package PRIVATE nemamorph)
+add_test(NAME package COMMAND test_package)
+set_tests_properties(package PROPERTIES LABELS "unit" TIMEOUT 60)
+
 add_executable(test_label test_label.c)
 target_include_directories(test_label PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_label PRIVATE nemamorph)

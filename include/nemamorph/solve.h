@@ -43,6 +43,7 @@ PETSC_EXTERN PetscErrorCode NMSolverSetFromOptions(NMSolver);
 PETSC_EXTERN PetscErrorCode NMSolverSetUp(NMSolver, NMProblem);
 PETSC_EXTERN PetscErrorCode NMSolverSolve(NMSolver, NMProblem, NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolverSolveFromState(NMSolver, NMProblem, Vec, const char *, NMMinimum *);
+PETSC_EXTERN PetscErrorCode NMSolverView(NMSolver, PetscViewer);
 PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);

@@ -25,14 +25,8 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
   s->bound_id   = -1;
   s->opt.polish = s->opt.check = s->opt.escape = s->opt.reduce = s->opt.reuse = PETSC_TRUE;
   s->opt.levels                                                               = 0;
-  /* the defaults of NMStartOptionsFromOptions() and NMStabilityOptionsFromOptions() */
-  s->starts.nshapes = 5;
-  s->starts.nphases = 3;
-  for (PetscInt k = 0; k < 5; k++) s->starts.shapes[k] = (NMStartShape)k;
-  s->starts.phases[0]       = 0.0;
-  s->starts.phases[1]       = 0.8;
-  s->starts.phases[2]       = 1.5;
-  s->starts.amplitude       = 1.0;
+  PetscCall(NMStartOptionsSetDefaults(&s->starts));
+  /* the defaults of NMStabilityOptionsFromOptions() */
   s->stability.nev          = 6;
   s->stability.marginal_tol = 1e-8;
   s->stability.decouple_tol = 1e-12;
@@ -41,11 +35,10 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The -solve_* options and -grid_sequence; the defaults are opt's values (NMSolverCreate). */
 static PetscErrorCode read_solve_options(MPI_Comm comm, NMSolveOptions *opt)
 {
   PetscFunctionBeginUser;
-  opt->polish = opt->check = opt->escape = opt->reduce = opt->reuse = PETSC_TRUE;
-  opt->levels                                                       = 0;
   PetscOptionsBegin(comm, NULL, "nemamorph solve", "");
   PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", opt->polish, &opt->polish, NULL));
   PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", opt->check, &opt->check, NULL));
@@ -70,7 +63,6 @@ PetscErrorCode NMSolverSetFromOptions(NMSolver solver)
   PetscCall(NMStartOptionsFromOptions(solver->comm, &solver->starts));
   PetscCall(read_solve_options(solver->comm, &solver->opt));
   PetscCall(NMStabilityOptionsFromOptions(solver->comm, &solver->stability));
-  solver->setfromoptions_called = PETSC_TRUE;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -106,6 +98,24 @@ PetscErrorCode NMSolverSetUp(NMSolver solver, NMProblem prob)
   PetscCall(NMSolverCheckGridSequence(solver, prob));
   PetscCall(NMTaoSolverGet(solver, prob, NM_ROLE_PRIMARY, &s));
   PetscCall(NMTaoSolverGet(solver, prob, NM_ROLE_POLISH, &s));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSolverView - print the solver's options: solve, starts, saddle check.
+
+  Collective on the viewer.
+*/
+PetscErrorCode NMSolverView(NMSolver solver, PetscViewer viewer)
+{
+  const NMSolveOptions *o = &solver->opt;
+
+  PetscFunctionBeginUser;
+  if (!viewer) viewer = PETSC_VIEWER_STDOUT_(solver->comm);
+  PetscCall(PetscViewerASCIIPrintf(viewer, "NMSolver: polish %s, saddle check %s, escapes %s, reduced phase %s, reuse TAO %s, grid sequence %" PetscInt_FMT "\n", PetscBools[o->polish], PetscBools[o->check], PetscBools[o->escape],
+                                   PetscBools[o->reduce], PetscBools[o->reuse], o->levels));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  starts: %" PetscInt_FMT " profiles x %" PetscInt_FMT " phases, amplitude %g; saddle check marginal tolerance %g\n", solver->starts.nshapes, solver->starts.nphases, (double)solver->starts.amplitude,
+                                   (double)solver->stability.marginal_tol));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

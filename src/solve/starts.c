@@ -58,28 +58,49 @@ PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* NMStartOptionsSetDefaults - every profile, the phases 0, 0.8, 1.5, amplitude 1. */
+PetscErrorCode NMStartOptionsSetDefaults(NMStartOptions *opt)
+{
+  static const NMStartShape shapes[] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
+  static const PetscReal    phases[] = {0.0, 0.8, 1.5};
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(opt, sizeof(*opt)));
+  opt->nshapes   = (PetscInt)(sizeof(shapes) / sizeof(shapes[0]));
+  opt->nphases   = (PetscInt)(sizeof(phases) / sizeof(phases[0]));
+  opt->amplitude = 1.0;
+  PetscCall(PetscArraycpy(opt->shapes, shapes, opt->nshapes));
+  PetscCall(PetscArraycpy(opt->phases, phases, opt->nphases));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMStartOptionsFromOptions - the start options of a multi-start solve: -starts,
-  -start_phases and -start_amplitude.
+  -start_phases and -start_amplitude (defaults: NMStartOptionsSetDefaults()).
 */
 PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
 {
-  NMStartShape shapes[16] = {NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED};
-  PetscReal    phases[16] = {0.0, 0.8, 1.5}, amplitude = 1.0;
-  PetscInt     nshapes = 16, nphases = 16;
-  PetscBool    set_shapes, set_phases;
+  NMStartOptions def;
+  NMStartShape   shapes[16];
+  PetscReal      phases[16], amplitude;
+  PetscInt       nshapes = 16, nphases = 16;
+  PetscBool      set_shapes, set_phases;
 
   static const char *const numbers[] = {"-start_amplitude", NULL};
 
   PetscFunctionBeginUser;
+  PetscCall(NMStartOptionsSetDefaults(&def));
+  PetscCall(PetscArraycpy(shapes, def.shapes, 16));
+  PetscCall(PetscArraycpy(phases, def.phases, 16));
+  amplitude = def.amplitude;
   PetscCall(NMOptionsCheckNumbers(comm, numbers, PETSC_FALSE));
   PetscOptionsBegin(comm, NULL, "nemamorph multi-start", "");
   PetscCall(PetscOptionsEnumArray("-starts", "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted", "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
   PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
   PetscCall(PetscOptionsReal("-start_amplitude", "Tangent-angle amplitude of the non-flat starts (radians)", "", amplitude, &amplitude, NULL));
   PetscOptionsEnd();
-  if (!set_shapes) nshapes = 5;
-  if (!set_phases) nphases = 3;
+  if (!set_shapes) nshapes = def.nshapes;
+  if (!set_phases) nphases = def.nphases;
   PetscCheck(nshapes > 0, comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
   PetscCheck(nphases > 0, comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
   PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);

@@ -23,6 +23,7 @@ typedef struct {
   PetscInt     nshapes, nphases;
 } NMStartOptions;
 
+PETSC_INTERN PetscErrorCode NMStartOptionsSetDefaults(NMStartOptions *);
 PETSC_INTERN PetscErrorCode NMStartOptionsFromOptions(MPI_Comm, NMStartOptions *);
 PETSC_INTERN PetscErrorCode NMStartListCreate(const NMStartOptions *, const NMParams *, NMStart **, PetscInt *);
 PETSC_INTERN PetscErrorCode NMStartFill(NMProblem, const NMStart *, Vec);
@@ -56,7 +57,6 @@ typedef struct _n_NMTaoSolver {
 
 struct _n_NMSolver {
   MPI_Comm           comm;
-  PetscBool          setfromoptions_called;
   NMSolveOptions     opt;
   NMStartOptions     starts;
   NMStabilityOptions stability; /* of the saddle check (nev 1) */
