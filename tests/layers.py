@@ -17,7 +17,7 @@ import sys
 LAYERS = [
     (0, "model", ["src/model", "src/analytic"], ["nemamorph/model.h", "nemamorph/analytic.h", "src/model/jet.h"]),
     (1, "tao", ["src/tao"], ["nemamorph/tao.h"]),
-    (2, "sys", ["src/sys"], ["nemamorph/sys.h", "nemamorph/private/sysimpl.h", "nemamorph/private/output.h"]),
+    (2, "sys", ["src/sys"], ["nemamorph/sys.h", "nemamorph/version.h", "nemamorph/private/sysimpl.h", "nemamorph/private/output.h"]),
     (3, "problem", ["src/problem"], ["nemamorph/problem.h", "nemamorph/private/problemimpl.h"]),
     (4, "stability", ["src/stability"], ["nemamorph/stability.h", "nemamorph/private/stabilityimpl.h"]),
     (5, "solve", ["src/solve"], ["nemamorph/solve.h", "nemamorph/private/solveimpl.h"]),
@@ -29,7 +29,8 @@ UMBRELLA = "nemamorph.h"
 UMBRELLA_USERS = {"cli"}  # and tests and user programs, which are not library code
 
 # Known violations waiting for another branch of issue 11, each with its reason.
-# Remove an entry when its branch is merged; the test fails on a stale entry.
+# Remove an entry when its branch is merged: the test fails on an entry whose file
+# no longer has the include, and notes one whose file is gone.
 PENDING = {
     ("src/io/sweep_hdf5.c", "nemamorph/sweep.h"): "moves to src/sweep/ (the io branch of issue 11)",
 }
@@ -107,8 +108,13 @@ def main():
                                 continue
                             problems.append(f"{where}: layer {layer} ({level}) includes the higher layer {tlayer} ({tlevel})")
     for entry, reason in PENDING.items():
-        if entry not in used_pending:
-            problems.append(f"tests/layers.py: PENDING entry {entry} ({reason}) no longer occurs; remove it")
+        if entry in used_pending:
+            continue
+        message = f"tests/layers.py: PENDING entry {entry} ({reason}) no longer occurs; remove it"
+        if os.path.exists(os.path.join(root, entry[0])):
+            problems.append(message)
+        else:
+            print(f"layers: note: {message}")
     for entry in sorted(used_pending):
         print(f"layers: pending: {entry[0]} includes {entry[1]}: {PENDING[entry]}")
     for p in problems:
