@@ -44,6 +44,10 @@ add_test(NAME discrete COMMAND test_discrete)
 
 set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 120)
 
+# The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).
+add_test(NAME layers COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS "unit" TIMEOUT 60)
+
 add_test(NAME reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_reference.py ${NM_EXE})
 set_tests_properties(reference PROPERTIES LABELS "reference" TIMEOUT 300)
 
@@ -67,6 +71,13 @@ set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)
 
 add_test(NAME crash_safety COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_crash_safety.py ${NM_EXE})
 set_tests_properties(crash_safety PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
+
+# NMInitializePackage: the SLEPc check, registration, a second initialize/finalize cycle.
+add_executable(test_package test_package.c)
+target_include_directories(test_package PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_package PRIVATE nemamorph)
+add_test(NAME package COMMAND test_package)
+set_tests_properties(package PROPERTIES LABELS "unit" TIMEOUT 60)
 
 add_executable(test_label test_label.c)
 target_include_directories(test_label PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

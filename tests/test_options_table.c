@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 
 static void print_option(const NMOptionInfo *o)
 {

@@ -4,7 +4,8 @@
    (3) the Sylvester count agrees with the eigenvalues found. */
 #include <slepcsys.h>
 
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA and Hessian matrix */
+#include "nemamorph/private/stabilityimpl.h"
 #include "nm_test.h"
 #include <petscblaslapack.h>
 
@@ -173,8 +174,6 @@ static PetscErrorCode sylvester_count(void)
 int main(int argc, char **argv)
 {
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMStabilityInitialize());
   PetscCall(hessian_vs_gradient_differences());
   PetscCall(eigenvalue_convergence());
   PetscCall(sylvester_count());

@@ -4,7 +4,7 @@
 #ifndef NEMAMORPH_STABILITY_H
 #define NEMAMORPH_STABILITY_H
 
-#include "nemamorph.h"
+#include "nemamorph/problem.h"
 
 typedef enum { NM_BLOCK_SHAPE, NM_BLOCK_DIRECTOR, NM_BLOCK_MIXED } NMBlock;
 PETSC_EXTERN const char *const NMBlocks[];
@@ -50,7 +50,5 @@ PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, c
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);
-PETSC_EXTERN PetscErrorCode NMFlatState(NMProblem, PetscReal, Vec);
-PETSC_EXTERN PetscErrorCode NMStabilityInitialize(void);
 
 #endif

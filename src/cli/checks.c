@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 
 #include "commands.h"
-#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 
 /* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
 #define NM_MAX_VALUE_LEN (PETSC_MAX_PATH_LEN - 1)

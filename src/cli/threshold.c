@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 
 #define NM_MAX_RADII 32
 

@@ -175,23 +175,27 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
 */
 PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const char *path)
 {
-  PetscViewer  viewer = NULL;
-  PetscMPIInt  rank;
-  NMAtomicFile af;
+  PetscViewer     viewer = NULL;
+  PetscMPIInt     rank;
+  NMAtomicFile    af;
+  const NMParams *params;
+  MPI_Comm        comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(NMAtomicFileBegin(path, &af));
   if (rank == 0) {
     PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
     PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, &prob->params, res->tao_type));
+    PetscCall(write_parameters(viewer, params, res->tao_type));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   }
   PetscCall(write_states(prob, res, viewer, rank));
-  PetscCall(finish_file(prob->comm, &viewer, &af));
+  PetscCall(finish_file(comm, &viewer, &af));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -203,20 +207,24 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
 */
 PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
 {
-  PetscViewer  viewer = NULL;
-  PetscMPIInt  rank;
-  NMAtomicFile af;
-  NMProfile    prof;
+  PetscViewer     viewer = NULL;
+  PetscMPIInt     rank;
+  NMAtomicFile    af;
+  NMProfile       prof;
+  const NMParams *params;
+  MPI_Comm        comm;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(prob->comm, &rank));
+  PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(NMAtomicFileBegin(path, &af));
   PetscCall(NMProfileCompute(prob, X, &prof));
   if (rank == 0) {
     PetscReal *blocks;
     PetscInt   nconv = spec->nconv;
     PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, &prob->params, "none"));
+    PetscCall(write_parameters(viewer, params, "none"));
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
     PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
     PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof.r, prof.n + 1, 1));
@@ -256,6 +264,6 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
     PetscCall(NMProfileDestroy(&mode));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCall(finish_file(prob->comm, &viewer, &af));
+  PetscCall(finish_file(comm, &viewer, &af));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -4,7 +4,7 @@
 #include <stddef.h>
 #include <stdlib.h>
 
-#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 
 /* The table reaches the moduli (double) and the other reals (PetscReal) alike. */
 _Static_assert(sizeof(PetscReal) == sizeof(double), "nemamorph is built with PetscReal double");

@@ -2,7 +2,7 @@
    varies: a bracketing root finder (Brent) on lambda_shape(p), and the SI eq:43
    prediction beside it. */
 #include "nemamorph/analytic.h"
-#include "nemamorph/private/stability.h"
+#include "nemamorph/private/stabilityimpl.h"
 
 /*
   NMFlatShapeEigenvalue - the lowest eigenvalue of the shape block of the Hessian at the
@@ -15,10 +15,12 @@ PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal
   NMProblem          prob;
   NMSpectrum         spec;
   Vec                X;
+  DM                 da;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemCreate(comm, p, &prob));
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &X));
   PetscCall(NMFlatState(prob, p->phase, X));
   PetscCall(NMSpectrumCompute(prob, X, &opt, &spec));
   PetscCheck(spec.decoupled, comm, PETSC_ERR_PLIB, "The flat state's Hessian couples shape and director (norm %g): the reflection symmetry is broken", (double)spec.coupling_norm);
@@ -58,6 +60,7 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
   PetscReal a = range[0], b = range[1], fa, fb, c, fc, d, e;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
   *critical = NAN;
   *status   = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
   PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));

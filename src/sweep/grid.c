@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 #include "nemamorph/sweep.h"
 
 const char *const NMSweepSpaces[]     = {"line", "ratio", "simplex", "triangle", "NMSweepSpace", "NM_SWEEP_", NULL};

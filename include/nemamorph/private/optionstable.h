@@ -4,7 +4,9 @@
 #ifndef NEMAMORPH_PRIVATE_OPTIONSTABLE_H
 #define NEMAMORPH_PRIVATE_OPTIONSTABLE_H
 
-#include "nemamorph.h"
+#include <petscsys.h>
+
+#include "nemamorph/private/output.h"
 
 /* What an option takes: nothing (a PetscBool flag), a real, an integer, one of a list
    of names, or a string (a path, a comma-separated list). */
@@ -34,19 +36,5 @@ typedef struct {
 PETSC_EXTERN PetscErrorCode NMOptionsTableGet(PetscInt *, const NMOptionInfo **);
 /* Its numbers whose names start with a prefix must parse (PETSc's, or nemamorph's). Collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm, const char *, PetscBool);
-
-/* The scene-parameter table (src/problem/params.c): */
-/* its k-th option (NULL past the last one). Not collective. */
-PETSC_EXTERN PetscErrorCode NMParamsOptionGet(PetscInt, const NMOptionInfo **);
-/* its NMParamName, or -1 when the option is not a real parameter (-grid, -n, -bc_*, ...) */
-PETSC_EXTERN PetscErrorCode NMParamsOptionParam(PetscInt, PetscInt *);
-/* PetscOptionsEnum() over the parameters (with threshold, only those a threshold search varies) */
-PETSC_EXTERN PetscErrorCode NMParamsOptionsEnum(PetscOptionItems *, const char *, const char *, PetscBool threshold, NMParamName *, PetscBool *);
-/* the parameter of a name (with threshold, only one a threshold search varies) */
-PETSC_EXTERN PetscErrorCode NMParamsFind(const char *, PetscBool threshold, NMParamName *, PetscBool *);
-/* the ends of a sweep's interval must be admissible values of the parameter (range[1] just above pi/2 becomes pi/2) */
-PETSC_EXTERN PetscErrorCode NMParamsCheckInterval(MPI_Comm, const char *, NMParamName, PetscReal[2]);
-/* a parameter can vary only when the scene's boundary conditions give it a meaning */
-PETSC_EXTERN PetscErrorCode NMParamsCheckApplies(MPI_Comm, const char *, NMParamName, const NMParams *);
 
 #endif
