@@ -17,7 +17,6 @@ static const char help[] = "Prints the lowest Hessian eigenvalues of the flat st
 #include <slepcsys.h>
 
 #include <nemamorph.h>
-#include <nemamorph/stability.h>
 
 int main(int argc, char **argv)
 {
@@ -25,12 +24,10 @@ int main(int argc, char **argv)
   NMStabilityOptions sopt;
   NMProblem          prob;
   NMSpectrum         spec;
+  DM                 da;
   Vec                X;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMRegisterTaoTypes());
-  PetscCall(NMStabilityInitialize());
 
   /* The scene; PETSC_TRUE: -phase names the flat state's phase even when psi is a field */
   PetscCall(NMParamsSetDefaults(&params));
@@ -39,7 +36,8 @@ int main(int argc, char **argv)
   PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &params, &prob));
 
   /* The flat state and its spectrum */
-  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(NMProblemGetDM(prob, &da)); /* the DMDA of the nodal fields (phi, psi) */
+  PetscCall(DMCreateGlobalVector(da, &X));
   PetscCall(NMFlatState(prob, params.phase, X));
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
   for (PetscInt k = 0; k < spec.nconv; k++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "eigenvalue %" PetscInt_FMT ": %.12e (%s)\n", k, (double)spec.eigenvalues[k], NMBlocks[spec.blocks[k]]));

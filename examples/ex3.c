@@ -1,5 +1,5 @@
 static const char help[] = "Scans one parameter of a scene, solving at every value, and writes the answers to HDF5.\n"
-                           "  -scan_param k1|k2|k3|kB|sigma|phase|core_radius  -scan_range a,b  -scan_points N\n"
+                           "  -scan_param k1|k2|k3|kB|sigma|phase|phase_edge|core_radius|slope  -scan_range a,b  -scan_points N\n"
                            "  -scan_output FILE (default scan.h5); every scene, start and -tao_* option applies.\n\n";
 
 /*
@@ -9,7 +9,8 @@ static const char help[] = "Scans one parameter of a scene, solving at every val
   PETSc's HDF5 viewer (h5dump FILE or h5py read them back).
 
   Shows: changing a scene parameter (NMParamsSetValue, NMParamsValidate), one problem per
-  scene, collecting results in PETSc vectors and writing them with VecView.
+  scene and one solver for all of them, collecting results in PETSc vectors and writing
+  them with VecView.
 
   Run:
     ./ex3 -options_file options/fig2c.opts -n 50 -scan_param k1 -scan_range 0.3,0.6 -scan_points 4
@@ -18,7 +19,6 @@ static const char help[] = "Scans one parameter of a scene, solving at every val
 #include <slepcsys.h>
 
 #include <nemamorph.h>
-#include <nemamorph/stability.h>
 
 int main(int argc, char **argv)
 {
@@ -31,13 +31,13 @@ int main(int argc, char **argv)
   Vec                      out[3]; /* per scan point: the value, the lowest energy, its apex height */
   PetscViewer              viewer;
   PetscBool                set_range;
+  NMSolver                 solver;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
-  PetscCall(NMRegisterLogEvents());
-  PetscCall(NMRegisterTaoTypes());
-  PetscCall(NMStabilityInitialize());
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(PETSC_COMM_WORLD, &params));
+  PetscCall(NMSolverCreate(PETSC_COMM_WORLD, &solver));
+  PetscCall(NMSolverSetFromOptions(solver));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Example 3: the scan", "");
   PetscCall(PetscOptionsEnum("-scan_param", "Parameter to scan", "", NMParamNames, (PetscEnum)which, (PetscEnum *)&which, NULL));
   PetscCall(PetscOptionsRealArray("-scan_range", "First and last value", "", range, &nrange, &set_range));
@@ -56,9 +56,9 @@ int main(int argc, char **argv)
     NMSolveResult   res;
 
     PetscCall(NMParamsSetValue(&params, which, v));
-    PetscCall(NMParamsValidate(&params));
+    PetscCall(NMParamsValidate(PETSC_COMM_WORLD, &params));
     PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &params, &prob));
-    PetscCall(NMSolveMultiStart(prob, &res));
+    PetscCall(NMSolverSolve(solver, prob, &res));
     PetscCheck(res.nminima > 0, PETSC_COMM_WORLD, PETSC_ERR_NOT_CONVERGED, "No start converged to a minimum at %s = %g", NMParamNames[which], (double)v);
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s = %.6f: energy %.12e, %s\n", NMParamNames[which], (double)v, (double)res.minima[0].energy, res.minima[0].state));
     /* every rank sets the same entries (the result is the same on every rank) */
@@ -77,6 +77,7 @@ int main(int argc, char **argv)
     PetscCall(VecDestroy(&out[j]));
   }
   PetscCall(PetscViewerDestroy(&viewer));
+  PetscCall(NMSolverDestroy(&solver));
   PetscCall(SlepcFinalize());
   return 0;
 }

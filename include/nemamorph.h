@@ -6,6 +6,7 @@
 #define NEMAMORPH_H
 
 #include "nemamorph/analytic.h"
+#include "nemamorph/io.h"
 #include "nemamorph/model.h"
 #include "nemamorph/problem.h"
 #include "nemamorph/solve.h"
