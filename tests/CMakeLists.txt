@@ -83,3 +83,6 @@ set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME solver_paths COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solver_paths.py ${NM_EXE})
 set_tests_properties(solver_paths PROPERTIES LABELS "solve" TIMEOUT 300)
 nm_sanitize_tests()
+
+# direct tests of issue 17 (tests/direct/CMakeLists.txt)
+add_subdirectory(direct)
