@@ -31,8 +31,6 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_LIST = os.path.join(HERE, "mutants.txt")
 
-# Labels the default suite of ctest runs are all of them; `reference` is slow but in the
-# default suite too. Tests named here are skipped (none by default).
 FIELDS = ["id", "file", "original", "replacement", "layer", "breaks"]
 
 
@@ -104,8 +102,18 @@ def copy_tree(source, scratch):
         if not os.path.exists(os.path.join(source, f)):
             continue  # deleted in the work tree
         dst = os.path.join(src, f)
+        with open(os.path.join(source, f), "rb") as fp:
+            data = fp.read()
+        if os.path.exists(dst):
+            with open(dst, "rb") as fp:
+                if fp.read() == data:
+                    continue  # unchanged: keep its time stamp, the build stays incremental
+        # new or different (e.g. a mutant left by an interrupted run of a kept scratch):
+        # written now, so it is newer than any object built from another content
         os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copy2(os.path.join(source, f), dst)
+        with open(dst, "wb") as fp:
+            fp.write(data)
+        shutil.copymode(os.path.join(source, f), dst)
     return src
 
 
@@ -114,17 +122,24 @@ def list_tests(build):
     return [m.group(1) for m in re.finditer(r"Test +#\d+: (\S+)", out)]
 
 
-def run_test(build, name, log):
-    """Run one ctest test (its TIMEOUT applies); True if it passed, and its wall time."""
-    t0 = time.time()
-    rc = sh(["ctest", "--test-dir", build, "-R", "^%s$" % re.escape(name), "--output-on-failure"], log=log)
-    return rc == 0, time.time() - t0
-
-
 def run_tests(build, order, jobs, log):
     """Run the tests in `order`, up to `jobs` at once; stop at the first failure.
     Returns (name of the failing test or None, {name: seconds})."""
     times, running, queue = {}, {}, list(order)
+    failed = None
+    try:
+        failed = _run_queue(build, queue, jobs, log, times, running)
+    finally:  # interrupted: no test left running
+        for q in running:
+            try:
+                os.killpg(q.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+    return failed, times
+
+
+def _run_queue(build, queue, jobs, log, times, running):
+    """Each test through `ctest -R ^name$`, so that its TIMEOUT applies."""
     failed = None
     while (queue and failed is None) or running:
         while queue and failed is None and len(running) < jobs:
@@ -151,7 +166,7 @@ def run_tests(build, order, jobs, log):
                         os.killpg(q.pid, signal.SIGTERM)
                     except ProcessLookupError:
                         pass
-    return failed, times
+    return failed
 
 
 def build(tree_build, jobs, log):
@@ -192,6 +207,14 @@ def main():
     log = os.path.join(scratch, "mutation.log")
     print("scratch %s (log %s)" % (scratch, log), flush=True)
     tree = copy_tree(args.source, scratch)
+    # files mutated since the kept build last matched the tree (an interrupted run):
+    # touched, so that the build recompiles them
+    touched = os.path.join(scratch, "mutated-files.txt")
+    if os.path.exists(touched):
+        with open(touched) as fp:
+            for f in filter(None, fp.read().split("\n")):
+                if os.path.exists(os.path.join(tree, f)):
+                    os.utime(os.path.join(tree, f))
     bdir = os.path.join(scratch, "build")
     t0 = time.time()
     if sh(["cmake", "-S", tree, "-B", bdir, "-DCMAKE_BUILD_TYPE=Release"], log=log) or not build(bdir, args.jobs, log):
@@ -214,6 +237,12 @@ def main():
             fp.writelines("%s %.2f\n" % kv for kv in times.items())
         print("baseline: %d tests pass in %.0f s; order: %s" % (len(tests), time.time() - t0, " ".join(order)), flush=True)
 
+    # SIGTERM/SIGHUP restore the mutated file too (the finally below), like Ctrl-C
+    def stop(signum, frame):
+        raise KeyboardInterrupt("signal %d" % signum)
+    signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGHUP, stop)
+
     killed = ran = 0
     summary = []
     for m in mutants:
@@ -225,6 +254,8 @@ def main():
             path = os.path.join(tree, m["file"])
             with open(path, encoding="utf-8") as fp:
                 original = fp.read()
+            with open(touched, "a") as fp:
+                fp.write(m["file"] + "\n")
             try:
                 with open(path, "w", encoding="utf-8") as fp:
                     fp.write(original.replace(m["original"], m["replacement"], 1))
@@ -247,6 +278,11 @@ def main():
         msg = "%-5s %-44s %s  [%s, %.0f s]" % (m["id"], line, m["file"], m["layer"], time.time() - t0)
         summary.append(msg)
         print(msg, flush=True)
+    if build(bdir, args.jobs, log):  # the kept build is the unmutated tree again
+        if os.path.exists(touched):
+            os.remove(touched)
+    else:
+        print("warning: the restored tree does not build (see %s)" % log)
     if not args.keep and not args.scratch:
         shutil.rmtree(scratch, ignore_errors=True)
     elif args.keep:

@@ -6,8 +6,8 @@
    random symmetric band matrices of the bandwidths nemamorph assembles (1 and 3), with
    unit and non-unit diagonal B, at shifts between the eigenvalues. The only library
    call is NMPencilCountBelow. */
-#include <petscmat.h>
 #include <petscblaslapack.h>
+#include <petscmat.h>
 
 #include "nemamorph/private/stability.h"
 #include "nm_test.h"
@@ -142,7 +142,7 @@ int main(int argc, char **argv)
   /* random symmetric band matrices, bandwidth 1 and 3 (nemamorph's 2 x 2 block
      tridiagonal Hessians), with positive diagonal B of spread 1e-2..1 */
   {
-    unsigned long long state = 12345;
+    unsigned long long state     = 12345;
     const PetscInt     widths[2] = {1, 3}, sizes[3] = {5, 12, 24};
     for (int w = 0; w < 2; w++)
       for (int s = 0; s < 3; s++) {
