@@ -6,11 +6,11 @@
    random symmetric band matrices of the bandwidths nemamorph assembles (1 and 3), with
    unit and non-unit diagonal B, at shifts between the eigenvalues. The only library
    call is NMPencilCountBelow. */
-#include <petscblaslapack.h>
 #include <petscmat.h>
 
 #include "nemamorph/private/stability.h"
 #include "nm_test.h"
+#include <petscblaslapack.h>
 
 #define NM_MAXN 24
 
