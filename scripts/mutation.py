@@ -34,12 +34,17 @@ DEFAULT_LIST = os.path.join(HERE, "mutants.txt")
 FIELDS = ["id", "file", "original", "replacement", "layer", "breaks"]
 
 
+TARGET = ["file", "original", "replacement"]
+
+
 def parse_mutants(path):
     """scripts/mutants.txt: blocks of `key: value` lines separated by blank lines, keys
     id, file, original, replacement, layer, breaks. Values are taken verbatim after
     `key: ` (so leading spaces of a snippet are kept after the one separating space);
     `\\n` in original/replacement stands for a newline. Lines starting with # are
-    comments."""
+    comments. A block may repeat the triple file, original, replacement: alternative
+    places of the same bug (e.g. before and after a restructure); the first whose
+    snippet occurs exactly once is mutated."""
     mutants, cur = [], {}
 
     def flush():
@@ -47,7 +52,11 @@ def parse_mutants(path):
             missing = [k for k in FIELDS if k not in cur]
             if missing:
                 sys.exit("%s: mutant %s lacks %s" % (path, cur.get("id", "?"), ", ".join(missing)))
-            mutants.append(dict(cur))
+            if len({len(cur[k]) for k in TARGET}) != 1:
+                sys.exit("%s: mutant %s: each file needs one original and one replacement" % (path, cur["id"]))
+            m = {k: cur[k] for k in FIELDS if k not in TARGET}
+            m["targets"] = [dict(zip(TARGET, t)) for t in zip(*(cur[k] for k in TARGET))]
+            mutants.append(m)
             cur.clear()
 
     with open(path, encoding="utf-8") as fp:
@@ -61,32 +70,44 @@ def parse_mutants(path):
             m = re.match(r"([a-z]+): ?(.*)$", line)
             if not m or m.group(1) not in FIELDS:
                 sys.exit("%s:%d: expected `key: value` with key one of %s" % (path, lineno, ", ".join(FIELDS)))
-            cur[m.group(1)] = m.group(2)
+            key, value = m.group(1), m.group(2)
+            if key in TARGET:
+                cur.setdefault(key, []).append(value.replace("\\n", "\n"))
+            elif key in cur:
+                sys.exit("%s:%d: %s given twice" % (path, lineno, key))
+            else:
+                cur[key] = value
     flush()
     ids = [m["id"] for m in mutants]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         sys.exit("%s: duplicate ids %s" % (path, ", ".join(dup)))
     for m in mutants:
-        m["original"] = m["original"].replace("\\n", "\n")
-        m["replacement"] = m["replacement"].replace("\\n", "\n")
-        if m["original"] == m["replacement"]:
+        if any(t["original"] == t["replacement"] for t in m["targets"]):
             sys.exit("%s: mutant %s changes nothing" % (path, m["id"]))
     return mutants
 
 
 def locate(tree, m):
-    """'ok', 'NOT FOUND' (file missing or snippet absent) or 'AMBIGUOUS'."""
-    path = os.path.join(tree, m["file"])
-    if not os.path.isfile(path):
-        return "NOT FOUND", "file %s does not exist" % m["file"]
-    with open(path, encoding="utf-8") as fp:
-        count = fp.read().count(m["original"])
-    if count == 0:
-        return "NOT FOUND", "original text not found in %s" % m["file"]
-    if count > 1:
-        return "AMBIGUOUS", "original text occurs %d times in %s" % (count, m["file"])
-    return "ok", ""
+    """(status, why, target): status 'ok' for the first target whose snippet occurs once
+    in its file, else 'NOT FOUND' (file missing or snippet absent everywhere) or
+    'AMBIGUOUS' (some snippet occurs several times, none once)."""
+    why, status = [], "NOT FOUND"
+    for t in m["targets"]:
+        path = os.path.join(tree, t["file"])
+        if not os.path.isfile(path):
+            why.append("file %s does not exist" % t["file"])
+            continue
+        with open(path, encoding="utf-8") as fp:
+            count = fp.read().count(t["original"])
+        if count == 1:
+            return "ok", "", t
+        if count == 0:
+            why.append("original text not found in %s" % t["file"])
+        else:
+            status = "AMBIGUOUS"
+            why.append("original text occurs %d times in %s" % (count, t["file"]))
+    return status, "; ".join(why), None
 
 
 def sh(argv, cwd=None, log=None, timeout=None):
@@ -196,8 +217,8 @@ def main():
 
     if args.list:
         for m in mutants:
-            status, why = locate(args.source, m)
-            print("%-5s %-28s %-10s %s%s" % (m["id"], m["file"], m["layer"], m["breaks"],
+            status, why, t = locate(args.source, m)
+            print("%-5s %-28s %-10s %s%s" % (m["id"], (t or m["targets"][0])["file"], m["layer"], m["breaks"],
                                              "" if status == "ok" else "   [%s: %s]" % (status, why)))
         print("%d mutants" % len(mutants))
         return 0
@@ -246,19 +267,19 @@ def main():
     killed = ran = 0
     summary = []
     for m in mutants:
-        status, why = locate(tree, m)
+        status, why, target = locate(tree, m)
         t0 = time.time()
         if status != "ok":
             line = "%s %s (%s)" % (status, why, m["breaks"])
         else:
-            path = os.path.join(tree, m["file"])
+            path = os.path.join(tree, target["file"])
             with open(path, encoding="utf-8") as fp:
                 original = fp.read()
             with open(touched, "a") as fp:
-                fp.write(m["file"] + "\n")
+                fp.write(target["file"] + "\n")
             try:
                 with open(path, "w", encoding="utf-8") as fp:
-                    fp.write(original.replace(m["original"], m["replacement"], 1))
+                    fp.write(original.replace(target["original"], target["replacement"], 1))
                 with open(log, "a") as fp:
                     fp.write("\n==== mutant %s: %s\n" % (m["id"], m["breaks"]))
                 if not build(bdir, args.jobs, log):
@@ -275,7 +296,7 @@ def main():
                 with open(path, "w", encoding="utf-8") as fp:
                     fp.write(original)
                 os.utime(path)  # newer than the mutated object: the next build recompiles it
-        msg = "%-5s %-44s %s  [%s, %.0f s]" % (m["id"], line, m["file"], m["layer"], time.time() - t0)
+        msg = "%-5s %-44s %s  [%s, %.0f s]" % (m["id"], line, (target or m["targets"][0])["file"], m["layer"], time.time() - t0)
         summary.append(msg)
         print(msg, flush=True)
     if build(bdir, args.jobs, log):  # the kept build is the unmutated tree again
