@@ -109,7 +109,7 @@ PETSC_EXTERN PetscErrorCode NMSweepAnalyticValues(const NMParams *, PetscBool de
    with continuation, on PETSC_COMM_SELF; `poll` (may be NULL) is called after every
    solve so that a caller can serve messages. records[] get count entries. */
 typedef PetscErrorCode (*NMSweepPoll)(void *ctx, PetscBool point_done);
-PETSC_EXTERN PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *, const NMSweepGrid *, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx);
+PETSC_EXTERN PetscErrorCode NMSweepSolveSegment(NMSolver, const NMSweepSpec *, const NMSweepGrid *, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx);
 PETSC_EXTERN PetscErrorCode NMSweepRecordReset(NMSweepRecord *);
 
 /* The journal: one JSON line per finished point (docs/sweep.md). */

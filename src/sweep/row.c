@@ -373,7 +373,9 @@ PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
 
 /*
   NMSweepSolveSegment - solve the points first .. first + count - 1 (consecutive
-  points of one row) on PETSC_COMM_SELF.
+  points of one row) on PETSC_COMM_SELF, with a solver on PETSC_COMM_SELF whose options
+  were read once (NMSolverSetFromOptions()); every point's problem is its own, the
+  solver rebinds its TAO objects to each.
 
   Forward, point by point: the multi-start (every point with -sweep_starts full; the
   first point, and any point whose forward continuation ends on no stable minimum,
@@ -383,16 +385,12 @@ PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
   every distinct one found is recorded. Nothing depends on the rank or on other
   segments, so the results are the same for any number of ranks.
 */
-PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx)
+PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx)
 {
   Point         *pts;
   const PetscInt size = 2 * (grid->params[first].n + 1);
-  NMSolver       solver;
 
   PetscFunctionBeginUser;
-  /* the solve options are read once per segment; every point's problem is on PETSC_COMM_SELF */
-  PetscCall(NMSolverCreate(PETSC_COMM_SELF, &solver));
-  PetscCall(NMSolverSetFromOptions(solver));
   for (PetscInt i = 1; i < count; i++) PetscCheck(grid->params[first + i].n == grid->params[first].n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Points of one row must have the same grid");
   PetscCall(PetscCalloc1(count, &pts));
   for (PetscInt i = 0; i < count; i++) {
@@ -452,6 +450,5 @@ PetscErrorCode NMSweepSolveSegment(const NMSweepSpec *spec, const NMSweepGrid *g
     PetscCall(PetscFree(pts[i].fallback.x));
   }
   PetscCall(PetscFree(pts));
-  PetscCall(NMSolverDestroy(&solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -115,7 +115,7 @@ static PetscErrorCode solve_row(NMSweepRunCtx *run, PetscInt row, NMSweepPoll po
 
   PetscFunctionBeginUser;
   PetscCall(PetscCalloc1(count, &recs));
-  PetscCall(NMSweepSolveSegment(run->spec, run->grid, first, count, recs, poll, run));
+  PetscCall(NMSweepSolveSegment(run->solver, run->spec, run->grid, first, count, recs, poll, run));
   char **lines;
   PetscCall(PetscMalloc1(count, &lines));
   for (PetscInt i = 0; i < count; i++) {

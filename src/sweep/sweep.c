@@ -39,8 +39,11 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   PetscCallMPI(MPI_Comm_dup(comm, &run.comm));
   PetscCallMPI(MPI_Comm_rank(comm, &run.rank));
   PetscCallMPI(MPI_Comm_size(comm, &run.size));
-  run.spec         = spec;
-  run.grid         = grid;
+  run.spec = spec;
+  run.grid = grid;
+  /* the solve options, read once: every point's problem lives on PETSC_COMM_SELF */
+  PetscCall(NMSolverCreate(PETSC_COMM_SELF, &run.solver));
+  PetscCall(NMSolverSetFromOptions(run.solver));
   run.quiet        = ro->quiet;
   run.tty          = (PetscBool)isatty(2);
   run.journal_path = ro->journal;
@@ -102,6 +105,7 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   PetscCall(PetscFree(run.pending));
   PetscCall(PetscFree(run.inflight));
   PetscCall(PetscFree(row_done));
+  PetscCall(NMSolverDestroy(&run.solver));
   PetscCallMPI(MPI_Comm_free(&run.comm));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -16,6 +16,7 @@ typedef struct {
   PetscMPIInt        rank, size;
   const NMSweepSpec *spec;
   const NMSweepGrid *grid;
+  NMSolver           solver; /* on PETSC_COMM_SELF, its options read once for the whole run */
   /* rank 0 */
   NMSweepRecord *records;
   FILE          *journal;
