@@ -11,6 +11,7 @@ PetscErrorCode NMCommandAnalytic(MPI_Comm);
 PetscErrorCode NMCommandSweep(MPI_Comm);
 
 int            NMCheckArguments(int, char **);
+int            NMVersionOption(int, char **);
 PetscErrorCode NMCheckOptionValues(MPI_Comm);
 
 #endif

@@ -144,8 +144,6 @@ static void singleton_mpi_defaults(void)
   setenv("OMPI_MCA_btl", "self,vader", 0);
 }
 
-int NMVersionOption(int, char **); /* src/cli/version.c */
-
 int main(int argc, char **argv)
 {
   PetscErrorCode code;

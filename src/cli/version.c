@@ -8,6 +8,7 @@
 #include <petscversion.h>
 #include <slepcversion.h>
 
+#include "commands.h"
 #include "nemamorph/version.h"
 
 /*
