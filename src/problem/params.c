@@ -70,7 +70,6 @@ typedef struct {
   const char *const *choices;       /* NM_OPTION_ENUM: PETSc's list of names */
   PetscReal          default_value; /* NMParamsSetDefaults (an enum or an integer: its value) */
   NMParamRule        rule;
-  const char        *help;
   PetscInt           param;      /* NMParamName, or -1 when not a real parameter */
   PetscBool          threshold;  /* a threshold search or scan can vary it */
   const NMRequirement *requires; /* NULL: meaningful in every scene */
@@ -83,22 +82,22 @@ typedef struct {
 
 /* The scene, in the order of -help. */
 static const NMSceneParam scene[] = {
-    {{"-kB", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.kB), NULL, 0.1, NM_RULE_MODULUS, "Bending rigidity k_B", NM_PARAM_KB, PETSC_TRUE, NULL},
-    {{"-sigma", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.sigma), NULL, 0.1, NM_RULE_MODULUS, "Surface tension sigma", NM_PARAM_SIGMA, PETSC_TRUE, NULL},
-    {{"-k", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_NO_FIELD, NULL, 1.0, NM_RULE_NONNEGATIVE, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3", NM_PARAM_K, PETSC_FALSE, NULL},
-    {{"-k1", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k1), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Splay modulus k_1", NM_PARAM_K1, PETSC_TRUE, NULL},
-    {{"-k2", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k2), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Twist modulus k_2", NM_PARAM_K2, PETSC_TRUE, NULL},
-    {{"-k3", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(moduli.k3), NULL, 1.0 / 3.0, NM_RULE_MODULUS, "Bend modulus k_3", NM_PARAM_K3, PETSC_TRUE, NULL},
-    {{"-core_radius", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(core_radius), NULL, 0.01, NM_RULE_CORE_RADIUS, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid", NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL},
-    {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(grid), NMGridTypes, NM_GRID_LOG, NM_RULE_NONE, "Radial grid: log (uniform in t = ln r) or uniform (in r)", -1, PETSC_FALSE, NULL},
-    {{"-n", NM_OPTION_INT, NM_SCENE_OPTION}, NM_FIELD(n), NULL, 200, NM_RULE_CELLS, "Number of grid cells (n + 1 nodes)", -1, PETSC_FALSE, NULL},
-    {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_slope), NMSlopeBCs, NM_SLOPE_FREE, NM_RULE_NONE, "Slope at r = 1: free (natural) or clamped to -slope", -1, PETSC_FALSE, NULL},
-    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(slope), NULL, 0.0, NM_RULE_SLOPE, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)", NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
-    {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(bc_phase), NMPhaseBCs, NM_EDGE_PHASE_FREE, NM_RULE_NONE, "Director phase at r = 1: free (natural) or fixed to -phase_edge", -1, PETSC_FALSE, NULL},
-    {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase_edge), NULL, 0.0, NM_RULE_PHASE, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)", NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
-    {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION}, NM_FIELD(phase_mode), NMPhaseModes, NM_PHASE_FIELD, NM_RULE_NONE, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)", -1, PETSC_FALSE, NULL},
-    {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(phase), NULL, 0.0, NM_RULE_PHASE, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)", NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
-    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION}, NM_FIELD(gauge_margin), NULL, 1e-3, NM_RULE_GAUGE_MARGIN, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)", -1, PETSC_FALSE, NULL},
+    {{"-kB", NM_OPTION_REAL, NM_SCENE_OPTION, "Bending rigidity k_B"}, NM_FIELD(moduli.kB), NULL, 0.1, NM_RULE_MODULUS, NM_PARAM_KB, PETSC_TRUE, NULL},
+    {{"-sigma", NM_OPTION_REAL, NM_SCENE_OPTION, "Surface tension sigma"}, NM_FIELD(moduli.sigma), NULL, 0.1, NM_RULE_MODULUS, NM_PARAM_SIGMA, PETSC_TRUE, NULL},
+    {{"-k", NM_OPTION_REAL, NM_SCENE_OPTION, "One-constant Frank modulus: sets k1 = k2 = k3 = k/3"}, NM_NO_FIELD, NULL, 1.0, NM_RULE_NONNEGATIVE, NM_PARAM_K, PETSC_FALSE, NULL},
+    {{"-k1", NM_OPTION_REAL, NM_SCENE_OPTION, "Splay modulus k_1"}, NM_FIELD(moduli.k1), NULL, 1.0 / 3.0, NM_RULE_MODULUS, NM_PARAM_K1, PETSC_TRUE, NULL},
+    {{"-k2", NM_OPTION_REAL, NM_SCENE_OPTION, "Twist modulus k_2"}, NM_FIELD(moduli.k2), NULL, 1.0 / 3.0, NM_RULE_MODULUS, NM_PARAM_K2, PETSC_TRUE, NULL},
+    {{"-k3", NM_OPTION_REAL, NM_SCENE_OPTION, "Bend modulus k_3"}, NM_FIELD(moduli.k3), NULL, 1.0 / 3.0, NM_RULE_MODULUS, NM_PARAM_K3, PETSC_TRUE, NULL},
+    {{"-core_radius", NM_OPTION_REAL, NM_SCENE_OPTION, "Defect core radius Delta (membrane radius 1), a physical parameter independent of the grid"}, NM_FIELD(core_radius), NULL, 0.01, NM_RULE_CORE_RADIUS, NM_PARAM_CORE_RADIUS, PETSC_TRUE, NULL},
+    {{"-grid", NM_OPTION_ENUM, NM_SCENE_OPTION, "Radial grid: log (uniform in t = ln r) or uniform (in r)"}, NM_FIELD(grid), NMGridTypes, NM_GRID_LOG, NM_RULE_NONE, -1, PETSC_FALSE, NULL},
+    {{"-n", NM_OPTION_INT, NM_SCENE_OPTION, "Number of grid cells (n + 1 nodes)"}, NM_FIELD(n), NULL, 200, NM_RULE_CELLS, -1, PETSC_FALSE, NULL},
+    {{"-bc_slope", NM_OPTION_ENUM, NM_SCENE_OPTION, "Slope at r = 1: free (natural) or clamped to -slope"}, NM_FIELD(bc_slope), NMSlopeBCs, NM_SLOPE_FREE, NM_RULE_NONE, -1, PETSC_FALSE, NULL},
+    {{"-slope", NM_OPTION_REAL, NM_SCENE_OPTION, "Clamped edge slope zeta_r(1) (with -bc_slope clamped)"}, NM_FIELD(slope), NULL, 0.0, NM_RULE_SLOPE, NM_PARAM_SLOPE, PETSC_FALSE, &with_clamped_slope},
+    {{"-bc_phase", NM_OPTION_ENUM, NM_SCENE_OPTION, "Director phase at r = 1: free (natural) or fixed to -phase_edge"}, NM_FIELD(bc_phase), NMPhaseBCs, NM_EDGE_PHASE_FREE, NM_RULE_NONE, -1, PETSC_FALSE, NULL},
+    {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)"}, NM_FIELD(phase_edge), NULL, 0.0, NM_RULE_PHASE, NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
+    {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)"}, NM_FIELD(phase_mode), NMPhaseModes, NM_PHASE_FIELD, NM_RULE_NONE, -1, PETSC_FALSE, NULL},
+    {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)"}, NM_FIELD(phase), NULL, 0.0, NM_RULE_PHASE, NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
+    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)"}, NM_FIELD(gauge_margin), NULL, 1e-3, NM_RULE_GAUGE_MARGIN, -1, PETSC_FALSE, NULL},
 };
 
 #define NM_NSCENE ((PetscInt)(sizeof(scene) / sizeof(scene[0])))
@@ -254,9 +253,9 @@ static PetscErrorCode read_option(PetscOptionItems *PetscOptionsObject, const NM
 
   PetscFunctionBeginUser;
   switch (e->option.kind) {
-  case NM_OPTION_REAL: PetscCall(PetscOptionsReal(e->option.name, e->help, "", *(PetscReal *)field, (PetscReal *)field, set)); break;
-  case NM_OPTION_INT: PetscCall(PetscOptionsInt(e->option.name, e->help, "", *(PetscInt *)field, (PetscInt *)field, set)); break;
-  case NM_OPTION_ENUM: PetscCall(PetscOptionsEnum(e->option.name, e->help, "", e->choices, *(PetscEnum *)field, (PetscEnum *)field, set)); break;
+  case NM_OPTION_REAL: PetscCall(PetscOptionsReal(e->option.name, e->option.help, "", *(PetscReal *)field, (PetscReal *)field, set)); break;
+  case NM_OPTION_INT: PetscCall(PetscOptionsInt(e->option.name, e->option.help, "", *(PetscInt *)field, (PetscInt *)field, set)); break;
+  case NM_OPTION_ENUM: PetscCall(PetscOptionsEnum(e->option.name, e->option.help, "", e->choices, *(PetscEnum *)field, (PetscEnum *)field, set)); break;
   default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s of the scene has a kind the scene does not read", e->option.name);
   }
   PetscFunctionReturn(PETSC_SUCCESS);

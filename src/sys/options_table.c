@@ -1,7 +1,7 @@
 /* The table of nemamorph's options outside the scene (the scene's are in the
-   scene-parameter table of src/problem/params.c). Each is still registered where it
-   is read, with its help string; tests/cli/options_doc.py fails when -help and this
-   table (or docs/options.md) disagree. */
+   scene-parameter table of src/problem/params.c). Each is registered where it is read,
+   with its help from here (NMOptionHelp); tests/cli/options_doc.py fails when -help and
+   this table (or docs/options.md) disagree. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -16,80 +16,99 @@ const char *const NMOptionCommandNames[] = {"solve", "stability", "threshold", "
 
 static const NMOptionInfo options[] = {
     /* output of the commands */
-    {"-summary_format", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_ALL, PETSC_FALSE},
-    {"-output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE},
-    {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE},
-    {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE},
+    {"-summary_format", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_ALL, PETSC_FALSE, NULL},
+    {"-output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE, NULL},
+    {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "Write the answer's surface as XDMF (+ .surface.h5) for ParaView"},
+    {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
     /* multi-start (src/solve) */
-    {"-starts", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-start_phases", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-start_amplitude", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-solve_polish", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-solve_stability", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-solve_escape_saddles", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-solve_reduce_phase", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-grid_sequence", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-solve_reuse_tao", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
+    {"-starts", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted"},
+    {"-start_phases", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Uniform phases of the starts, comma separated (default 0,0.8,1.5)"},
+    {"-start_amplitude", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Tangent-angle amplitude of the non-flat starts (radians)"},
+    {"-solve_polish", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)"},
+    {"-solve_stability", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima"},
+    {"-solve_escape_saddles", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Leave each saddle along its unstable mode (both ways) and minimize again"},
+    {"-solve_reduce_phase", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)"},
+    {"-grid_sequence", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)"},
+    {"-solve_reuse_tao", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start"},
     /* spectra (src/stability) */
-    {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-stability_marginal_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE},
+    {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Number of lowest eigenvalues to compute"},
+    {"-stability_marginal_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Eigenvalues with |lambda| below this are marginal"},
+    {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE, "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)"},
     /* threshold */
-    {"-threshold_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE},
-    {"-threshold_range", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE},
-    {"-threshold_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE},
-    {"-threshold_core_radii", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE},
-    {"-threshold_scan", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE},
+    {"-threshold_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius"},
+    {"-threshold_range", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Bracket a,b of the parameter"},
+    {"-threshold_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Absolute tolerance on the critical value"},
+    {"-threshold_core_radii", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Core radii to repeat the search for, comma separated (default: -core_radius)"},
+    {"-threshold_scan", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Scan instead: name:from:to:count, e.g. k1:0:1:41, prints lambda_min along the line"},
     /* analytic */
-    {"-analytic_table", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
-    {"-bio_kB", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
-    {"-bio_sigma", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
-    {"-bio_k", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
-    {"-bio_h", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
-    {"-bio_R", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE},
+    {"-analytic_table", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Also print the paper's Table S1"},
+    {"-bio_kB", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Bending rigidity [uN um]"},
+    {"-bio_sigma", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Surface tension [N/m]"},
+    {"-bio_k", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Reduced Frank constant k = K h [uN um]"},
+    {"-bio_h", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Layer thickness [um]"},
+    {"-bio_R", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_ANALYTIC, PETSC_FALSE, "Disc radius [um]"},
     /* sweep: parameter space (src/sweep/grid.c) */
-    {"-sweep_solve", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_space", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_range", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_points", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_param2", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_range2", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_points2", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_step", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_sum", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_reverse", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_segment", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_starts", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_branches", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_flat_stability", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
+    {"-sweep_solve", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE,
+     "Per point: numeric (multi-start and continuation), analytic (only the closed forms of src/analytic, no solver), analytic_delta0 (the closed forms in the limit Delta -> 0)"},
+    {"-sweep_space", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Parameter space: line (one parameter), ratio (k1/(k1+k3) x a second parameter), simplex (k1+k2+k3 = sum), triangle (k+kB+sigma = sum, k1=k2=k3=k/3)"},
+    {"-sweep_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Parameter of a line sweep: k1, k2, k3, kB, sigma, phase, phase_edge, core_radius, slope, or k (k1=k2=k3=k/3)"},
+    {"-sweep_range", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Range a,b of the line's parameter, or of k1/(k1+k3) for ratio (default 0,1)"},
+    {"-sweep_points", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Points along the line, or along the k1/(k1+k3) axis for ratio (ends included)"},
+    {"-sweep_param2", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Second axis of a ratio sweep: phase (prescribed), phase_edge (psi_R), k2, kB, sigma, core_radius, slope (default: phase_edge with -bc_phase fixed, else phase)"},
+    {"-sweep_range2", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Range a,b of the second axis of a ratio sweep (default 0,pi/2)"},
+    {"-sweep_points2", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Points along the second axis of a ratio sweep (ends included); one row each"},
+    {"-sweep_step", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Grid step of simplex and triangle sweeps; 1/step must be an integer (0.02: 1326 points)"},
+    {"-sweep_sum", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "The fixed sum: k1+k3 for ratio (default: the scene's), k1+k2+k3 for simplex and k+kB+sigma for triangle (default 1)"},
+    {"-sweep_reverse", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start"},
+    {"-sweep_segment", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks"},
+    {"-sweep_starts", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE,
+     "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)"},
+    {"-sweep_branches", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)"},
+    {"-sweep_flat_stability", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Record the flat state's lowest shape eigenvalue at every point"},
     /* sweep: output, journal and progress (src/cli/sweep.c) */
-    {"-sweep_output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_journal", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_resume", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_overwrite", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
-    {"-sweep_quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE},
+    {"-sweep_output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "HDF5 file of the sweep (written atomically at the end)"},
+    {"-sweep_journal", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Journal of finished points, one JSON line each (default: the output name + .journal)"},
+    {"-sweep_resume", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Continue an interrupted sweep from its journal: finished rows are kept, the others solved"},
+    {"-sweep_overwrite", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Discard an existing journal of an unfinished sweep and start over"},
+    {"-sweep_quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "No progress on stderr"},
     /* the TAO type nmanneal (src/solve/anneal.c) */
-    {"-tao_nmanneal_t0", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_nmanneal_tmin", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_nmanneal_cooling", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_nmanneal_steps", NM_OPTION_INT, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_nmanneal_amplitude", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_nmanneal_seed", NM_OPTION_INT, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE},
+    {"-tao_nmanneal_t0", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Initial temperature; <= 0: T0 = mean uphill dF of 100 trial bumps from the start / ln 2"},
+    {"-tao_nmanneal_tmin", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Stop (TAO_CONVERGED_USER) when the temperature falls below this"},
+    {"-tao_nmanneal_cooling", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Geometric cooling factor per temperature stage, in (0, 1)"},
+    {"-tao_nmanneal_steps", NM_OPTION_INT, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Proposals (objective evaluations) per temperature stage; one stage is one TAO iteration"},
+    {"-tao_nmanneal_amplitude", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Largest bump amplitude |A| (rad), fixed; the SI's value is 0.1"},
+    {"-tao_nmanneal_seed", NM_OPTION_INT, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Seed of the random numbers (the same seed gives the same run)"},
     /* PETSc's, checked by nemamorph: the TAO types (an unknown one fails at once), and
        TAO's tolerances and limits, which PETSc takes silently when negative, nan or inf */
-    {"-tao_type", NM_OPTION_STRING, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-polish_tao_type", NM_OPTION_STRING, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_FALSE},
-    {"-tao_gatol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-tao_grtol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-tao_gttol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-polish_tao_gatol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-polish_tao_grtol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-polish_tao_gttol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-tao_max_it", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-tao_max_funcs", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-polish_tao_max_it", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
-    {"-polish_tao_max_funcs", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE},
+    {"-tao_type", NM_OPTION_STRING, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_FALSE, NULL},
+    {"-polish_tao_type", NM_OPTION_STRING, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_FALSE, NULL},
+    {"-tao_gatol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-tao_grtol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-tao_gttol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-polish_tao_gatol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-polish_tao_grtol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-polish_tao_gttol", NM_OPTION_REAL, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-tao_max_it", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-tao_max_funcs", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-polish_tao_max_it", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+    {"-polish_tao_max_funcs", NM_OPTION_INT, NM_OPTION_PETSC, NM_CMD_SOLVERS, PETSC_TRUE, NULL},
+};
+
+/* The options whose help each command words its own way (their entry above has none). */
+static const struct {
+  const char *name;
+  unsigned    commands;
+  const char *help;
+} command_helps[] = {
+    {"-summary_format", NM_CMD_STABILITY | NM_CMD_THRESHOLD, "Report on stdout: human (a table) or json (one object)"},
+    {"-summary_format", NM_CMD_SOLVE, "Summary on stdout: human (a table) or json (one object)"},
+    {"-summary_format", NM_CMD_SWEEP, "Report on stdout: human (a few lines) or json (one object)"},
+    {"-summary_format", NM_CMD_ANALYTIC, "Report on stdout: human or json"},
+    {"-output", NM_CMD_STABILITY, "Write the eigenvalues and mode shapes to this HDF5 file"},
+    {"-output", NM_CMD_SOLVE, "Write the fields and every minimum to this HDF5 file"},
+    {"-strict", NM_CMD_STABILITY, "Exit with a non-zero status when the spectrum did not converge or the solved state is not converged (after printing and writing it)"},
+    {"-strict", NM_CMD_SOLVE, "Exit with a non-zero status when the answer is not a converged minimum (after printing and writing it)"},
+    {"-strict", NM_CMD_THRESHOLD, "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)"},
 };
 
 /*
@@ -106,6 +125,73 @@ PetscErrorCode NMOptionsTableGet(PetscInt *n, const NMOptionInfo **table)
   *n     = (PetscInt)(sizeof(options) / sizeof(options[0]));
   *table = options;
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The entry of the option called name, NULL when the table has none. */
+static const NMOptionInfo *find_option(const char *name)
+{
+  for (size_t k = 0; k < sizeof(options) / sizeof(options[0]); k++)
+    if (!strcmp(options[k].name, name)) return &options[k];
+  return NULL;
+}
+
+/*
+  NMOptionHelp - the help of one of nemamorph's options of the table, the same for
+  every command that lists it. Not collective.
+
+  Input:
+. name - the option, with its dash
+
+  Output:
+. help - its text for -help
+
+  An option the table does not hold, one of PETSc's, or one whose help each command
+  words its own way is an error of the program (PETSC_ERR_PLIB): a new option needs an
+  entry before it can be registered.
+*/
+PetscErrorCode NMOptionHelp(const char *name, const char **help)
+{
+  const NMOptionInfo *o = find_option(name);
+
+  PetscFunctionBeginUser;
+  PetscCheck(o, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s is not in the table of options (src/sys/options_table.c): add it there, with its help", name);
+  PetscCheck(o->source != NM_OPTION_PETSC, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s is PETSc's: its help is PETSc's", name);
+  PetscCheck(o->help, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s has a help for each command: get it with NMOptionCommandHelp()", name);
+  *help = o->help;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOptionCommandHelp - the help of one of nemamorph's options of the table as a
+  command lists it. Not collective.
+
+  Input:
++ name    - the option, with its dash
+- command - the command, one of NM_CMD_SOLVE, ..., NM_CMD_SWEEP
+
+  Output:
+. help - its text in that command's -help
+
+  An option the table does not hold, or does not list for that command, is an error
+  of the program (PETSC_ERR_PLIB).
+*/
+PetscErrorCode NMOptionCommandHelp(const char *name, unsigned command, const char **help)
+{
+  const NMOptionInfo *o = find_option(name);
+
+  PetscFunctionBeginUser;
+  PetscCheck(o, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s is not in the table of options (src/sys/options_table.c): add it there, with its help", name);
+  PetscCheck(o->commands & command, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s is not one of command %u's in the table of options", name, command);
+  if (o->help || o->source == NM_OPTION_PETSC) {
+    PetscCall(NMOptionHelp(name, help));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  for (size_t k = 0; k < sizeof(command_helps) / sizeof(command_helps[0]); k++)
+    if (!strcmp(command_helps[k].name, name) && (command_helps[k].commands & command)) {
+      *help = command_helps[k].help;
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s has no help for command %u in the table of options", name, command);
 }
 
 /*

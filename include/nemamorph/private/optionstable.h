@@ -1,6 +1,7 @@
 /* The tables of nemamorph's options: every option the program reads or checks, with
    what it takes and which commands list it in -help. src/cli/checks.c checks the values
-   from them, tests/cli/options_doc.py compares them with -help and docs/options.md. */
+   from them, the options take their help from them where they are registered, and
+   tests/cli/options_doc.py compares them with -help and docs/options.md. */
 #ifndef NEMAMORPH_PRIVATE_OPTIONSTABLE_H
 #define NEMAMORPH_PRIVATE_OPTIONSTABLE_H
 
@@ -30,10 +31,16 @@ typedef struct {
   NMOptionSource source;
   unsigned       commands;
   PetscBool      nonnegative; /* a PETSc number nemamorph requires finite and >= 0 */
+  const char    *help;        /* its text in -help; NULL for PETSc's, and for an option
+                                 each of its commands words its own way (NMOptionCommandHelp) */
 } NMOptionInfo;
 
 /* The options outside the scene (src/sys/options_table.c). Not collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableGet(PetscInt *, const NMOptionInfo **);
+/* The help of an option of the table, where it is registered (fails on a name the table
+   does not hold). Not collective. */
+PETSC_EXTERN PetscErrorCode NMOptionHelp(const char *, const char **);
+PETSC_EXTERN PetscErrorCode NMOptionCommandHelp(const char *, unsigned, const char **);
 /* Its numbers whose names start with a prefix must parse (PETSc's, or nemamorph's). Collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm, const char *, PetscBool);
 
