@@ -2,6 +2,7 @@
    B, docs/analytic.md), Table S1, and the biological estimate of SI Section 6. */
 #include "nemamorph/analytic.h"
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 
 /* One named closed-form value with the equation it comes from. */
 typedef struct {
@@ -43,15 +44,21 @@ static int analytic_values(const NMParams *p, NMAnValue *v)
 
 static PetscErrorCode bio_estimate(MPI_Comm comm, NMAnBioSystem *s, PetscBool *given)
 {
-  PetscBool set[5];
+  const char *text;
+  PetscBool   set[5];
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, NULL, "nemamorph analytic: SI Section 6 estimate (units of Table S1)", "");
-  PetscCall(PetscOptionsReal("-bio_kB", "Bending rigidity [uN um]", "", s->kB, &s->kB, &set[0]));
-  PetscCall(PetscOptionsReal("-bio_sigma", "Surface tension [N/m]", "", s->sigma, &s->sigma, &set[1]));
-  PetscCall(PetscOptionsReal("-bio_k", "Reduced Frank constant k = K h [uN um]", "", s->k, &s->k, &set[2]));
-  PetscCall(PetscOptionsReal("-bio_h", "Layer thickness [um]", "", s->h, &s->h, &set[3]));
-  PetscCall(PetscOptionsReal("-bio_R", "Disc radius [um]", "", s->R, &s->R, &set[4]));
+  PetscCall(NMOptionHelp("-bio_kB", &text));
+  PetscCall(PetscOptionsReal("-bio_kB", text, "", s->kB, &s->kB, &set[0]));
+  PetscCall(NMOptionHelp("-bio_sigma", &text));
+  PetscCall(PetscOptionsReal("-bio_sigma", text, "", s->sigma, &s->sigma, &set[1]));
+  PetscCall(NMOptionHelp("-bio_k", &text));
+  PetscCall(PetscOptionsReal("-bio_k", text, "", s->k, &s->k, &set[2]));
+  PetscCall(NMOptionHelp("-bio_h", &text));
+  PetscCall(PetscOptionsReal("-bio_h", text, "", s->h, &s->h, &set[3]));
+  PetscCall(NMOptionHelp("-bio_R", &text));
+  PetscCall(PetscOptionsReal("-bio_R", text, "", s->R, &s->R, &set[4]));
   PetscOptionsEnd();
   *given = (PetscBool)(set[0] || set[1] || set[2] || set[3] || set[4]);
   if (!*given) PetscFunctionReturn(PETSC_SUCCESS);
@@ -90,6 +97,7 @@ static PetscErrorCode print_table_s1(MPI_Comm comm)
 */
 PetscErrorCode NMCommandAnalytic(MPI_Comm comm)
 {
+  const char     *text;
   NMParams        params;
   NMSummaryFormat format = NM_SUMMARY_HUMAN;
   NMAnBioSystem   bio    = {"user", 0, 0, 0, 0, 0};
@@ -103,8 +111,10 @@ PetscErrorCode NMCommandAnalytic(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscOptionsBegin(comm, NULL, "nemamorph analytic", "");
-  PetscCall(PetscOptionsBool("-analytic_table", "Also print the paper's Table S1", "", table, &table, NULL));
-  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human or json", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
+  PetscCall(NMOptionHelp("-analytic_table", &text));
+  PetscCall(PetscOptionsBool("-analytic_table", text, "", table, &table, NULL));
+  PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_ANALYTIC, &text));
+  PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
   PetscOptionsEnd();
   PetscCall(bio_estimate(comm, &bio, &bio_given));
   PetscCall(PetscOptionsHasHelp(NULL, &help));

@@ -1,5 +1,6 @@
 /* nemamorph solve: one scene, minimized from every start; summary and HDF5 output. */
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 
 typedef struct {
   NMSummaryFormat format;
@@ -12,14 +13,20 @@ typedef struct {
 
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
 {
+  const char *text;
+
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(opt, sizeof(*opt)));
   opt->format = NM_SUMMARY_HUMAN;
   PetscOptionsBegin(comm, NULL, "nemamorph solve output", "");
-  PetscCall(PetscOptionsEnum("-summary_format", "Summary on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
-  PetscCall(PetscOptionsString("-output", "Write the fields and every minimum to this HDF5 file", "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
-  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when the answer is not a converged minimum (after printing and writing it)", "", opt->strict, &opt->strict, NULL));
-  PetscCall(PetscOptionsString("-output_xdmf", "Write the answer's surface as XDMF (+ .surface.h5) for ParaView", "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
+  PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscCall(NMOptionCommandHelp("-output", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsString("-output", text, "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
+  PetscCall(NMOptionCommandHelp("-strict", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsBool("-strict", text, "", opt->strict, &opt->strict, NULL));
+  PetscCall(NMOptionHelp("-output_xdmf", &text));
+  PetscCall(PetscOptionsString("-output_xdmf", text, "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
   PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   PetscCheck(!opt->write_xdmf || opt->output_xdmf[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");

@@ -1,6 +1,7 @@
 /* nemamorph stability: the Hessian spectrum of the flat state (or of a state solved
    in the same run), its blocks and the verdict. */
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 
 typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
 static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
@@ -38,6 +39,7 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
 */
 PetscErrorCode NMCommandStability(MPI_Comm comm)
 {
+  const char        *text;
   NMParams           params;
   NMStabilityOptions sopt;
   NMSummaryFormat    format = NM_SUMMARY_HUMAN;
@@ -56,10 +58,14 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(NMStabilityOptionsFromOptions(comm, &sopt));
   PetscOptionsBegin(comm, NULL, "nemamorph stability: state and output", "");
-  PetscCall(PetscOptionsEnum("-stability_state", "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)", "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
-  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
-  PetscCall(PetscOptionsString("-output", "Write the eigenvalues and mode shapes to this HDF5 file", "", output, output, sizeof(output), &write_output));
-  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when the spectrum did not converge or the solved state is not converged (after printing and writing it)", "", strict, &strict, NULL));
+  PetscCall(NMOptionHelp("-stability_state", &text));
+  PetscCall(PetscOptionsEnum("-stability_state", text, "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
+  PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_STABILITY, &text));
+  PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
+  PetscCall(NMOptionCommandHelp("-output", NM_CMD_STABILITY, &text));
+  PetscCall(PetscOptionsString("-output", text, "", output, output, sizeof(output), &write_output));
+  PetscCall(NMOptionCommandHelp("-strict", NM_CMD_STABILITY, &text));
+  PetscCall(PetscOptionsBool("-strict", text, "", strict, &strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));

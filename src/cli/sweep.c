@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/sweep.h"
 
 typedef struct {
@@ -14,19 +15,26 @@ typedef struct {
 
 static PetscErrorCode sweep_run_options(MPI_Comm comm, const NMSweepSpec *spec, NMSweepCliOptions *opt)
 {
-  PetscBool set_output, set_journal, set_resume, set_overwrite;
+  const char *text;
+  PetscBool   set_output, set_journal, set_resume, set_overwrite;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(opt, sizeof(*opt)));
   PetscCall(PetscStrncpy(opt->run.output, "sweep.h5", sizeof(opt->run.output)));
   opt->format = NM_SUMMARY_HUMAN;
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: output, journal and progress", "");
-  PetscCall(PetscOptionsString("-sweep_output", "HDF5 file of the sweep (written atomically at the end)", "", opt->run.output, opt->run.output, sizeof(opt->run.output), &set_output));
-  PetscCall(PetscOptionsString("-sweep_journal", "Journal of finished points, one JSON line each (default: the output name + .journal)", "", opt->run.journal, opt->run.journal, sizeof(opt->run.journal), &set_journal));
-  PetscCall(PetscOptionsBool("-sweep_resume", "Continue an interrupted sweep from its journal: finished rows are kept, the others solved", "", opt->run.resume, &opt->run.resume, &set_resume));
-  PetscCall(PetscOptionsBool("-sweep_overwrite", "Discard an existing journal of an unfinished sweep and start over", "", opt->run.overwrite, &opt->run.overwrite, &set_overwrite));
-  PetscCall(PetscOptionsBool("-sweep_quiet", "No progress on stderr", "", opt->run.quiet, &opt->run.quiet, NULL));
-  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a few lines) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscCall(NMOptionHelp("-sweep_output", &text));
+  PetscCall(PetscOptionsString("-sweep_output", text, "", opt->run.output, opt->run.output, sizeof(opt->run.output), &set_output));
+  PetscCall(NMOptionHelp("-sweep_journal", &text));
+  PetscCall(PetscOptionsString("-sweep_journal", text, "", opt->run.journal, opt->run.journal, sizeof(opt->run.journal), &set_journal));
+  PetscCall(NMOptionHelp("-sweep_resume", &text));
+  PetscCall(PetscOptionsBool("-sweep_resume", text, "", opt->run.resume, &opt->run.resume, &set_resume));
+  PetscCall(NMOptionHelp("-sweep_overwrite", &text));
+  PetscCall(PetscOptionsBool("-sweep_overwrite", text, "", opt->run.overwrite, &opt->run.overwrite, &set_overwrite));
+  PetscCall(NMOptionHelp("-sweep_quiet", &text));
+  PetscCall(PetscOptionsBool("-sweep_quiet", text, "", opt->run.quiet, &opt->run.quiet, NULL));
+  PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_SWEEP, &text));
+  PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
   PetscOptionsEnd();
   if (spec->solve != NM_SWEEP_SOLVE_NUMERIC) {
     /* an analytic sweep takes milliseconds and writes no journal */

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/paramsimpl.h"
 
 #define NM_MAX_RADII 32
@@ -20,8 +21,9 @@ typedef struct {
 
 static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, NMThresholdOptions *opt)
 {
-  PetscInt  nrange = 2;
-  PetscBool set_range;
+  const char *text;
+  PetscInt    nrange = 2;
+  PetscBool   set_range;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(opt, sizeof(*opt)));
@@ -32,14 +34,20 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   opt->nradii   = NM_MAX_RADII;
   opt->radii[0] = params->core_radius;
   PetscOptionsBegin(comm, NULL, "nemamorph threshold", "");
-  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-threshold_param", "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius", PETSC_TRUE, &opt->param, NULL));
-  PetscCall(PetscOptionsRealArray("-threshold_range", "Bracket a,b of the parameter", "", opt->range, &nrange, &set_range));
-  PetscCall(PetscOptionsReal("-threshold_tol", "Absolute tolerance on the critical value", "", opt->tol, &opt->tol, NULL));
-  PetscCall(PetscOptionsRealArray("-threshold_core_radii", "Core radii to repeat the search for, comma separated (default: -core_radius)", "", opt->radii, &opt->nradii, NULL));
-  PetscCall(PetscOptionsString("-threshold_scan", "Scan instead: name:from:to:count, e.g. k1:0:1:41, prints lambda_min along the line", "", opt->scan, opt->scan, sizeof(opt->scan), &opt->do_scan));
-  PetscCall(PetscOptionsEnum("-summary_format", "Report on stdout: human (a table) or json (one object)", "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
-  PetscCall(PetscOptionsBool("-strict", "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)", "",
-                             opt->strict, &opt->strict, NULL));
+  PetscCall(NMOptionHelp("-threshold_param", &text));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-threshold_param", text, PETSC_TRUE, &opt->param, NULL));
+  PetscCall(NMOptionHelp("-threshold_range", &text));
+  PetscCall(PetscOptionsRealArray("-threshold_range", text, "", opt->range, &nrange, &set_range));
+  PetscCall(NMOptionHelp("-threshold_tol", &text));
+  PetscCall(PetscOptionsReal("-threshold_tol", text, "", opt->tol, &opt->tol, NULL));
+  PetscCall(NMOptionHelp("-threshold_core_radii", &text));
+  PetscCall(PetscOptionsRealArray("-threshold_core_radii", text, "", opt->radii, &opt->nradii, NULL));
+  PetscCall(NMOptionHelp("-threshold_scan", &text));
+  PetscCall(PetscOptionsString("-threshold_scan", text, "", opt->scan, opt->scan, sizeof(opt->scan), &opt->do_scan));
+  PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_THRESHOLD, &text));
+  PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
+  PetscCall(NMOptionCommandHelp("-strict", NM_CMD_THRESHOLD, &text));
+  PetscCall(PetscOptionsBool("-strict", text, "", opt->strict, &opt->strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
   PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0],

@@ -1,5 +1,6 @@
 /* NMSolver: the options of a solve, of its starts and of its saddle check, read once
    (NMSolverSetFromOptions), and the TAO solvers it owns (tao_setup.c). */
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/solveimpl.h"
 
 /*
@@ -38,14 +39,22 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
 /* The -solve_* options and -grid_sequence; the defaults are opt's values (NMSolverCreate). */
 static PetscErrorCode read_solve_options(MPI_Comm comm, NMSolveOptions *opt)
 {
+  const char *text;
+
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, NULL, "nemamorph solve", "");
-  PetscCall(PetscOptionsBool("-solve_polish", "When a start's TAO stops unconverged, finish it with Newton (bnls, options prefix -polish_)", "", opt->polish, &opt->polish, NULL));
-  PetscCall(PetscOptionsBool("-solve_stability", "Check each converged state's lowest Hessian eigenvalue and list saddles apart from the minima", "", opt->check, &opt->check, NULL));
-  PetscCall(PetscOptionsBool("-solve_escape_saddles", "Leave each saddle along its unstable mode (both ways) and minimize again", "", opt->escape, &opt->escape, NULL));
-  PetscCall(PetscOptionsBool("-solve_reduce_phase", "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)", "", opt->reduce, &opt->reduce, NULL));
-  PetscCall(PetscOptionsInt("-grid_sequence", "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)", "", opt->levels, &opt->levels, NULL));
-  PetscCall(PetscOptionsBool("-solve_reuse_tao", "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start", "", opt->reuse, &opt->reuse, NULL));
+  PetscCall(NMOptionHelp("-solve_polish", &text));
+  PetscCall(PetscOptionsBool("-solve_polish", text, "", opt->polish, &opt->polish, NULL));
+  PetscCall(NMOptionHelp("-solve_stability", &text));
+  PetscCall(PetscOptionsBool("-solve_stability", text, "", opt->check, &opt->check, NULL));
+  PetscCall(NMOptionHelp("-solve_escape_saddles", &text));
+  PetscCall(PetscOptionsBool("-solve_escape_saddles", text, "", opt->escape, &opt->escape, NULL));
+  PetscCall(NMOptionHelp("-solve_reduce_phase", &text));
+  PetscCall(PetscOptionsBool("-solve_reduce_phase", text, "", opt->reduce, &opt->reduce, NULL));
+  PetscCall(NMOptionHelp("-grid_sequence", &text));
+  PetscCall(PetscOptionsInt("-grid_sequence", text, "", opt->levels, &opt->levels, NULL));
+  PetscCall(NMOptionHelp("-solve_reuse_tao", &text));
+  PetscCall(PetscOptionsBool("-solve_reuse_tao", text, "", opt->reuse, &opt->reuse, NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }

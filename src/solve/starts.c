@@ -1,5 +1,6 @@
 /* The documented set of starting states of a multi-start solve: tangent-angle
    profiles (flat, cone, dome, pointy, inverted) crossed with uniform phases. */
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/solveimpl.h"
 
 /* Tangent angle (radians) at the core of the perturbed flat start. */
@@ -80,6 +81,7 @@ PetscErrorCode NMStartOptionsSetDefaults(NMStartOptions *opt)
 */
 PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
 {
+  const char    *text;
   NMStartOptions def;
   NMStartShape   shapes[16];
   PetscReal      phases[16], amplitude;
@@ -95,9 +97,12 @@ PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
   amplitude = def.amplitude;
   PetscCall(NMOptionsCheckNumbers(comm, numbers, PETSC_FALSE));
   PetscOptionsBegin(comm, NULL, "nemamorph multi-start", "");
-  PetscCall(PetscOptionsEnumArray("-starts", "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted", "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
-  PetscCall(PetscOptionsRealArray("-start_phases", "Uniform phases of the starts, comma separated (default 0,0.8,1.5)", "", phases, &nphases, &set_phases));
-  PetscCall(PetscOptionsReal("-start_amplitude", "Tangent-angle amplitude of the non-flat starts (radians)", "", amplitude, &amplitude, NULL));
+  PetscCall(NMOptionHelp("-starts", &text));
+  PetscCall(PetscOptionsEnumArray("-starts", text, "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
+  PetscCall(NMOptionHelp("-start_phases", &text));
+  PetscCall(PetscOptionsRealArray("-start_phases", text, "", phases, &nphases, &set_phases));
+  PetscCall(NMOptionHelp("-start_amplitude", &text));
+  PetscCall(PetscOptionsReal("-start_amplitude", text, "", amplitude, &amplitude, NULL));
   PetscOptionsEnd();
   if (!set_shapes) nshapes = def.nshapes;
   if (!set_phases) nphases = def.nphases;

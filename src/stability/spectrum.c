@@ -3,6 +3,7 @@
    a Sylvester count checks that no eigenvalue below the lowest one found was missed. */
 #include <slepceps.h>
 
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/stabilityimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
@@ -23,14 +24,18 @@ const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "
 */
 PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
 {
+  const char *text;
+
   PetscFunctionBeginUser;
   opt->nev          = 6;
   opt->marginal_tol = 1e-8;
   opt->decouple_tol = 1e-12;
   opt->shape_only   = PETSC_FALSE;
   PetscOptionsBegin(comm, NULL, "nemamorph Hessian spectrum", "");
-  PetscCall(PetscOptionsInt("-stability_nev", "Number of lowest eigenvalues to compute", "", opt->nev, &opt->nev, NULL));
-  PetscCall(PetscOptionsReal("-stability_marginal_tol", "Eigenvalues with |lambda| below this are marginal", "", opt->marginal_tol, &opt->marginal_tol, NULL));
+  PetscCall(NMOptionHelp("-stability_nev", &text));
+  PetscCall(PetscOptionsInt("-stability_nev", text, "", opt->nev, &opt->nev, NULL));
+  PetscCall(NMOptionHelp("-stability_marginal_tol", &text));
+  PetscCall(PetscOptionsReal("-stability_marginal_tol", text, "", opt->marginal_tol, &opt->marginal_tol, NULL));
   PetscOptionsEnd();
   PetscCheck(opt->nev >= 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_nev must be >= 1 (got %" PetscInt_FMT ")", opt->nev);
   PetscCheck(!PetscIsInfOrNanReal(opt->marginal_tol) && opt->marginal_tol >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option -stability_marginal_tol must be a finite number >= 0 (got %g)", (double)opt->marginal_tol);

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/paramsimpl.h"
 #include "nemamorph/sweep.h"
 
@@ -58,8 +59,9 @@ static PetscErrorCode check_range(MPI_Comm comm, const char *option, NMParamName
 */
 PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NMSweepSpec *s)
 {
-  PetscInt  nrange = 2, nrange2 = 2;
-  PetscBool set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
+  const char *text;
+  PetscInt    nrange = 2, nrange2 = 2;
+  PetscBool   set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -84,25 +86,36 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   s->flat_stability = PETSC_TRUE;
   s->solve          = NM_SWEEP_SOLVE_NUMERIC;
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: parameter space", "");
-  PetscCall(PetscOptionsEnum("-sweep_solve", "Per point: numeric (multi-start and continuation), analytic (only the closed forms of src/analytic, no solver), analytic_delta0 (the closed forms in the limit Delta -> 0)", "", NMSweepSolveModes,
-                             (PetscEnum)s->solve, (PetscEnum *)&s->solve, NULL));
-  PetscCall(PetscOptionsEnum("-sweep_space", "Parameter space: line (one parameter), ratio (k1/(k1+k3) x a second parameter), simplex (k1+k2+k3 = sum), triangle (k+kB+sigma = sum, k1=k2=k3=k/3)", "", NMSweepSpaces, (PetscEnum)s->space,
-                             (PetscEnum *)&s->space, NULL));
-  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param", "Parameter of a line sweep: k1, k2, k3, kB, sigma, phase, phase_edge, core_radius, slope, or k (k1=k2=k3=k/3)", PETSC_FALSE, &s->param, &set_param));
-  PetscCall(PetscOptionsRealArray("-sweep_range", "Range a,b of the line's parameter, or of k1/(k1+k3) for ratio (default 0,1)", "", s->range, &nrange, &set_range));
-  PetscCall(PetscOptionsInt("-sweep_points", "Points along the line, or along the k1/(k1+k3) axis for ratio (ends included)", "", s->points, &s->points, &set_points));
-  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param2", "Second axis of a ratio sweep: phase (prescribed), phase_edge (psi_R), k2, kB, sigma, core_radius, slope (default: phase_edge with -bc_phase fixed, else phase)", PETSC_FALSE,
-                                &s->param2, &set_param2));
-  PetscCall(PetscOptionsRealArray("-sweep_range2", "Range a,b of the second axis of a ratio sweep (default 0,pi/2)", "", s->range2, &nrange2, &set_range2));
-  PetscCall(PetscOptionsInt("-sweep_points2", "Points along the second axis of a ratio sweep (ends included); one row each", "", s->points2, &s->points2, &set_points2));
-  PetscCall(PetscOptionsReal("-sweep_step", "Grid step of simplex and triangle sweeps; 1/step must be an integer (0.02: 1326 points)", "", s->step, &s->step, &set_step));
-  PetscCall(PetscOptionsReal("-sweep_sum", "The fixed sum: k1+k3 for ratio (default: the scene's), k1+k2+k3 for simplex and k+kB+sigma for triangle (default 1)", "", s->sum, &s->sum, &set_sum));
-  PetscCall(PetscOptionsBool("-sweep_reverse", "Run every row from its high end (largest k1, ratio, kB or line value) down: that point gets a row's first multi-start", "", s->reverse, &s->reverse, NULL));
-  PetscCall(PetscOptionsInt("-sweep_segment", "Cut every row into continuation segments of at most this many points (0: whole rows); results depend on it, not on the ranks", "", s->segment, &s->segment, NULL));
-  PetscCall(PetscOptionsEnum("-sweep_starts", "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)", "", NMSweepStartModes,
-                             (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
-  PetscCall(PetscOptionsInt("-sweep_branches", "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)", "", s->branches, &s->branches, &set_branches));
-  PetscCall(PetscOptionsBool("-sweep_flat_stability", "Record the flat state's lowest shape eigenvalue at every point", "", s->flat_stability, &s->flat_stability, NULL));
+  PetscCall(NMOptionHelp("-sweep_solve", &text));
+  PetscCall(PetscOptionsEnum("-sweep_solve", text, "", NMSweepSolveModes, (PetscEnum)s->solve, (PetscEnum *)&s->solve, NULL));
+  PetscCall(NMOptionHelp("-sweep_space", &text));
+  PetscCall(PetscOptionsEnum("-sweep_space", text, "", NMSweepSpaces, (PetscEnum)s->space, (PetscEnum *)&s->space, NULL));
+  PetscCall(NMOptionHelp("-sweep_param", &text));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param", text, PETSC_FALSE, &s->param, &set_param));
+  PetscCall(NMOptionHelp("-sweep_range", &text));
+  PetscCall(PetscOptionsRealArray("-sweep_range", text, "", s->range, &nrange, &set_range));
+  PetscCall(NMOptionHelp("-sweep_points", &text));
+  PetscCall(PetscOptionsInt("-sweep_points", text, "", s->points, &s->points, &set_points));
+  PetscCall(NMOptionHelp("-sweep_param2", &text));
+  PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param2", text, PETSC_FALSE, &s->param2, &set_param2));
+  PetscCall(NMOptionHelp("-sweep_range2", &text));
+  PetscCall(PetscOptionsRealArray("-sweep_range2", text, "", s->range2, &nrange2, &set_range2));
+  PetscCall(NMOptionHelp("-sweep_points2", &text));
+  PetscCall(PetscOptionsInt("-sweep_points2", text, "", s->points2, &s->points2, &set_points2));
+  PetscCall(NMOptionHelp("-sweep_step", &text));
+  PetscCall(PetscOptionsReal("-sweep_step", text, "", s->step, &s->step, &set_step));
+  PetscCall(NMOptionHelp("-sweep_sum", &text));
+  PetscCall(PetscOptionsReal("-sweep_sum", text, "", s->sum, &s->sum, &set_sum));
+  PetscCall(NMOptionHelp("-sweep_reverse", &text));
+  PetscCall(PetscOptionsBool("-sweep_reverse", text, "", s->reverse, &s->reverse, NULL));
+  PetscCall(NMOptionHelp("-sweep_segment", &text));
+  PetscCall(PetscOptionsInt("-sweep_segment", text, "", s->segment, &s->segment, NULL));
+  PetscCall(NMOptionHelp("-sweep_starts", &text));
+  PetscCall(PetscOptionsEnum("-sweep_starts", text, "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
+  PetscCall(NMOptionHelp("-sweep_branches", &text));
+  PetscCall(PetscOptionsInt("-sweep_branches", text, "", s->branches, &s->branches, &set_branches));
+  PetscCall(NMOptionHelp("-sweep_flat_stability", &text));
+  PetscCall(PetscOptionsBool("-sweep_flat_stability", text, "", s->flat_stability, &s->flat_stability, NULL));
   PetscOptionsEnd();
 
   const PetscBool line = (PetscBool)(s->space == NM_SWEEP_LINE), ratio = (PetscBool)(s->space == NM_SWEEP_RATIO);
