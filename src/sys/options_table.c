@@ -71,7 +71,8 @@ static const NMOptionInfo options[] = {
     {"-sweep_resume", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Continue an interrupted sweep from its journal: finished rows are kept, the others solved"},
     {"-sweep_overwrite", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Discard an existing journal of an unfinished sweep and start over"},
     {"-sweep_quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "No progress on stderr"},
-    /* the TAO type nmanneal (src/solve/anneal.c) */
+    /* the TAO type nmanneal (src/tao/anneal.c, which registers them with the same helps:
+       the tao layer is below this one) */
     {"-tao_nmanneal_t0", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Initial temperature; <= 0: T0 = mean uphill dF of 100 trial bumps from the start / ln 2"},
     {"-tao_nmanneal_tmin", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Stop (TAO_CONVERGED_USER) when the temperature falls below this"},
     {"-tao_nmanneal_cooling", NM_OPTION_REAL, NM_OPTION_TAO_TYPE, NM_CMD_SOLVERS, PETSC_FALSE, "Geometric cooling factor per temperature stage, in (0, 1)"},

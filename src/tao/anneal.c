@@ -349,6 +349,8 @@ static PetscErrorCode TaoSetFromOptions_NMAnneal(Tao tao, PetscOptionItems *Pets
 
   PetscFunctionBegin;
   PetscOptionsHeadBegin(PetscOptionsObject, "Simulated annealing (nmanneal) options");
+  /* The help strings stay here: the tao layer is below the table of options (src/sys);
+     tests/cli/options_doc.py fails when they and the table's differ. */
   PetscCall(PetscOptionsInt("-tao_nmanneal_seed", "Seed of the random numbers (the same seed gives the same run)", "", sa->seed, &sa->seed, NULL));
   PetscCall(PetscOptionsReal("-tao_nmanneal_t0", "Initial temperature; <= 0: T0 = mean uphill dF of 100 trial bumps from the start / ln 2", "", sa->t0, &sa->t0, NULL));
   PetscCall(PetscOptionsReal("-tao_nmanneal_cooling", "Geometric cooling factor per temperature stage, in (0, 1)", "", sa->cooling, &sa->cooling, NULL));
