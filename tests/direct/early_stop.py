@@ -17,10 +17,13 @@ For each: the answer and the start have converged false, the start is listed amo
 failed starts with its gradient_norm above 10 gatol (and the one JSON field agrees with
 the rule applied to the reported numbers), `-strict` exits non-zero with one stderr
 line naming -strict, and without -strict the exit status is 0. A control run (no
-limits) converges, and its gradient_norm is within the rule.
+limits) converges, and its gradient_norm is within the rule; its TAO (-tao_view) has
+the iteration and evaluation limits that docs/options.md documents as the defaults
+(-tao_max_it, -tao_max_funcs), so a start is not cut short by a smaller limit.
 """
 import json
 import os
+import re
 import sys
 
 sys.dont_write_bytecode = True
@@ -44,6 +47,27 @@ def rule(m):
     return m["tao_reason"].startswith("CONVERGED") and m["gradient_norm"] <= 10 * max(GATOL, m["gradient_floor"])
 
 
+def documented_default(option):
+    """The default column of docs/options.md's row for option."""
+    doc = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs", "options.md")
+    with open(doc) as f:
+        for line in f:
+            cells = [c.strip() for c in line.split("|")]
+            if len(cells) > 3 and cells[1] == "`%s`" % option:
+                return int(cells[2])
+    return None
+
+
+def check_default_limits(chk):
+    rc, so, se = run([EXE] + SCENE + ["-summary_format", "human", "-tao_view"])
+    its = re.search(r"total number of iterations=\d+,\s+\(max: (\d+)\)", so)
+    funcs = re.search(r"total number of function/gradient evaluations=\d+,\s+\(max: (\d+)\)", so)
+    for option, m in (("-tao_max_it", its), ("-tao_max_funcs", funcs)):
+        want = documented_default(option)
+        chk.check(want is not None and m is not None and int(m.group(1)) == want,
+                  "control: TAO's %s is the documented default %s (-tao_view: %s)" % (option, want, m.group(1) if m else None))
+
+
 def main():
     chk = Checker("direct_early_stop")
     rc, so, se = run([EXE] + SCENE)
@@ -52,6 +76,7 @@ def main():
         chk.check(js["converged"] and len(js["minima"]) == 1, "control: converged, one minimum")
         for m in js["minima"]:
             chk.check(m["converged"] and rule(m), "control: the minimum satisfies the rule (gradient %.3g, floor %.3g)" % (m["gradient_norm"], m["gradient_floor"]))
+    check_default_limits(chk)
     for name, extra in CASES.items():
         rc, so, se = run([EXE] + SCENE + extra)
         if not chk.check(rc == 0, "%s: exits 0 without -strict (%d): %s" % (name, rc, se[-300:])):
