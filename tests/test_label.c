@@ -48,6 +48,15 @@ static double pointy(double s)
 {
   return -1.2 * (1 - s) * (1 - s);
 }
+/* |phi(1)| / max |phi| on either side of the pointy rule's 0.2 */
+static double pointy_edge_015(double s)
+{
+  return -1.2 * (0.85 * (1 - s) * (1 - s) + 0.15);
+}
+static double concave_edge_025(double s)
+{
+  return -1.2 * (0.75 * (1 - s) * (1 - s) + 0.25);
+}
 static double concave(double s)
 {
   return -1.2 + 0.9 * s;
@@ -90,6 +99,8 @@ int main(void)
   expect("conical: min |phi| >= 2/3 max", make(cone, zero), "conical aster");
   expect("domed: steepest at r > 0.5, flat top", make(dome, edge_aster_center_vortex), "domed aster-to-vortex");
   expect("pointy: flat at the edge", make(pointy, zero), "pointy aster");
+  expect("pointy: |phi(1)| = 0.15 max |phi|, below the rule's 0.2", make(pointy_edge_015, zero), "pointy aster");
+  expect("not pointy: |phi(1)| = 0.25 max |phi|, above the rule's 0.2", make(concave_edge_025, zero), "concave aster");
   expect("concave: slope decreasing outward", make(concave, zero), "concave aster");
   expect("inverted: both signs", make(inverted, zero), "inverted aster");
   expect("spiral edge, aster centre", make(concave, spiral_edge), "concave spiral-to-aster");
