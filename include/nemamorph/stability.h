@@ -47,6 +47,7 @@ PETSC_EXTERN const char *const NMThresholdStatuses[];
 PETSC_EXTERN PetscErrorCode NMThresholdFind(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status);
 PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, const PetscReal range[2]);
 
+PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);

@@ -27,12 +27,8 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
   s->opt.polish = s->opt.check = s->opt.escape = s->opt.reduce = s->opt.reuse = PETSC_TRUE;
   s->opt.levels                                                               = 0;
   PetscCall(NMStartOptionsSetDefaults(&s->starts));
-  /* the defaults of NMStabilityOptionsFromOptions() */
-  s->stability.nev          = 6;
-  s->stability.marginal_tol = 1e-8;
-  s->stability.decouple_tol = 1e-12;
-  s->stability.shape_only   = PETSC_FALSE;
-  *solver                   = s;
+  PetscCall(NMStabilityOptionsSetDefaults(&s->stability));
+  *solver = s;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -141,7 +137,7 @@ PetscErrorCode NMSolverDestroy(NMSolver *solver)
 {
   PetscFunctionBeginUser;
   if (!*solver) PetscFunctionReturn(PETSC_SUCCESS);
-  for (PetscInt k = 0; k < (*solver)->ntao; k++) PetscCall(NMTaoSolverDestroy(&(*solver)->tao[k]));
+  PetscCall(NMSolverResetTao(*solver));
   PetscCall(PetscFree(*solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -176,9 +176,18 @@ PetscErrorCode NMSolverBind(NMSolver solver, NMProblem prob)
   PetscFunctionBeginUser;
   PetscCall(problem_id(prob, &id));
   if (id == solver->bound_id) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMSolverResetTao(solver));
+  solver->bound_id = id;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMSolverResetTao - destroy every TAO solver the solver keeps; it then serves no problem. */
+PetscErrorCode NMSolverResetTao(NMSolver solver)
+{
+  PetscFunctionBeginUser;
   for (PetscInt k = 0; k < solver->ntao; k++) PetscCall(NMTaoSolverDestroy(&solver->tao[k]));
   solver->ntao     = 0;
-  solver->bound_id = id;
+  solver->bound_id = -1;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -205,7 +214,6 @@ PetscErrorCode NMTaoSolverGet(NMSolver solver, NMProblem prob, NMTaoRole role, N
   s->prob    = prob;
   s->prob_id = id;
   s->role    = role;
-  s->reuse   = solver->opt.reuse;
   PetscCall(TaoCreate(comm, &s->tao));
   PetscCall(TaoSetOptionsPrefix(s->tao, prefix));
   PetscCall(TaoSetType(s->tao, role_type[role]));
@@ -303,7 +311,7 @@ PetscErrorCode NMTaoSolverRun(NMSolver solver, NMProblem prob, NMTaoRole role, N
   m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
   m->iterations += its;
   m->solve_time += t1 - t0;
-  if (!s->reuse) {
+  if (!solver->opt.reuse) { /* not kept for the next start */
     PetscInt slot;
     PetscCall(find_slot(solver, s->prob_id, role, &slot));
     PetscCall(NMTaoSolverDestroy(&solver->tao[slot]));

@@ -11,6 +11,23 @@ const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_B
 const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "NMVerdict", "NM_", NULL};
 
 /*
+  NMStabilityOptionsSetDefaults - the settings of a spectrum when no -stability_* option
+  is given: the 6 lowest eigenpairs, marginal tolerance 1e-8, blocks decoupled below a
+  coupling of 1e-12, both blocks solved.
+
+  Not collective.
+*/
+PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *opt)
+{
+  PetscFunctionBeginUser;
+  opt->nev          = 6;
+  opt->marginal_tol = 1e-8;
+  opt->decouple_tol = 1e-12;
+  opt->shape_only   = PETSC_FALSE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMStabilityOptionsFromOptions - the settings of a spectrum from -stability_nev and
   -stability_marginal_tol, checked.
 
@@ -27,10 +44,7 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   const char *text;
 
   PetscFunctionBeginUser;
-  opt->nev          = 6;
-  opt->marginal_tol = 1e-8;
-  opt->decouple_tol = 1e-12;
-  opt->shape_only   = PETSC_FALSE;
+  PetscCall(NMStabilityOptionsSetDefaults(opt));
   PetscOptionsBegin(comm, NULL, "nemamorph Hessian spectrum", "");
   PetscCall(NMOptionHelp("-stability_nev", &text));
   PetscCall(PetscOptionsInt("-stability_nev", text, "", opt->nev, &opt->nev, NULL));

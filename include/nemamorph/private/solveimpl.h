@@ -49,7 +49,6 @@ typedef struct _n_NMTaoSolver {
   PetscInt  best_it;
   PetscReal floor, floor_gnorm;               /* rounding floor of the gradient, and TAO's gnorm when it was computed */
   PetscInt  run_assemblies, floor_assemblies; /* the problem's Hessian assemblies at the run's start, after the last floor */
-  PetscBool reuse;                            /* kept for the next start (-solve_reuse_tao) */
 } NMTaoSolver;
 
 /* The most TAO solvers a solver keeps: both roles on every grid of a -grid_sequence. */
@@ -66,6 +65,7 @@ struct _n_NMSolver {
 };
 
 PETSC_INTERN PetscErrorCode NMSolverBind(NMSolver, NMProblem);
+PETSC_INTERN PetscErrorCode NMSolverResetTao(NMSolver);
 PETSC_INTERN PetscErrorCode NMSolverCheckGridSequence(NMSolver, NMProblem);
 PETSC_INTERN PetscErrorCode NMTaoSolverGet(NMSolver, NMProblem, NMTaoRole, NMTaoSolver **);
 PETSC_INTERN PetscErrorCode NMTaoSolverRun(NMSolver, NMProblem, NMTaoRole, NMMinimum *);
