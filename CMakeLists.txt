@@ -14,6 +14,8 @@ pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 # Debian's PETSc.pc gives neither MPI's nor HDF5's include paths.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
 find_package(MPI REQUIRED COMPONENTS C)
+# The sweep journal's lines are read with jansson (src/sweep/record.c; Debian libjansson-dev).
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 
 option(NM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(NM_WERROR "Treat compiler warnings as errors (CI)" OFF)
@@ -56,6 +58,8 @@ target_include_directories(nemamorph PUBLIC ${NM_INCLUDE_DIRS})
 target_compile_options(nemamorph PRIVATE ${NM_WARNINGS})
 target_compile_definitions(nemamorph PUBLIC _POSIX_C_SOURCE=200809L)
 target_link_libraries(nemamorph PUBLIC PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C m)
+# private: no public header names jansson, and the shared library carries its own dependency
+target_link_libraries(nemamorph PRIVATE PkgConfig::JANSSON)
 
 file(GLOB NM_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(nemamorph_exe ${NM_CLI_SOURCES})

@@ -4,8 +4,8 @@
 set -euo pipefail
 
 # valgrind: scripts/memcheck.sh (docs/robustness.md); clang-format-14: scripts/check-format.sh;
-# binutils (readelf): the install test (tests/install)
-packages=(petsc-dev slepc-dev libhdf5-openmpi-dev pkg-config cmake make gcc
+# binutils (readelf): the install test (tests/install); libjansson-dev: the sweep journal's reader
+packages=(petsc-dev slepc-dev libhdf5-openmpi-dev libjansson-dev pkg-config cmake make gcc
   python3-h5py python3-matplotlib python3-numpy valgrind clang-format-14 binutils)
 
 missing=()
