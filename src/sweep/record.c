@@ -1,17 +1,109 @@
 /* A point's record as one JSON line (the journal's and the messages' format, written
-   with the JSON writer of src/sys/json.c) and back. Reals are written with 17
-   significant digits, so the parse is exact; NaN and
-   infinities, which JSON lacks, are written as null and read back as NaN. Every
-   record rank 0 stores, its own included, goes through this text, so a resumed
-   sweep and an uninterrupted one hold the same numbers. */
-#include <ctype.h>
+   with the JSON writer of src/sys/json.c) and back. Every line of the journal, a
+   record included, ends in its checksum: ,"check":"<16 hex>"} where the hex is the
+   FNV-1a 64 hash of the line's bytes before ,"check": (docs/sweep.md "Journal and
+   resume"). Lines are read with the jansson library, strictly: a line whose checksum
+   does not match, that is no JSON object, or that lacks a key, has one this format
+   does not know, or a value of the wrong type, is refused with the reason. Reals are
+   written with 17 significant digits and read back through strtod (every number as
+   a real, so that -0 keeps its sign), so the parse is exact; NaN and infinities,
+   which JSON lacks, are written as null and read back as NaN. Every record rank 0
+   stores, its own included, goes through this text, so a resumed sweep and an
+   uninterrupted one hold the same numbers. */
+#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "nemamorph/private/output.h"
-#include "nemamorph/sweep.h"
+#include "nemamorph/private/sweepimpl.h"
+
+/* ---- the checksum ---- */
+
+#define SEAL_KEY ",\"check\":\""
+enum { SEAL_KEY_LEN = 10, SEAL_HEX = 16, SEAL_LEN = SEAL_KEY_LEN + SEAL_HEX + 2 }; /* ,"check":" + hex + "} */
+
+static unsigned long long line_hash(const char *text, size_t len)
+{
+  unsigned long long h = 14695981039346656037ULL;
+  for (size_t k = 0; k < len; k++) {
+    h ^= (unsigned char)text[k];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+/*
+  NMSweepLineSeal - append the checksum to a line of the JSON writer: "{...}\n" becomes
+  "{...,"check":"<16 hex>"}\n" (reallocated; *len updated, may be NULL).
+
+  Not collective.
+*/
+PetscErrorCode NMSweepLineSeal(char **text, size_t *len)
+{
+  const size_t n = strlen(*text);
+  char        *sealed;
+
+  PetscFunctionBeginUser;
+  PetscCheck(n >= 3 && (*text)[n - 2] == '}' && (*text)[n - 1] == '\n', PETSC_COMM_SELF, PETSC_ERR_PLIB, "NMSweepLineSeal: the text is no JSON object line");
+  PetscCall(PetscMalloc1(n + SEAL_LEN + 1, &sealed));
+  memcpy(sealed, *text, n - 2);
+  snprintf(sealed + n - 2, SEAL_LEN + 3, SEAL_KEY "%016llx\"}\n", line_hash(*text, n - 2));
+  PetscCall(PetscFree(*text));
+  *text = sealed;
+  if (len) *len = n + SEAL_KEY_LEN + SEAL_HEX + 1;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSweepLineLoad - check one line of the journal (len bytes, without its line feed)
+  and parse it: *obj is the JSON object (json_decref it), or NULL with the reason in
+  why ("holds a NUL byte", "its checksum does not match its text ...").
+
+  Not collective.
+*/
+PetscErrorCode NMSweepLineLoad(const char *line, size_t len, struct json_t **obj, char *why, size_t whylen)
+{
+  json_error_t       jerr;
+  unsigned long long stored;
+  char               hex[SEAL_HEX + 1], *end;
+
+  PetscFunctionBeginUser;
+  *obj   = NULL;
+  why[0] = '\0';
+  if (memchr(line, '\0', len)) {
+    snprintf(why, whylen, "holds a NUL byte (at byte %zu of the line)", (size_t)((const char *)memchr(line, '\0', len) - line) + 1);
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (memchr(line, '\r', len)) {
+    snprintf(why, whylen, "holds a carriage return (CR LF line endings? the journal's lines end in LF only)");
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (len < SEAL_LEN + 2 || strncmp(line + len - SEAL_LEN, SEAL_KEY, SEAL_KEY_LEN) || line[len - 2] != '"' || line[len - 1] != '}') {
+    snprintf(why, whylen, "has no checksum (a line ends in ,\"check\":\"<16 hex digits>\"})");
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  memcpy(hex, line + len - SEAL_HEX - 2, SEAL_HEX);
+  hex[SEAL_HEX] = '\0';
+  stored        = strtoull(hex, &end, 16);
+  if (*end || strspn(hex, "0123456789abcdef") != SEAL_HEX) {
+    snprintf(why, whylen, "has a malformed checksum \"%s\" (16 lowercase hex digits)", hex);
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (stored != line_hash(line, len - SEAL_LEN)) {
+    snprintf(why, whylen, "does not match its checksum (the line was edited or damaged)");
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  *obj = json_loadb(line, len, JSON_REJECT_DUPLICATES | JSON_DECODE_INT_AS_REAL, &jerr);
+  if (!*obj) snprintf(why, whylen, "is no valid JSON (%s, at column %d)", jerr.text, jerr.column);
+  else if (!json_is_object(*obj)) {
+    snprintf(why, whylen, "is no JSON object");
+    json_decref(*obj);
+    *obj = NULL;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 /* ---- writing ---- */
 
@@ -29,7 +121,8 @@ static void state_json(NMJson *js, const NMSweepState *s)
 }
 
 /*
-  NMSweepRecordFormat - the record as one JSON line ending in a newline (PetscFree it).
+  NMSweepRecordFormat - the record as one JSON line, its checksum last, ending in a
+  newline (PetscFree it).
 
   Not collective.
 */
@@ -57,263 +150,173 @@ PetscErrorCode NMSweepRecordFormat(const NMSweepRecord *rec, char **line)
   nm_json_close(&js, ']');
   nm_json_end(&js);
   PetscCall(NMJsonGetText(&js, line, NULL));
+  PetscCall(NMSweepLineSeal(line, NULL));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* ---- reading: a small JSON parser for the journal's own lines ---- */
+/* ---- reading ---- */
 
-typedef struct {
-  const char *p;
-  int         ok;
-} Parser;
-
-static void skip_ws(Parser *ps)
+/* Every key of obj must be one of keys (NULL-terminated). */
+static int keys_known(const json_t *obj, const char *const *keys, const char *where, char *why, size_t whylen)
 {
-  while (*ps->p == ' ' || *ps->p == '\t' || *ps->p == '\r') ps->p++;
-}
-
-static int expect(Parser *ps, char c)
-{
-  skip_ws(ps);
-  if (*ps->p != c) return ps->ok = 0;
-  ps->p++;
-  return 1;
-}
-
-static int peek(Parser *ps, char c)
-{
-  skip_ws(ps);
-  return *ps->p == c;
-}
-
-/* A string into out (truncated to len - 1). */
-static int parse_string(Parser *ps, char *out, size_t len)
-{
-  size_t n = 0;
-  if (!expect(ps, '"')) return 0;
-  while (*ps->p && *ps->p != '"' && *ps->p != '\n') {
-    char c = *ps->p++;
-    if (c == '\\') {
-      c = *ps->p++;
-      switch (c) {
-      case 'n': c = '\n'; break;
-      case 't': c = '\t'; break;
-      case 'r': c = '\r'; break;
-      case 'b': c = '\b'; break;
-      case 'f': c = '\f'; break;
-      case 'u': {
-        unsigned code = 0;
-        for (int k = 0; k < 4; k++) {
-          const char h = *ps->p++;
-          if (!isxdigit((unsigned char)h)) return ps->ok = 0;
-          code = 16 * code + (unsigned)(isdigit((unsigned char)h) ? h - '0' : (tolower((unsigned char)h) - 'a' + 10));
-        }
-        c = code < 0x80 ? (char)code : '?';
-      } break;
-      case '"':
-      case '\\':
-      case '/': break;
-      default: return ps->ok = 0;
-      }
+  const char *k;
+  json_t     *v;
+  json_object_foreach((json_t *)obj, k, v)
+  {
+    const char *const *q = keys;
+    while (*q && strcmp(*q, k)) q++;
+    if (!*q) {
+      snprintf(why, whylen, "has the unknown key \"%.40s\"%s", k, where);
+      return 0;
     }
-    if (out && n + 1 < len) out[n++] = c;
   }
-  if (out && len) out[n] = '\0';
-  return expect(ps, '"');
-}
-
-static int parse_real(Parser *ps, PetscReal *v)
-{
-  char *end;
-  skip_ws(ps);
-  if (!strncmp(ps->p, "null", 4)) {
-    ps->p += 4;
-    *v = NAN;
-    return 1;
-  }
-  const double d = strtod(ps->p, &end);
-  if (end == ps->p) return ps->ok = 0;
-  ps->p = end;
-  *v    = (PetscReal)d;
   return 1;
 }
 
-static int parse_int(Parser *ps, PetscInt *v)
+static const json_t *need(const json_t *obj, const char *key, const char *where, char *why, size_t whylen)
 {
-  char *end;
-  skip_ws(ps);
-  const long long d = strtoll(ps->p, &end, 10);
-  if (end == ps->p) return ps->ok = 0;
-  ps->p = end;
-  *v    = (PetscInt)d;
+  const json_t *v = json_object_get(obj, key);
+  if (!v) snprintf(why, whylen, "lacks the key \"%s\"%s", key, where);
+  return v;
+}
+
+/* A real: a number, or null for NaN. */
+static int get_real(const json_t *obj, const char *key, const char *where, PetscReal *out, char *why, size_t whylen)
+{
+  const json_t *v = need(obj, key, where, why, whylen);
+  if (!v) return 0;
+  if (json_is_null(v)) *out = NAN;
+  else if (json_is_number(v)) *out = (PetscReal)json_number_value(v);
+  else {
+    snprintf(why, whylen, "has \"%s\"%s that is no number", key, where);
+    return 0;
+  }
   return 1;
 }
 
-static int parse_bool(Parser *ps, PetscBool *v)
+/* An integer: a number without fraction, |n| < 2^53 and in PetscInt's range. */
+static int get_int(const json_t *obj, const char *key, PetscInt *out, char *why, size_t whylen)
 {
-  skip_ws(ps);
-  if (!strncmp(ps->p, "true", 4)) {
-    ps->p += 4;
-    *v = PETSC_TRUE;
-    return 1;
+  const json_t *v = need(obj, key, "", why, whylen);
+  if (!v) return 0;
+  const double d = json_is_number(v) ? json_number_value(v) : 0.5;
+  if (d != floor(d) || fabs(d) >= 9007199254740992.0 || d > (double)PETSC_MAX_INT || d < -(double)PETSC_MAX_INT) {
+    snprintf(why, whylen, "has \"%s\" that is no integer in range", key);
+    return 0;
   }
-  if (!strncmp(ps->p, "false", 5)) {
-    ps->p += 5;
-    *v = PETSC_FALSE;
-    return 1;
-  }
-  return ps->ok = 0;
-}
-
-/* Skip any JSON value (for keys this reader does not know). */
-static int skip_value(Parser *ps)
-{
-  skip_ws(ps);
-  const char c = *ps->p;
-  if (c == '"') return parse_string(ps, NULL, 0);
-  if (c == '{' || c == '[') {
-    const char close = c == '{' ? '}' : ']';
-    ps->p++;
-    if (peek(ps, close)) return expect(ps, close);
-    do {
-      if (c == '{') {
-        if (!parse_string(ps, NULL, 0) || !expect(ps, ':')) return 0;
-      }
-      if (!skip_value(ps)) return 0;
-    } while (peek(ps, ',') && expect(ps, ','));
-    return expect(ps, close);
-  }
-  if (!strncmp(ps->p, "true", 4) || !strncmp(ps->p, "null", 4)) {
-    ps->p += 4;
-    return 1;
-  }
-  if (!strncmp(ps->p, "false", 5)) {
-    ps->p += 5;
-    return 1;
-  }
-  PetscReal v;
-  return parse_real(ps, &v);
-}
-
-static int parse_state_key(Parser *ps, const char *key, NMSweepState *s, int *known)
-{
-  *known = 1;
-  if (!strcmp(key, "energy")) return parse_real(ps, &s->energy);
-  if (!strcmp(key, "apex_height")) return parse_real(ps, &s->apex_height);
-  if (!strcmp(key, "psi_center")) return parse_real(ps, &s->psi_center);
-  if (!strcmp(key, "psi_edge")) return parse_real(ps, &s->psi_edge);
-  if (!strcmp(key, "lambda_min")) return parse_real(ps, &s->lambda_min);
-  if (!strcmp(key, "converged")) return parse_bool(ps, &s->converged);
-  if (!strcmp(key, "stable")) return parse_bool(ps, &s->stable);
-  if (!strcmp(key, "state")) return parse_string(ps, s->state, sizeof(s->state));
-  if (!strcmp(key, "start")) return parse_string(ps, s->start, sizeof(s->start));
-  *known = 0;
+  *out = (PetscInt)d;
   return 1;
 }
 
-static int parse_minimum(Parser *ps, NMSweepState *s)
+static int get_bool(const json_t *obj, const char *key, const char *where, PetscBool *out, char *why, size_t whylen)
 {
-  char key[64];
-  int  known;
-  if (!expect(ps, '{')) return 0;
-  if (peek(ps, '}')) return expect(ps, '}');
-  do {
-    if (!parse_string(ps, key, sizeof(key)) || !expect(ps, ':')) return 0;
-    if (!parse_state_key(ps, key, s, &known)) return 0;
-    if (!known && !skip_value(ps)) return 0;
-  } while (peek(ps, ',') && expect(ps, ','));
-  return expect(ps, '}');
+  const json_t *v = need(obj, key, where, why, whylen);
+  if (!v) return 0;
+  if (!json_is_boolean(v)) {
+    snprintf(why, whylen, "has \"%s\"%s that is not true or false", key, where);
+    return 0;
+  }
+  *out = json_is_true(v) ? PETSC_TRUE : PETSC_FALSE;
+  return 1;
 }
 
-static int parse_values(Parser *ps, PetscReal *values, int *found)
+/*
+  NMSweepJsonGetString - the string value of key in obj into out (size bytes); 0 with
+  the reason in why when it is missing, no string, holds a NUL or is too long.
+*/
+int NMSweepJsonGetString(const struct json_t *obj, const char *key, const char *where, char *out, size_t size, char *why, size_t whylen)
 {
-  char key[64];
-  if (!expect(ps, '{')) return 0;
-  if (peek(ps, '}')) return expect(ps, '}');
-  do {
-    int v;
-    if (!parse_string(ps, key, sizeof(key)) || !expect(ps, ':')) return 0;
-    for (v = 0; v < NM_SWEEP_NVALUES; v++)
-      if (!strcmp(key, NMSweepValueNames[v])) break;
-    if (v < NM_SWEEP_NVALUES) {
-      if (!parse_real(ps, &values[v])) return 0;
-      found[v] = 1;
-    } else if (!skip_value(ps)) return 0;
-  } while (peek(ps, ',') && expect(ps, ','));
-  return expect(ps, '}');
+  const json_t *v = need(obj, key, where, why, whylen);
+  if (!v) return 0;
+  if (!json_is_string(v) || strlen(json_string_value(v)) != json_string_length(v) || json_string_length(v) >= size) {
+    snprintf(why, whylen, "has \"%s\"%s that is no string of at most %zu characters", key, where, size - 1);
+    return 0;
+  }
+  memcpy(out, json_string_value(v), json_string_length(v) + 1);
+  return 1;
 }
 
-/* Count the entries of the minima list first, then read them. */
-static PetscErrorCode parse_minima(Parser *ps, NMSweepRecord *rec)
+static const char *const state_keys[] = {"energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", NULL};
+
+static int get_state(const json_t *obj, NMSweepState *s, const char *where, char *why, size_t whylen)
 {
-  PetscInt cap = 4;
+  return get_real(obj, "energy", where, &s->energy, why, whylen) && get_real(obj, "apex_height", where, &s->apex_height, why, whylen) && get_real(obj, "psi_center", where, &s->psi_center, why, whylen) &&
+         get_real(obj, "psi_edge", where, &s->psi_edge, why, whylen) && get_real(obj, "lambda_min", where, &s->lambda_min, why, whylen) && get_bool(obj, "converged", where, &s->converged, why, whylen) &&
+         get_bool(obj, "stable", where, &s->stable, why, whylen) && NMSweepJsonGetString(obj, "state", where, s->state, sizeof(s->state), why, whylen) && NMSweepJsonGetString(obj, "start", where, s->start, sizeof(s->start), why, whylen);
+}
+
+/*
+  NMSweepRecordFromJson - the record a parsed journal line holds (rec zeroed or reset;
+  free with NMSweepRecordReset(); rec->minima is allocated even when why is set).
+  why is empty on success, else the reason the object is no record.
+
+  Not collective.
+*/
+PetscErrorCode NMSweepRecordFromJson(const struct json_t *obj, NMSweepRecord *rec, char *why, size_t whylen)
+{
+  static const char *const top_keys[] = {"index", "row", "pos", "values", "energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", "lambda_min_shape", "solve_time", "minima", "check", NULL};
+  const json_t            *values, *minima;
+  const char              *value_keys[NM_SWEEP_NVALUES + 1];
+  int                      ok;
 
   PetscFunctionBeginUser;
-  rec->nminima = 0;
-  PetscCall(PetscCalloc1(cap, &rec->minima));
-  if (!expect(ps, '[')) PetscFunctionReturn(PETSC_SUCCESS);
-  if (peek(ps, ']')) {
-    expect(ps, ']');
-    PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMSweepRecordReset(rec));
+  why[0] = '\0';
+  for (int v = 0; v < NM_SWEEP_NVALUES; v++) value_keys[v] = NMSweepValueNames[v];
+  value_keys[NM_SWEEP_NVALUES] = NULL;
+  ok = keys_known(obj, top_keys, "", why, whylen) && get_int(obj, "index", &rec->index, why, whylen) && get_int(obj, "row", &rec->row, why, whylen) && get_int(obj, "pos", &rec->pos, why, whylen) && get_state(obj, &rec->best, "", why, whylen) &&
+       get_real(obj, "lambda_min_shape", "", &rec->lambda_min_shape, why, whylen) && get_real(obj, "solve_time", "", &rec->solve_time, why, whylen);
+  if (ok && (values = need(obj, "values", "", why, whylen))) {
+    ok = json_is_object(values) && keys_known(values, value_keys, " in \"values\"", why, whylen);
+    if (!json_is_object(values)) snprintf(why, whylen, "has \"values\" that is no object");
+    for (int v = 0; ok && v < NM_SWEEP_NVALUES; v++) ok = get_real(values, NMSweepValueNames[v], " in \"values\"", &rec->values[v], why, whylen);
+  } else ok = 0;
+  minima = ok ? need(obj, "minima", "", why, whylen) : NULL;
+  if (minima && !json_is_array(minima)) {
+    snprintf(why, whylen, "has \"minima\" that is no list");
+    minima = NULL;
   }
-  do {
-    if (rec->nminima == cap) {
-      NMSweepState *grown;
-      PetscCall(PetscCalloc1(2 * cap, &grown));
-      PetscCall(PetscArraycpy(grown, rec->minima, cap));
-      PetscCall(PetscFree(rec->minima));
-      rec->minima = grown;
-      cap *= 2;
+  PetscCall(PetscCalloc1(minima ? json_array_size(minima) + 1 : 1, &rec->minima));
+  if (minima) {
+    for (size_t k = 0; k < json_array_size(minima); k++) {
+      const json_t *m = json_array_get(minima, k);
+      char          where[64];
+      snprintf(where, sizeof(where), " in minimum %zu", k + 1);
+      if (!json_is_object(m)) {
+        snprintf(why, whylen, "has minimum %zu that is no object", k + 1);
+        break;
+      }
+      if (!keys_known(m, state_keys, where, why, whylen) || !get_state(m, &rec->minima[k], where, why, whylen)) break;
+      rec->nminima++;
     }
-    if (!parse_minimum(ps, &rec->minima[rec->nminima])) PetscFunctionReturn(PETSC_SUCCESS);
-    rec->nminima++;
-  } while (peek(ps, ',') && expect(ps, ','));
-  expect(ps, ']');
+  }
+  if (!why[0] && !ok) snprintf(why, whylen, "is no record");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
-  NMSweepRecordParse - read a line written by NMSweepRecordFormat() into rec (which
-  must be zeroed or reset; free with NMSweepRecordReset()). *ok is false when the
-  line is not a complete record.
+  NMSweepRecordParse - read a line written by NMSweepRecordFormat() (up to its line
+  feed or the end of the string) into rec (which must be zeroed or reset; free with
+  NMSweepRecordReset()). *ok is false when the line is not a complete record with
+  its checksum.
+
+  Not collective.
 */
 PetscErrorCode NMSweepRecordParse(const char *line, NMSweepRecord *rec, PetscBool *ok)
 {
-  Parser ps = {line, 1};
-  char   key[64];
-  int    found[NM_SWEEP_NVALUES] = {0}, have_index = 0, have_best = 0, have_minima = 0;
+  json_t *obj;
+  char    why[256];
 
   PetscFunctionBeginUser;
-  PetscCall(NMSweepRecordReset(rec));
-  rec->lambda_min_shape = NAN;
-  *ok                   = PETSC_FALSE;
-  if (!expect(&ps, '{')) PetscFunctionReturn(PETSC_SUCCESS);
-  do {
-    int known;
-    if (!parse_string(&ps, key, sizeof(key)) || !expect(&ps, ':')) break;
-    if (!strcmp(key, "index")) have_index = parse_int(&ps, &rec->index);
-    else if (!strcmp(key, "row")) parse_int(&ps, &rec->row);
-    else if (!strcmp(key, "pos")) parse_int(&ps, &rec->pos);
-    else if (!strcmp(key, "values")) parse_values(&ps, rec->values, found);
-    else if (!strcmp(key, "lambda_min_shape")) parse_real(&ps, &rec->lambda_min_shape);
-    else if (!strcmp(key, "solve_time")) parse_real(&ps, &rec->solve_time);
-    else if (!strcmp(key, "minima")) {
-      PetscCall(PetscFree(rec->minima));
-      PetscCall(parse_minima(&ps, rec));
-      have_minima = 1;
-    } else {
-      if (!parse_state_key(&ps, key, &rec->best, &known)) break;
-      if (known) have_best = 1;
-      else if (!skip_value(&ps)) break;
-    }
-  } while (ps.ok && peek(&ps, ',') && expect(&ps, ','));
-  if (ps.ok) expect(&ps, '}');
-  skip_ws(&ps);
-  if (ps.ok && (*ps.p == '\n' || *ps.p == '\0') && have_index && have_best && have_minima) {
-    *ok = PETSC_TRUE;
-    for (int v = 0; v < NM_SWEEP_NVALUES; v++)
-      if (!found[v]) *ok = PETSC_FALSE;
+  *ok = PETSC_FALSE;
+  PetscCall(NMSweepLineLoad(line, strcspn(line, "\n"), &obj, why, sizeof(why)));
+  if (obj) {
+    PetscCall(NMSweepRecordFromJson(obj, rec, why, sizeof(why)));
+    json_decref(obj);
+    *ok = (PetscBool)!why[0];
+  } else {
+    PetscCall(NMSweepRecordReset(rec));
+    PetscCall(PetscCalloc1(1, &rec->minima));
   }
-  if (!rec->minima) PetscCall(PetscCalloc1(1, &rec->minima));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

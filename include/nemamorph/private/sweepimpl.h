@@ -1,7 +1,8 @@
 /* Private declarations of the sweep's run (src/sweep/): the state of a run on every
    rank, and the pieces NMSweepRun() is made of, one file each: the fingerprint of the
    options (fingerprint.c), the progress lines (progress.c), the journal and resume
-   (journal.c), the rows handed out over the ranks (schedule.c). Not installed. */
+   (journal.c), the checked journal lines (record.c), the rows handed out over the
+   ranks (schedule.c). Not installed. */
 #ifndef NEMAMORPH_PRIVATE_SWEEPIMPL_H
 #define NEMAMORPH_PRIVATE_SWEEPIMPL_H
 
@@ -19,7 +20,7 @@ typedef struct {
   NMSolver           solver; /* on PETSC_COMM_SELF, its options read once for the whole run */
   /* rank 0 */
   NMSweepRecord *records;
-  FILE          *journal;
+  FILE          *journal; /* its descriptor holds the journal's write lock (fcntl) */
   const char    *journal_path;
   PetscInt      *pending, npending, next, rows_done;
   PetscInt       points_done; /* in finished rows, resumed ones included */
@@ -45,7 +46,14 @@ PETSC_INTERN PetscErrorCode NMSweepFingerprint(const NMSweepSpec *, const NMSwee
 /* progress.c: the progress line on stderr (rank 0) */
 PETSC_INTERN PetscErrorCode NMSweepProgress(NMSweepRunCtx *, PetscBool final);
 
-/* journal.c: the journal of finished rows (rank 0) */
+/* record.c: a journal line's checksum, and the line checked and parsed (jansson) */
+struct json_t;
+PETSC_INTERN PetscErrorCode NMSweepLineSeal(char **text, size_t *len);
+PETSC_INTERN PetscErrorCode NMSweepLineLoad(const char *line, size_t len, struct json_t **obj, char *why, size_t whylen);
+PETSC_INTERN PetscErrorCode NMSweepRecordFromJson(const struct json_t *obj, NMSweepRecord *, char *why, size_t whylen);
+PETSC_INTERN int            NMSweepJsonGetString(const struct json_t *obj, const char *key, const char *where, char *out, size_t size, char *why, size_t whylen);
+
+/* journal.c: the journal of finished rows (rank 0), locked for the whole run */
 PETSC_INTERN PetscErrorCode NMSweepJournalOpen(NMSweepRunCtx *, const NMSweepRunOptions *, const char *fingerprint, const char *options, PetscInt *row_done, int *err, char *msg, size_t msglen);
 PETSC_INTERN PetscErrorCode NMSweepAcceptRow(NMSweepRunCtx *, const char *text, size_t len, PetscInt row);
 PETSC_INTERN PetscErrorCode NMSweepJournalClose(NMSweepRunCtx *, PetscBool complete);
