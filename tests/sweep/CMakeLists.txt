@@ -1,7 +1,8 @@
 # Tests of `nemamorph sweep` (docs/sweep.md): a line sweep against single solves, the
 # same file on 1 and 2 ranks, a sweep killed with SIGKILL and resumed, the plot script
 # headless (every panel layout of docs/figures.md), the analytic sweep against closed
-# forms worked by hand, and one-line errors for bad options. The parent defines NM_EXE (the
+# forms worked by hand, one-line errors for bad options, and the journal's lock and
+# checksums (raced and damaged journals refused, issue 14 classes 5, 6, 11). The parent defines NM_EXE (the
 # executable, possibly a generator expression), NM_PYTHON (/usr/bin/python3: h5py, numpy,
 # matplotlib) and NM_MPIEXEC (mpiexec, may be empty or NOTFOUND).
 
@@ -18,7 +19,8 @@ add_test(NAME sweep_kill_resume COMMAND ${NM_PYTHON} ${_sweep}/kill_resume.py ${
 add_test(NAME sweep_plot COMMAND ${NM_PYTHON} ${_sweep}/plot_headless.py ${NM_EXE} ${_sweep_plot})
 add_test(NAME sweep_bad_input COMMAND ${NM_PYTHON} ${_sweep}/bad_input.py ${NM_EXE})
 add_test(NAME sweep_analytic COMMAND ${NM_PYTHON} ${_sweep}/analytic_sweep.py ${NM_EXE} "${_sweep_mpiexec}")
-set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic)
+add_test(NAME sweep_journal_hardening COMMAND ${NM_PYTHON} ${_sweep}/journal_hardening.py ${NM_EXE})
+set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening)
 
 if(NM_MPIEXEC)
   add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})
