@@ -340,7 +340,8 @@ static PetscErrorCode scan_journal(NMSweepRunCtx *run, const char *buf, size_t l
 }
 
 /* The header (a fresh journal only) and this run's writer line, with their
-   checksums, in one write; flushed and fsync'd. */
+   checksums, in one write; flushed and fsync'd. The options are listed on one line
+   (tabs and line breaks as spaces, bytes outside ASCII as ?). */
 static PetscErrorCode write_start(NMSweepRunCtx *run, PetscBool header, const char *fp, const char *options, PetscBool *ok)
 {
   NMJson js;
@@ -350,8 +351,10 @@ static PetscErrorCode write_start(NMSweepRunCtx *run, PetscBool header, const ch
   PetscFunctionBeginUser;
   if (header) {
     PetscCall(PetscStrallocpy(options, &flat));
-    for (char *s = flat; *s; s++)
+    for (char *s = flat; *s; s++) {
       if (*s == '\n' || *s == '\r' || *s == '\t') *s = ' ';
+      if ((unsigned char)*s >= 0x80) *s = '?'; /* the reader (jansson) takes UTF-8 only: keep the line ASCII */
+    }
     nm_json_begin(&js, NULL);
     nm_json_string(&js, "journal", NM_JOURNAL_FORMAT);
     nm_json_string(&js, "fingerprint", fp);
@@ -366,6 +369,8 @@ static PetscErrorCode write_start(NMSweepRunCtx *run, PetscBool header, const ch
   }
   if (gethostname(host, sizeof(host) - 1)) PetscCall(PetscStrncpy(host, "unknown", sizeof(host)));
   host[sizeof(host) - 1] = '\0';
+  for (char *c = host; *c; c++)
+    if ((unsigned char)*c >= 0x80) *c = '?';
   nm_json_begin(&js, NULL);
   nm_json_open(&js, "writer", '{');
   nm_json_int(&js, "pid", (long)getpid());
