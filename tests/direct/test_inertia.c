@@ -4,8 +4,11 @@
    dropped band entry shows: the negative eigenvalue at the first row, at the last row,
    a multiple negative eigenvalue (several equal pivots and a zero pivot on the way), and
    random symmetric band matrices of the bandwidths nemamorph assembles (1 and 3), with
-   unit and non-unit diagonal B, at shifts between the eigenvalues. The only library
-   call is NMPencilCountBelow. */
+   unit and non-unit diagonal B, at shifts between the eigenvalues. Then the same banded
+   LDL^T as a solver (NMBandSolve, NMBandMult: BLMVM's initial Hessian): on positive
+   definite band matrices it changes no pivot and solves A y = x to rounding; on
+   indefinite ones L D L^T - A is diagonal and non-negative and L D L^T is positive
+   definite (LAPACK's eigenvalues). */
 #include <petscmat.h>
 
 #include "nemamorph/private/stabilityimpl.h"
@@ -95,6 +98,117 @@ static PetscErrorCode check_pencil(const char *what, PetscInt N, const double *a
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The positive band factorization of dense band a (N x N): L D L^T = a + E with E
+   diagonal, non-negative; no change (E = 0) and Y = A^{-1} X where a is positive definite
+   (spd); L D L^T positive definite always. */
+static PetscErrorCode check_band_solver(const char *what, PetscInt N, const double *a, PetscBool spd)
+{
+  double   one[NM_MAXN], e[NM_MAXN * NM_MAXN], w[NM_MAXN], off = 0.0, diag_min = 0.0, resid = 0.0;
+  PetscInt negative, changed, want_negative = 0;
+  Mat      A, B;
+  NMBand   band;
+  Vec      X, Y, Z;
+  char     line[256];
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0; i < N; i++) one[i] = 1.0;
+  PetscCall(lapack_eigenvalues(N, a, one, w));
+  for (PetscInt k = 0; k < N; k++) want_negative += w[k] < 0.0;
+  PetscCall(to_petsc(N, a, one, &A, &B));
+  PetscCall(NMBandCreate(A, NULL, 0.0, &band));
+  PetscCall(NMBandFactor(band, PETSC_TRUE, NULL, &negative, &changed));
+  if (spd) {
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: positive definite, no negative pivot", what));
+    nm_check(negative == 0 && want_negative == 0, line, (double)negative, 0);
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: positive definite, no pivot changed", what));
+    nm_check(changed == 0, line, (double)changed, 0);
+  } else {
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: indefinite (LAPACK: %d negative eigenvalues), pivots changed", what, (int)want_negative));
+    nm_check(want_negative > 0 && changed > 0, line, (double)changed, 1);
+  }
+  /* Gill and Murray's bound: |L_ij| sqrt(d_j) <= beta, beta^2 = max(max |a_ii|,
+     max |a_ij| / sqrt(N^2 - 1), eps) */
+  {
+    const PetscInt w     = band->b + 1;
+    double         gamma = 0.0, xi = 0.0, worst = 0.0;
+    for (PetscInt i = 0; i < N; i++)
+      for (PetscInt j = 0; j < N; j++) {
+        if (i == j) gamma = PetscMax(gamma, PetscAbsReal(a[i * N + i]));
+        else xi = PetscMax(xi, PetscAbsReal(a[i * N + j]));
+      }
+    const double beta = PetscSqrtReal(PetscMax(PetscMax(gamma, xi / PetscSqrtReal((double)N * N - 1.0)), PETSC_MACHINE_EPSILON));
+    for (PetscInt i = 0; i < N; i++)
+      for (PetscInt k = 1; k <= band->b && k <= i; k++) worst = PetscMax(worst, PetscAbsReal(band->v[i * w + k]) * PetscSqrtReal(band->v[(i - k) * w]) / beta);
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: |L_ij| sqrt(d_j) <= beta (Gill-Murray), largest ratio", what));
+    nm_check(worst <= 1.0 + 1e-12, line, worst, 1.0);
+  }
+  PetscCall(MatCreateVecs(A, &X, &Y));
+  PetscCall(VecDuplicate(X, &Z));
+  /* E = L D L^T - A column by column */
+  for (PetscInt j = 0; j < N; j++) {
+    const PetscScalar *z;
+    PetscCall(VecSet(X, 0.0));
+    PetscCall(VecSetValue(X, j, 1.0, INSERT_VALUES));
+    PetscCall(VecAssemblyBegin(X));
+    PetscCall(VecAssemblyEnd(X));
+    PetscCall(NMBandMult(band, X, Y));
+    PetscCall(MatMult(A, X, Z));
+    PetscCall(VecAXPY(Y, -1.0, Z));
+    PetscCall(VecGetArrayRead(Y, &z));
+    for (PetscInt i = 0; i < N; i++) e[i * N + j] = PetscRealPart(z[i]);
+    PetscCall(VecRestoreArrayRead(Y, &z));
+  }
+  for (PetscInt i = 0; i < N; i++)
+    for (PetscInt j = 0; j < N; j++) {
+      if (i != j) off = PetscMax(off, PetscAbsReal(e[i * N + j]));
+      else diag_min = PetscMin(diag_min, e[i * N + i]);
+    }
+  PetscCall(PetscSNPrintf(line, sizeof(line), "%s: L D L^T - A has no off-diagonal entry", what));
+  nm_check(off < 1e-12, line, off, 0);
+  PetscCall(PetscSNPrintf(line, sizeof(line), "%s: L D L^T - A has a non-negative diagonal", what));
+  nm_check(diag_min > -1e-12, line, diag_min, 0);
+  if (spd) {
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: L D L^T = A", what));
+    double emax = 0.0;
+    for (PetscInt k = 0; k < N * N; k++) emax = PetscMax(emax, PetscAbsReal(e[k]));
+    nm_check(emax < 1e-12, line, emax, 0);
+  }
+  /* L D L^T positive definite: its eigenvalues (A + E) by LAPACK */
+  for (PetscInt k = 0; k < N * N; k++) e[k] += a[k];
+  PetscCall(lapack_eigenvalues(N, e, one, w));
+  PetscCall(PetscSNPrintf(line, sizeof(line), "%s: L D L^T positive definite (lowest eigenvalue)", what));
+  nm_check(w[0] > 0.0, line, w[0], 0);
+  /* the solve inverts the mult: A y = x for a random x where nothing changed */
+  {
+    unsigned long long state = 99;
+    PetscReal          xnorm;
+    for (PetscInt i = 0; i < N; i++) PetscCall(VecSetValue(X, i, uniform(&state), INSERT_VALUES));
+    PetscCall(VecAssemblyBegin(X));
+    PetscCall(VecAssemblyEnd(X));
+    PetscCall(NMBandSolve(band, X, Y));
+    PetscCall(NMBandMult(band, Y, Z));
+    PetscCall(VecAXPY(Z, -1.0, X));
+    PetscCall(VecNorm(Z, NORM_2, &resid));
+    PetscCall(VecNorm(X, NORM_2, &xnorm));
+    PetscCall(PetscSNPrintf(line, sizeof(line), "%s: (L D L^T) (L D L^T)^{-1} x = x", what));
+    nm_check(resid <= 1e-10 * xnorm, line, resid, 0);
+    if (spd) {
+      PetscCall(MatMult(A, Y, Z));
+      PetscCall(VecAXPY(Z, -1.0, X));
+      PetscCall(VecNorm(Z, NORM_2, &resid));
+      PetscCall(PetscSNPrintf(line, sizeof(line), "%s: A y = x", what));
+      nm_check(resid <= 1e-10 * xnorm, line, resid, 0);
+    }
+  }
+  PetscCall(VecDestroy(&X));
+  PetscCall(VecDestroy(&Y));
+  PetscCall(VecDestroy(&Z));
+  PetscCall(NMBandDestroy(&band));
+  PetscCall(MatDestroy(&A));
+  PetscCall(MatDestroy(&B));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static void tridiagonal(PetscInt N, double *a, const double *diag, double off)
 {
   for (PetscInt k = 0; k < N * N; k++) a[k] = 0.0;
@@ -154,6 +268,23 @@ int main(int argc, char **argv)
         for (PetscInt i = 0; i < N; i++) b[i] = PetscPowReal(10.0, -1.0 + 0.5 * (uniform(&state) + 1.0));
         PetscCall(PetscSNPrintf(what, sizeof(what), "random band, half-width %d", (int)widths[w]));
         PetscCall(check_pencil(what, N, a, b));
+      }
+  }
+  /* the band solver: random band matrices made positive definite by a diagonal shift, and
+     indefinite ones (the Hessian at a saddle), half-widths 1 and 3 */
+  {
+    unsigned long long state     = 777;
+    const PetscInt     widths[2] = {1, 3};
+    for (int w = 0; w < 2; w++)
+      for (int spd = 0; spd < 2; spd++) {
+        char what[64];
+        N = 24;
+        for (PetscInt k = 0; k < N * N; k++) a[k] = 0.0;
+        for (PetscInt i = 0; i < N; i++)
+          for (PetscInt j = i; j < N && j <= i + widths[w]; j++) a[i * N + j] = a[j * N + i] = uniform(&state);
+        for (PetscInt i = 0; i < N; i++) a[i * N + i] += spd ? 2.0 * widths[w] + 1.0 : 0.0;
+        PetscCall(PetscSNPrintf(what, sizeof(what), "band solver, half-width %d, %s", (int)widths[w], spd ? "SPD" : "indefinite"));
+        PetscCall(check_band_solver(what, N, a, (PetscBool)spd));
       }
   }
   PetscCall(PetscFinalize());

@@ -6,4 +6,24 @@
 
 PETSC_EXTERN PetscErrorCode NMPencilCountBelow(Mat, Mat, PetscReal, PetscInt *);
 
+/* A banded LDL^T on rank 0 (band.c): Sylvester counts, and BLMVM's initial matrix. */
+typedef struct _n_NMBand {
+  MPI_Comm   comm;
+  PetscInt   N, b;  /* size and half-bandwidth (rank 0; N = 0 elsewhere) */
+  PetscReal *a, *v; /* row i, offset k: entry (i, i - k) of A, and of the factors D and L */
+  PetscBool  factored;
+  PetscBool *decouple; /* the rows decoupled in the last NMBandRefactorDecoupled() */
+  PetscReal  shift;    /* and its shift */
+  VecScatter scatter;  /* a distributed vector to rank 0 and back, made on first use */
+  Vec        x0, y0;
+} * NMBand;
+
+PETSC_EXTERN PetscErrorCode NMBandCreate(Mat, Mat, PetscReal, NMBand *);
+PETSC_EXTERN PetscErrorCode NMBandFactor(NMBand, PetscBool, const PetscBool *, PetscInt *, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMBandFactorShifted(NMBand, PetscBool, const PetscBool *, PetscReal, PetscInt *, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMBandRefactorDecoupled(NMBand, Vec, PetscReal, PetscBool *);
+PETSC_EXTERN PetscErrorCode NMBandSolve(NMBand, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMBandMult(NMBand, Vec, Vec);
+PETSC_EXTERN PetscErrorCode NMBandDestroy(NMBand *);
+
 #endif
