@@ -41,6 +41,12 @@ PetscErrorCode NMMinimize(NMSolver solver, NMProblem prob, NMMinimum *m)
     PetscCall(NMTaoSolverRun(solver, prob, NM_ROLE_POLISH, m));
     m->polished = PETSC_TRUE;
   }
+  if (solver->opt.print_reason) { /* -tao_converged_reason: the start's final reason (TAO's own print is off) */
+    PetscViewer viewer      = PETSC_VIEWER_STDOUT_(solver->comm);
+    char        polish[128] = "";
+    if (m->polished) PetscCall(PetscSNPrintf(polish, sizeof(polish), "; the first TAO stopped with %s, then the Newton polish ran", TaoConvergedReasons[m->primary_reason]));
+    PetscCall(PetscViewerASCIIPrintf(viewer, "  TAO solve %s due to %s iterations %" PetscInt_FMT " (start %s%s)\n", m->reason > 0 ? "converged" : "did not converge", TaoConvergedReasons[m->reason], m->iterations, m->start, polish));
+  }
   PetscCall(NMProfileCompute(prob, m->X, &prof));
   PetscCall(choose_branch(prob, m->X, &prof));
   PetscCall(NMProblemEnergy(prob, m->X, &m->energy, NULL));

@@ -26,6 +26,7 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
   s->bound_id   = -1;
   s->opt.polish = s->opt.check = s->opt.escape = s->opt.reduce = s->opt.reuse = PETSC_TRUE;
   s->opt.levels                                                               = 0;
+  s->opt.lmvm_h0                                                              = NM_LMVM_H0_HESSIAN;
   PetscCall(NMStartOptionsSetDefaults(&s->starts));
   PetscCall(NMStabilityOptionsSetDefaults(&s->stability));
   *solver = s;
@@ -51,6 +52,9 @@ static PetscErrorCode read_solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscCall(PetscOptionsInt("-grid_sequence", text, "", opt->levels, &opt->levels, NULL));
   PetscCall(NMOptionHelp("-solve_reuse_tao", &text));
   PetscCall(PetscOptionsBool("-solve_reuse_tao", text, "", opt->reuse, &opt->reuse, NULL));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-tao_converged_reason", &opt->print_reason, NULL));
+  PetscCall(NMOptionHelp("-solve_lmvm_h0", &text));
+  PetscCall(PetscOptionsEnum("-solve_lmvm_h0", text, "", NMLMVMH0Types, (PetscEnum)opt->lmvm_h0, (PetscEnum *)&opt->lmvm_h0, NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -117,8 +121,8 @@ PetscErrorCode NMSolverView(NMSolver solver, PetscViewer viewer)
 
   PetscFunctionBeginUser;
   if (!viewer) viewer = PETSC_VIEWER_STDOUT_(solver->comm);
-  PetscCall(PetscViewerASCIIPrintf(viewer, "NMSolver: polish %s, saddle check %s, escapes %s, reduced phase %s, reuse TAO %s, grid sequence %" PetscInt_FMT "\n", PetscBools[o->polish], PetscBools[o->check], PetscBools[o->escape],
-                                   PetscBools[o->reduce], PetscBools[o->reuse], o->levels));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "NMSolver: polish %s, saddle check %s, escapes %s, reduced phase %s, reuse TAO %s, grid sequence %" PetscInt_FMT ", LMVM H0 %s\n", PetscBools[o->polish], PetscBools[o->check], PetscBools[o->escape],
+                                   PetscBools[o->reduce], PetscBools[o->reuse], o->levels, NMLMVMH0Types[o->lmvm_h0]));
   PetscCall(PetscViewerASCIIPrintf(viewer, "  starts: %" PetscInt_FMT " profiles x %" PetscInt_FMT " phases, amplitude %g; saddle check marginal tolerance %g\n", solver->starts.nshapes, solver->starts.nphases, (double)solver->starts.amplitude,
                                    (double)solver->stability.marginal_tol));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -12,6 +12,12 @@
    the gradient has fallen tenfold since, once it is within this factor of the floor. */
 #define NM_FLOOR_REFRESH 100.0
 
+/* BLMVM's initial Hessian (-solve_lmvm_h0 hessian) is the exact Hessian at the start
+   and again every this many iterations: an old one slows the BFGS update down as the
+   iterate moves (fig. 2c, 15 starts: 34 iterations in all with 3, 48 with 10, 62 with
+   30; 10 was fastest in time, docs/benchmarks.md "A fast BLMVM"). */
+#define NM_H0_REFRESH_ITS 10
+
 /* The rounding floor at TAO's iterate Xt, from the Hessian a Newton type assembled
    since the last floor if there is one (no extra assembly), else assembled here. */
 static PetscErrorCode update_floor(NMTaoSolver *s, Vec Xt)
@@ -42,6 +48,11 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
   PetscCall(TaoGetConvergedReason(tao, &reason));
   if (reason != TAO_CONTINUE_ITERATING) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(TaoGetSolutionStatus(tao, &its, &f, &gnorm, NULL, NULL, NULL));
+  if (s->h0 && its > 0 && its % NM_H0_REFRESH_ITS == 0) { /* BLMVM's initial Hessian, from the Hessian here */
+    Vec Xt;
+    PetscCall(TaoGetSolution(tao, &Xt));
+    PetscCall(NMTaoSolverRefreshH0(s, Xt));
+  }
   if (its == 0 || (gnorm < NM_FLOOR_REFRESH * s->floor && gnorm < 0.1 * s->floor_gnorm)) {
     Vec Xt;
     PetscCall(TaoGetSolution(tao, &Xt));
@@ -113,16 +124,22 @@ static PetscErrorCode default_newton_solver(Tao tao)
    iterations (docs/benchmarks.md). The LMVM matrix of BLMVM is not reachable through
    the API, so the default goes in as an option for the duration of TaoSetFromOptions,
    unless the user gave one. */
-static PetscErrorCode set_from_options_with_defaults(Tao tao, const char *prefix)
+static PetscErrorCode set_from_options_with_defaults(Tao tao, const char *prefix, PetscBool own_reason)
 {
-  char      option[256];
-  PetscBool user_scale;
+  char      option[256], reason_option[256], reason_value[256] = "";
+  PetscBool user_scale, user_reason = PETSC_FALSE;
 
   PetscFunctionBeginUser;
   PetscCall(PetscSNPrintf(option, sizeof(option), "-%stao_blmvm_mat_lmvm_scale_type", prefix ? prefix : ""));
   PetscCall(PetscOptionsHasName(NULL, NULL, option, &user_scale));
   if (!user_scale) PetscCall(PetscOptionsSetValue(NULL, option, "scalar"));
+  /* the primary's -tao_converged_reason is printed by NMMinimize once the start is
+     finished, with the polish's final reason (NMSolverPrintReason) */
+  PetscCall(PetscSNPrintf(reason_option, sizeof(reason_option), "-%stao_converged_reason", prefix ? prefix : ""));
+  if (own_reason) PetscCall(PetscOptionsGetString(NULL, NULL, reason_option, reason_value, sizeof(reason_value), &user_reason));
+  if (user_reason) PetscCall(PetscOptionsSetValue(NULL, reason_option, "false"));
   PetscCall(TaoSetFromOptions(tao));
+  if (user_reason) PetscCall(PetscOptionsSetValue(NULL, reason_option, reason_value[0] ? reason_value : NULL));
   if (!user_scale) PetscCall(PetscOptionsClearValue(NULL, option));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -227,8 +244,9 @@ PetscErrorCode NMTaoSolverGet(NMSolver solver, NMProblem prob, NMTaoRole role, N
   }
   PetscCall(TaoSetMaximumIterations(s->tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(s->tao, 100000));
-  PetscCall(set_from_options_with_defaults(s->tao, prefix));
+  PetscCall(set_from_options_with_defaults(s->tao, prefix, (PetscBool)(role == NM_ROLE_PRIMARY)));
   PetscCall(default_newton_solver(s->tao));
+  PetscCall(NMTaoSolverSetUpH0(solver, s));
   solver->tao[slot] = s;
   *tao_solver       = s;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -299,6 +317,7 @@ PetscErrorCode NMTaoSolverRun(NMSolver solver, NMProblem prob, NMTaoRole role, N
   s->floor_assemblies = s->run_assemblies;
   PetscCall(NMProblemToTao(prob, m->X, Xt));
   PetscCall(PetscTime(&t0));
+  PetscCall(NMTaoSolverRefreshH0(s, Xt)); /* its Hessian assembly also serves the first rounding floor */
   PetscCall(TaoSolve(s->tao));
   PetscCall(PetscTime(&t1));
   PetscCall(TaoGetSolutionStatus(s->tao, &its, &m->energy, NULL, NULL, NULL, &m->reason));

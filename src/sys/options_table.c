@@ -30,6 +30,7 @@ static const NMOptionInfo options[] = {
     {"-solve_reduce_phase", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "With a prescribed phase, let TAO iterate on the phi unknowns only (false: also on the fixed psi, as equal bounds)"},
     {"-grid_sequence", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)"},
     {"-solve_reuse_tao", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start"},
+    {"-solve_lmvm_h0", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Initial Hessian of blmvm/lmvm: the exact Hessian at each start made positive definite, or PETSc's scalar scaling"},
     /* spectra (src/stability) */
     {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Number of lowest eigenvalues to compute"},
     {"-stability_marginal_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Eigenvalues with |lambda| below this are marginal"},

@@ -29,11 +29,17 @@ PETSC_INTERN PetscErrorCode NMStartListCreate(const NMStartOptions *, const NMPa
 PETSC_INTERN PetscErrorCode NMStartFill(NMProblem, const NMStart *, Vec);
 PETSC_INTERN PetscErrorCode NMStartName(const NMStart *, char *, size_t);
 
+/* The initial Hessian of BLMVM and LMVM (-solve_lmvm_h0, lmvm_h0.c). */
+typedef enum { NM_LMVM_H0_HESSIAN, NM_LMVM_H0_SCALAR } NMLMVMH0Type;
+PETSC_INTERN const char *const NMLMVMH0Types[];
+
 /* The options of a solve (-solve_*, -grid_sequence). */
 typedef struct {
-  PetscBool polish, check, escape; /* Newton polish, saddle check, saddle escapes */
-  PetscBool reduce, reuse;         /* phi-only TAO space, one TAO per role for every start */
-  PetscInt  levels;                /* -grid_sequence */
+  PetscBool    polish, check, escape; /* Newton polish, saddle check, saddle escapes */
+  PetscBool    reduce, reuse;         /* phi-only TAO space, one TAO per role for every start */
+  PetscInt     levels;                /* -grid_sequence */
+  NMLMVMH0Type lmvm_h0;               /* -solve_lmvm_h0 */
+  PetscBool    print_reason;          /* TAO\'s -tao_converged_reason, printed per start by NMMinimize */
 } NMSolveOptions;
 
 /* The two roles of a TAO solver in a solve. */
@@ -49,6 +55,7 @@ typedef struct _n_NMTaoSolver {
   PetscInt  best_it;
   PetscReal floor, floor_gnorm;               /* rounding floor of the gradient, and TAO's gnorm when it was computed */
   PetscInt  run_assemblies, floor_assemblies; /* the problem's Hessian assemblies at the run's start, after the last floor */
+  Mat       h0;                               /* BLMVM's initial Hessian (lmvm_h0.c; NULL: PETSc's scaling); TAO owns it */
 } NMTaoSolver;
 
 /* The most TAO solvers a solver keeps: both roles on every grid of a -grid_sequence. */
@@ -70,6 +77,8 @@ PETSC_INTERN PetscErrorCode NMSolverCheckGridSequence(NMSolver, NMProblem);
 PETSC_INTERN PetscErrorCode NMTaoSolverGet(NMSolver, NMProblem, NMTaoRole, NMTaoSolver **);
 PETSC_INTERN PetscErrorCode NMTaoSolverRun(NMSolver, NMProblem, NMTaoRole, NMMinimum *);
 PETSC_INTERN PetscErrorCode NMTaoSolverDestroy(NMTaoSolver **);
+PETSC_INTERN PetscErrorCode NMTaoSolverSetUpH0(NMSolver, NMTaoSolver *);
+PETSC_INTERN PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *, Vec);
 
 PETSC_INTERN PetscErrorCode NMMinimize(NMSolver, NMProblem, NMMinimum *);
 PETSC_INTERN PetscErrorCode NMReflectIntoBounds(NMProblem, Vec);
