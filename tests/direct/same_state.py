@@ -7,8 +7,12 @@ Usage: same_state.py NM_EXE
 The scene: k1 = k2 = k3 (one Frank constant), kB = sigma = 1 (the flat disc is stable).
 There the flat state with any uniform phase psi is stationary with the same energy
 L k + pi sigma (the Frank terms S^2 + B^2 = 1 + q^2 do not depend on psi), so a flat
-start of phase psi0 converges at once to itself: the minima of starts psi0 differ by
-exactly the difference of their phases, at equal energy. With the starts
+start of phase psi0 converges to itself with BLMVM on PETSc's scalar initial matrix
+(-solve_lmvm_h0 scalar: its gradient steps hardly move psi along the family of equal
+energy): the minima of starts psi0 differ by exactly the difference of their phases,
+at equal energy. A Newton-like method (bnls, or BLMVM with the Hessian as its initial
+matrix, the default) steps along the family's null direction and lands elsewhere on
+it, so the test pins the scalar initial matrix. With the starts
 psi = 0.3, 0.3005, 0.302, 1.0:
   - 0.3 and 0.3005 (5e-4 apart) are two copies of one minimum and must be merged;
   - 0.3 and 0.302 (2e-3 apart, energies equal to rounding) are two distinct minima of
@@ -28,7 +32,7 @@ import numpy as np  # noqa: E402
 from testlib import Checker, TempDir, run  # noqa: E402
 
 EXE = sys.argv[1]
-SCENE = ["-k1", "0.1", "-k2", "0.1", "-k3", "0.1", "-kB", "1", "-sigma", "1", "-n", "50", "-starts", "flat"]
+SCENE = ["-k1", "0.1", "-k2", "0.1", "-k3", "0.1", "-kB", "1", "-sigma", "1", "-n", "50", "-starts", "flat", "-solve_lmvm_h0", "scalar"]
 PHASES = "0.3,0.3005,0.302,1.0"
 WANT = [0.3, 0.302, 1.0]  # the distinct minima's phases (the first of each merged group)
 
