@@ -3,6 +3,10 @@
 
     compare_answers.py record EXE DIR   run every options/*.opts, write DIR/<name>.<command>.json
     compare_answers.py diff DIR1 DIR2   compare two records; exit 1 on any difference
+    compare_answers.py states DIR1 DIR2 the solves' answers and sets of states, side by side:
+                                        a Markdown table of every solve whose answer, minima
+                                        or saddles differ (energies to 1e-6), for a change of
+                                        method where bit-identity is not expected
 
 A single-scene file is run as `solve` and `stability` (JSON summaries); a sweep file as
 a coarse `sweep` (-sweep_step 0.25 or 3 x 3 points, -n 40, so that the whole run takes
@@ -135,10 +139,38 @@ def diff(a, b):
     return 1 if bad else 0
 
 
+def states(a, b):
+    def summary(path):
+        with open(path) as f:
+            return json.load(f)["summary"]
+
+    def listed(d, key):
+        return ", ".join("%s %.6f" % (m["state"], m["energy"]) for m in d[key]) or "none"
+
+    print("| options file | answer (first) | answer (second) | iterations | minima (first) | minima (second) | saddles (first) | saddles (second) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for n in sorted(n for n in os.listdir(a) if n.endswith(".solve.json")):
+        if not os.path.exists(os.path.join(b, n)):
+            continue
+        da, db = summary(os.path.join(a, n)), summary(os.path.join(b, n))
+        key = lambda d, k: [(m["state"], round(m["energy"], 6)) for m in d[k]]  # noqa: E731
+        same_answer = da["state"] == db["state"] and round(da["energy"], 6) == round(db["energy"], 6) and da["converged"] == db["converged"]
+        same_sets = key(da, "minima") == key(db, "minima") and key(da, "saddles") == key(db, "saddles")
+        ans = lambda d: "%s %.7f%s%s" % (d["state"], d["energy"], "" if d["converged"] else " NOT CONVERGED", ", gauge-limited" if d.get("gauge_limited") else "")  # noqa: E731
+        if same_answer and same_sets:
+            print("| %s | %s | same | %d, %d | same | same | same | same |" % (n[: -len(".solve.json")], ans(da), da["iterations"], db["iterations"]))
+        else:
+            print("| %s | %s | %s | %d, %d | %s | %s | %s | %s |" % (n[: -len(".solve.json")], ans(da), "same" if same_answer else "**" + ans(db) + "**", da["iterations"], db["iterations"],
+                                                               listed(da, "minima"), listed(db, "minima"), listed(da, "saddles"), listed(db, "saddles")))
+    return 0
+
+
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "record":
         record(os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3]))
     elif len(sys.argv) == 4 and sys.argv[1] == "diff":
         sys.exit(diff(sys.argv[2], sys.argv[3]))
+    elif len(sys.argv) == 4 and sys.argv[1] == "states":
+        sys.exit(states(sys.argv[2], sys.argv[3]))
     else:
         sys.exit(__doc__)
