@@ -101,7 +101,10 @@ static int check_line(const char *path, int lineno, char *line, size_t len, int 
   return 0;
 }
 
-static int check_file(const char *path, int depth)
+/* An options file (what names it: -options_file on the command line or in a file,
+   PETSC_OPTIONS, or one of PETSc's default files): a regular file is checked before
+   it is opened, since opening a FIFO blocks until a writer comes (PETSc would hang). */
+static int check_file_from(const char *what, const char *path, int depth)
 {
   struct stat st;
   FILE       *fp;
@@ -110,19 +113,26 @@ static int check_file(const char *path, int depth)
   int         lineno = 0, bad = 0;
 
   if (depth > NM_MAX_FILE_DEPTH) {
-    fprintf(stderr, "nemamorph: error: Option -options_file %s: options files nested deeper than %d (a file that includes itself?)\n", path, NM_MAX_FILE_DEPTH);
+    fprintf(stderr, "nemamorph: error: %s %s: options files nested deeper than %d (a file that includes itself?)\n", what, path, NM_MAX_FILE_DEPTH);
+    return 1;
+  }
+  if (stat(path, &st)) {
+    fprintf(stderr, "nemamorph: error: %s: cannot read %s (%s)\n", what, path, strerror(errno));
+    return 1;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    fprintf(stderr, "nemamorph: error: %s: cannot read %s (not a regular file: %s)\n", what, path, S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISDIR(st.st_mode) ? "a directory" : "a device or socket");
     return 1;
   }
   fp = fopen(path, "rb");
-  if (!fp || stat(path, &st) || !S_ISREG(st.st_mode)) {
-    fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s (%s)\n", path, fp ? "not a regular file" : strerror(errno));
-    if (fp) fclose(fp);
+  if (!fp) {
+    fprintf(stderr, "nemamorph: error: %s: cannot read %s (%s)\n", what, path, strerror(errno));
     return 1;
   }
   size = (size_t)st.st_size;
   text = (char *)malloc(size + 1);
   if (!text || fread(text, 1, size, fp) != size) {
-    fprintf(stderr, "nemamorph: error: Option -options_file: cannot read %s\n", path);
+    fprintf(stderr, "nemamorph: error: %s: cannot read %s\n", what, path);
     free(text);
     fclose(fp);
     return 1;
@@ -138,10 +148,91 @@ static int check_file(const char *path, int depth)
   return bad;
 }
 
+static int check_file(const char *path, int depth)
+{
+  return check_file_from("Option -options_file", path, depth);
+}
+
+/* -options_file_yaml names a file PETSc opens at start-up: it must be a regular file
+   (its YAML is not checked here). */
+static int check_yaml_file(const char *what, const char *path)
+{
+  struct stat st;
+
+  if (stat(path, &st)) {
+    fprintf(stderr, "nemamorph: error: %s -options_file_yaml: cannot read %s (%s)\n", what, path, strerror(errno));
+    return 1;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    fprintf(stderr, "nemamorph: error: %s -options_file_yaml: cannot read %s (not a regular file)\n", what, path);
+    return 1;
+  }
+  return 0;
+}
+
+/* PETSC_OPTIONS, which PETSc inserts as options (tokens split at blanks): every token
+   within PETSc's buffers, every -options_file a readable text file of option lines. */
+static int check_environment_options(void)
+{
+  const char *env = getenv("PETSC_OPTIONS");
+  char       *copy, *save = NULL;
+  int         bad = 0;
+
+  if (!env || !env[0]) return 0;
+  copy = strdup(env);
+  if (!copy) {
+    fprintf(stderr, "nemamorph: error: PETSC_OPTIONS: out of memory\n");
+    return 1;
+  }
+  for (char *tok = strtok_r(copy, " \t\r\n", &save); tok && !bad; tok = strtok_r(NULL, " \t\r\n", &save)) {
+    bad = check_token("Environment variable PETSC_OPTIONS", tok, strlen(tok));
+    if (bad || (strcmp(tok, "-options_file") && strcmp(tok, "-options_file_yaml"))) continue;
+    const int   yaml = !strcmp(tok, "-options_file_yaml");
+    const char *file = strtok_r(NULL, " \t\r\n", &save);
+    if (!file) {
+      fprintf(stderr, "nemamorph: error: Environment variable PETSC_OPTIONS: %s needs a file name\n", tok);
+      bad = 1;
+    } else bad = yaml ? check_yaml_file("Environment variable PETSC_OPTIONS:", file) : check_file_from("Environment variable PETSC_OPTIONS: -options_file", file, 1);
+  }
+  free(copy);
+  return bad;
+}
+
+/* The files PETSc reads at start-up unless -skip_petscrc is given (PetscOptionsInsert
+   in PETSc's src/sys/objects/options.c): $HOME/.petscrc, then .petscrc and petscrc in
+   the working directory. A missing one is skipped; one that exists is read as an
+   options file. */
+static int check_default_files(int argc, char **argv)
+{
+  char        home[PETSC_MAX_PATH_LEN] = "";
+  const char *env                      = getenv("HOME");
+  const char *files[3];
+  int         nfiles = 0;
+
+  for (int i = 1; i < argc; i++)
+    if (!strcmp(argv[i], "-skip_petscrc") && !(i + 1 < argc && (!strcasecmp(argv[i + 1], "false") || !strcmp(argv[i + 1], "0") || !strcasecmp(argv[i + 1], "no")))) return 0;
+  if (env && env[0] && strlen(env) + sizeof("/.petscrc") <= sizeof(home)) {
+    snprintf(home, sizeof(home), "%s/.petscrc", env);
+    files[nfiles++] = home;
+  }
+  files[nfiles++] = ".petscrc";
+  files[nfiles++] = "petscrc";
+  for (int k = 0; k < nfiles; k++) {
+    struct stat st;
+    char        what[PETSC_MAX_PATH_LEN + 96];
+    if (lstat(files[k], &st) && errno == ENOENT) continue;
+    snprintf(what, sizeof(what), "PETSc's start-up options file %s (skip it with -skip_petscrc)", files[k]);
+    if (check_file_from(what, files[k], 1)) return 1;
+  }
+  return 0;
+}
+
 /*
   NMCheckArguments - before PetscInitialize: every option name and value on the command
-  line within PETSc's buffers, every -options_file a readable text file of option
-  lines. Prints one line and returns 1 on the first problem.
+  line and in PETSC_OPTIONS within PETSc's buffers, every -options_file (on the command
+  line, in PETSC_OPTIONS, nested in a file) and every start-up file PETSc reads
+  (~/.petscrc, .petscrc, petscrc) a regular, readable text file of option lines, nested
+  at most NM_MAX_FILE_DEPTH deep. Prints one line and returns 1 on the first problem.
 */
 int NMCheckArguments(int argc, char **argv)
 {
@@ -151,13 +242,15 @@ int NMCheckArguments(int argc, char **argv)
     if (check_token(where, argv[i], strlen(argv[i]))) return 1;
   }
   for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "-options_file") != 0) continue;
+    if (strcmp(argv[i], "-options_file") != 0 && strcmp(argv[i], "-options_file_yaml") != 0) continue;
     if (i + 1 >= argc) {
-      fprintf(stderr, "nemamorph: error: Option -options_file needs a file name\n");
+      fprintf(stderr, "nemamorph: error: Option %s needs a file name\n", argv[i]);
       return 1;
     }
-    if (check_file(argv[i + 1], 1)) return 1;
+    if (!strcmp(argv[i], "-options_file_yaml") ? check_yaml_file("Option", argv[i + 1]) : check_file(argv[i + 1], 1)) return 1;
   }
+  if (check_environment_options()) return 1;
+  if (check_default_files(argc, argv)) return 1;
   return 0;
 }
 
@@ -218,6 +311,9 @@ PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
   /* PETSc's message for "-stability_nev abc" does not name the option */
   PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_FALSE));
   PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_TRUE));
+  /* the TAO type's integers also with the Newton polish's prefix */
+  for (PetscInt k = 0; k < n; k++)
+    if (table[k].source == NM_OPTION_TAO_TYPE && table[k].kind == NM_OPTION_INT) PetscCall(NMOptionsCheckInt(comm, NULL, "polish_", table[k].name));
   for (PetscInt k = 0; k < n; k++) PetscCall(check_nonnegative(comm, &table[k]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

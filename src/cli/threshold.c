@@ -1,6 +1,8 @@
 /* nemamorph threshold: where the flat state's lowest shape eigenvalue crosses zero as
    one parameter varies, for one or several core radii, beside SI eq:43; or a scan of
    that eigenvalue along a parameter line. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
@@ -33,6 +35,8 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   opt->tol      = 1e-8;
   opt->nradii   = NM_MAX_RADII;
   opt->radii[0] = params->core_radius;
+  PetscCall(NMOptionsCheckListLength(comm, "-threshold_range", 2));
+  PetscCall(NMOptionsCheckListLength(comm, "-threshold_core_radii", NM_MAX_RADII));
   PetscOptionsBegin(comm, NULL, "nemamorph threshold", "");
   PetscCall(NMOptionHelp("-threshold_param", &text));
   PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-threshold_param", text, PETSC_TRUE, &opt->param, NULL));
@@ -52,9 +56,10 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
   PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0],
              (double)opt->range[1]);
+  PetscCall(NMParamsCheckInterval(comm, "-threshold_range", opt->param, opt->range));
   PetscCheck(!PetscIsInfOrNanReal(opt->tol) && opt->tol > 0.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_tol must be > 0 (got %g)", (double)opt->tol);
   if (opt->nradii == 0) opt->nradii = 1;
-  for (PetscInt k = 0; k < opt->nradii; k++) PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %g)", (double)opt->radii[k]);
+  for (PetscInt k = 0; k < opt->nradii; k++) PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %.17g)", (double)opt->radii[k]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -154,17 +159,32 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
 /* "k1:0:1:41" */
 static PetscErrorCode parse_scan(MPI_Comm comm, const char *spec, NMParamName *param, PetscReal *from, PetscReal *to, PetscInt *count)
 {
-  char      name[64];
+  char      copy[256], *field[4], *end;
   double    a, b;
-  int       m, consumed = 0;
+  PetscInt  m     = 0;
+  int       nf    = 0;
   PetscBool match = PETSC_FALSE;
 
   PetscFunctionBeginUser;
-  const int got = sscanf(spec, "%63[^:]:%lf:%lf:%d%n", name, &a, &b, &m, &consumed);
-  PetscCheck(got == 4 && spec[consumed] == '\0', comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
-  PetscCall(NMParamsFind(name, PETSC_TRUE, param, &match));
-  PetscCheck(match, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: unknown parameter \"%s\" (k1, k2, k3, kB, sigma, phase, core_radius)", name);
-  PetscCheck(m >= 2 && m <= 100000 && isfinite(a) && isfinite(b), comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: need finite ends and 2 <= count <= 100000 (got \"%s\")", spec);
+  PetscCall(PetscStrncpy(copy, spec, sizeof(copy)));
+  for (char *c = copy, *start = copy;; c++) {
+    if (*c != ':' && *c != '\0') continue;
+    const PetscBool last = (PetscBool)(*c == '\0');
+    if (nf < 4) field[nf] = start;
+    nf++, *c = '\0', start = c + 1;
+    if (last) break;
+  }
+  PetscCheck(nf == 4, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
+  a = strtod(field[1], &end);
+  PetscCheck(end != field[1] && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
+  b = strtod(field[2], &end);
+  PetscCheck(end != field[2] && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count, e.g. k1:0:1:41 (got \"%s\")", spec);
+  const int bad = NMOptionsParseInt(field[3], &m);
+  PetscCheck(bad != 1, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan wants name:from:to:count with an integer count, e.g. k1:0:1:41 (got \"%s\")", spec);
+  PetscCheck(bad == 0 && m >= 2 && m <= 100000, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: need 2 <= count <= 100000 (got count \"%s\" in \"%s\")", field[3], spec);
+  PetscCall(NMParamsFind(field[0], PETSC_TRUE, param, &match));
+  PetscCheck(match, comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: unknown parameter \"%s\" (k1, k2, k3, kB, sigma, phase, core_radius)", field[0]);
+  PetscCheck(isfinite(a) && isfinite(b), comm, PETSC_ERR_USER_INPUT, "Option -threshold_scan: need finite ends (got \"%s\")", spec);
   *from = a, *to = b, *count = m;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -3,6 +3,8 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
+#include <sys/resource.h>
+#include <sys/sysinfo.h>
 
 #include "nemamorph/private/paramsimpl.h"
 
@@ -19,6 +21,15 @@ const char *const NMParamNames[] = {"k1", "k2", "k3", "kB", "sigma", "phase", "p
 /* The smallest and largest number of cells accepted. */
 #define NM_MIN_CELLS 4
 #define NM_MAX_CELLS 100000000
+/* The narrowest cell a scene may have, as a width in t = ln r (its relative width in r):
+   the Hessian's stiffness grows like 1/h^2, and below h = sqrt(eps) it exceeds 1/eps,
+   so that the order-one eigenvalues that decide stability, and the gradient a solve
+   must drive to its tolerance, drown in the rounding eps lambda_max of the stiffest
+   modes (docs/robustness.md, "Hardening: inputs"). */
+#define NM_MIN_CELL_WIDTH 1.4901161193847656e-08 /* sqrt(DBL_EPSILON) = 2^-26 */
+/* Memory of a grid cell, a lower bound: the peak resident size of `nemamorph stability`
+   grows by about 970 bytes per cell, of `nemamorph solve` by about 1640 (n = 1e5 to 1e6). */
+#define NM_MIN_BYTES_PER_CELL 900.0
 
 /* Only the ratios of the moduli matter; a modulus times the curvatures of the grid (up
    to n^2) must stay far from overflow: at 1e308 the energy is inf and TAO and SLEPc
@@ -173,7 +184,8 @@ static PetscErrorCode check_phase(MPI_Comm comm, const char *name, PetscReal val
 {
   PetscFunctionBeginUser;
   PetscCall(check_finite(comm, name, value));
-  PetscCheck(value >= 0.0 && value <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in [0, pi/2] (got %g); by the symmetries psi -> -psi and psi -> pi - psi every phase maps into it", name, (double)value);
+  PetscCheck(value >= 0.0 && value <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in [0, pi/2] (got %.17g; pi/2 = %.17g); by the symmetries psi -> -psi and psi -> pi - psi every phase maps into it", name, (double)value,
+             (double)(PETSC_PI / 2));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -196,12 +208,12 @@ static PetscErrorCode check_real(MPI_Comm comm, const NMSceneParam *e, PetscReal
   case NM_RULE_MODULUS: PetscCall(check_modulus(comm, name, value)); break;
   case NM_RULE_CORE_RADIUS:
     PetscCall(check_finite(comm, name, value));
-    PetscCheck(value > 0.0 && value < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, 1), the membrane radius being 1 (got %g)", name, (double)value);
+    PetscCheck(value > 0.0 && value < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, 1), the membrane radius being 1 (got %.17g)", name, (double)value);
     break;
   case NM_RULE_PHASE: PetscCall(check_phase(comm, name, value)); break;
   case NM_RULE_GAUGE_MARGIN:
     PetscCall(check_finite(comm, name, value));
-    PetscCheck(value > 0.0 && value < PETSC_PI / 4, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, pi/4) radians (got %g)", name, (double)value);
+    PetscCheck(value > 0.0 && value < PETSC_PI / 4, comm, PETSC_ERR_USER_INPUT, "Option %s must lie in (0, pi/4) radians (got %.17g; pi/4 = %.17g)", name, (double)value, (double)(PETSC_PI / 4));
     break;
   default: break;
   }
@@ -242,7 +254,38 @@ PetscErrorCode NMParamsValidate(MPI_Comm comm, const NMParams *p)
 {
   PetscFunctionBeginUser;
   for (PetscInt k = 0; k < NM_NSCENE; k++) PetscCall(check_field(comm, &scene[k], p));
+  {
+    /* the narrowest cell: t = ln r uniform (log), or the outermost cell (uniform) */
+    const PetscReal width = p->grid == NM_GRID_LOG ? -PetscLogReal(p->core_radius) / (PetscReal)p->n : (1.0 - p->core_radius) / (PetscReal)p->n;
+    PetscCheck(width >= NM_MIN_CELL_WIDTH, comm, PETSC_ERR_USER_INPUT,
+               "Options -core_radius %.17g and -n %" PetscInt_FMT " (grid %s) make cells %.3g wide in t = ln r, narrower than double precision resolves (sqrt(eps) = %.3g: the Hessian's stiffness 1/h^2 would exceed 1/eps); use a core radius "
+               "farther from 1 or fewer cells",
+               (double)p->core_radius, p->n, NMGridTypes[p->grid], (double)width, (double)NM_MIN_CELL_WIDTH);
+  }
   PetscCheck(!(p->phase_mode == NM_PHASE_PRESCRIBED && p->bc_phase == NM_EDGE_PHASE_FIXED), comm, PETSC_ERR_USER_INPUT, "Option -bc_phase fixed has no meaning with -phase_mode prescribed: the phase is then fixed everywhere by -phase");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMParamsCheckMemory - the grid of the scene p must fit this machine: at least
+  NM_MIN_BYTES_PER_CELL per cell against its memory and swap (sysinfo) and the process's
+  address-space limit (RLIMIT_AS), so that a huge legal -n fails at once with the
+  memory it needs rather than deep in an allocation. Collective.
+*/
+PetscErrorCode NMParamsCheckMemory(MPI_Comm comm, const NMParams *p)
+{
+  const double   need  = NM_MIN_BYTES_PER_CELL * (double)(p->n + 1);
+  double         avail = -1.0;
+  struct sysinfo si;
+  struct rlimit  rl;
+  PetscMPIInt    size;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  if (!sysinfo(&si)) avail = ((double)si.totalram + (double)si.totalswap) * (double)si.mem_unit;
+  if (!getrlimit(RLIMIT_AS, &rl) && rl.rlim_cur != RLIM_INFINITY && (avail < 0 || (double)rl.rlim_cur * size < avail)) avail = (double)rl.rlim_cur * size;
+  PetscCheck(avail < 0 || need <= avail, comm, PETSC_ERR_USER_INPUT, "Option -n %" PetscInt_FMT " needs at least %.3g GB of memory (%.0f bytes per cell), more than the %.3g GB of memory and swap (or address-space limit) here: use fewer cells", p->n,
+             need / 1e9, NM_MIN_BYTES_PER_CELL, avail / 1e9);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -254,7 +297,7 @@ static PetscErrorCode read_option(PetscOptionItems *PetscOptionsObject, const NM
   PetscFunctionBeginUser;
   switch (e->option.kind) {
   case NM_OPTION_REAL: PetscCall(PetscOptionsReal(e->option.name, e->option.help, "", *(PetscReal *)field, (PetscReal *)field, set)); break;
-  case NM_OPTION_INT: PetscCall(PetscOptionsInt(e->option.name, e->option.help, "", *(PetscInt *)field, (PetscInt *)field, set)); break;
+  case NM_OPTION_INT: PetscCall(NMOptionsInt(e->option.name, e->option.help, "", *(PetscInt *)field, (PetscInt *)field, set)); break;
   case NM_OPTION_ENUM: PetscCall(PetscOptionsEnum(e->option.name, e->option.help, "", e->choices, *(PetscEnum *)field, (PetscEnum *)field, set)); break;
   default: SETERRQ(PETSC_COMM_SELF, PETSC_ERR_PLIB, "Option %s of the scene has a kind the scene does not read", e->option.name);
   }
@@ -462,12 +505,12 @@ PetscErrorCode NMParamsCheckInterval(MPI_Comm comm, const char *option, NMParamN
   PetscCheck(e, comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene parameter %d does not exist", (int)which);
   switch (e->rule) {
   case NM_RULE_PHASE:
-    PetscCheck(range[0] >= 0.0 && range[1] <= PETSC_PI / 2 + 1e-12, comm, PETSC_ERR_USER_INPUT, "Option %s: a phase must lie in [0, pi/2] (got %g,%g)", option, (double)range[0], (double)range[1]);
+    PetscCheck(range[0] >= 0.0 && range[1] <= PETSC_PI / 2 + 1e-12, comm, PETSC_ERR_USER_INPUT, "Option %s: a phase must lie in [0, pi/2] (got %.17g,%.17g; pi/2 = %.17g)", option, (double)range[0], (double)range[1], (double)(PETSC_PI / 2));
     range[1] = PetscMin(range[1], PETSC_PI / 2); /* pi/2 written with fewer digits */
     break;
-  case NM_RULE_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %g,%g)", option, (double)range[0], (double)range[1]); break;
+  case NM_RULE_CORE_RADIUS: PetscCheck(range[0] > 0.0 && range[1] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option %s: the core radius must lie in (0, 1) (got %.17g,%.17g)", option, (double)range[0], (double)range[1]); break;
   case NM_RULE_SLOPE: break;
-  default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %g,%g)", option, (double)range[0], (double)range[1]);
+  default: PetscCheck(range[0] >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option %s: moduli must be >= 0 (got %.17g,%.17g)", option, (double)range[0], (double)range[1]);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,5 +1,6 @@
 /* NMProblem: the radial grid, the DMDA of the nodal fields (phi, psi), the bounds
    that carry the boundary conditions, and the Hessian matrix. */
+#include "nemamorph/private/paramsimpl.h"
 #include "nemamorph/private/problemimpl.h"
 
 static PetscFunctionList NMProblemList       = NULL;
@@ -125,6 +126,7 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
   PetscCall(NMParamsValidate(comm, params));
+  PetscCall(NMParamsCheckMemory(comm, params));
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
   PetscCall(DMSetFromOptions(da));
   PetscCall(DMSetUp(da));

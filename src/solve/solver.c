@@ -48,7 +48,7 @@ static PetscErrorCode read_solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscCall(NMOptionHelp("-solve_reduce_phase", &text));
   PetscCall(PetscOptionsBool("-solve_reduce_phase", text, "", opt->reduce, &opt->reduce, NULL));
   PetscCall(NMOptionHelp("-grid_sequence", &text));
-  PetscCall(PetscOptionsInt("-grid_sequence", text, "", opt->levels, &opt->levels, NULL));
+  PetscCall(NMOptionsInt("-grid_sequence", text, "", opt->levels, &opt->levels, NULL));
   PetscCall(NMOptionHelp("-solve_reuse_tao", &text));
   PetscCall(PetscOptionsBool("-solve_reuse_tao", text, "", opt->reuse, &opt->reuse, NULL));
   PetscOptionsEnd();

@@ -83,19 +83,21 @@ PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
 {
   const char    *text;
   NMStartOptions def;
-  NMStartShape   shapes[16];
-  PetscReal      phases[16], amplitude;
-  PetscInt       nshapes = 16, nphases = 16;
+  NMStartShape   shapes[NM_MAX_START_LIST];
+  PetscReal      phases[NM_MAX_START_LIST], amplitude;
+  PetscInt       nshapes = NM_MAX_START_LIST, nphases = NM_MAX_START_LIST;
   PetscBool      set_shapes, set_phases;
 
   static const char *const numbers[] = {"-start_amplitude", NULL};
 
   PetscFunctionBeginUser;
   PetscCall(NMStartOptionsSetDefaults(&def));
-  PetscCall(PetscArraycpy(shapes, def.shapes, 16));
-  PetscCall(PetscArraycpy(phases, def.phases, 16));
+  PetscCall(PetscArraycpy(shapes, def.shapes, NM_MAX_START_LIST));
+  PetscCall(PetscArraycpy(phases, def.phases, NM_MAX_START_LIST));
   amplitude = def.amplitude;
   PetscCall(NMOptionsCheckNumbers(comm, numbers, PETSC_FALSE));
+  PetscCall(NMOptionsCheckListLength(comm, "-starts", NM_MAX_START_LIST));
+  PetscCall(NMOptionsCheckListLength(comm, "-start_phases", NM_MAX_START_LIST));
   PetscOptionsBegin(comm, NULL, "nemamorph multi-start", "");
   PetscCall(NMOptionHelp("-starts", &text));
   PetscCall(PetscOptionsEnumArray("-starts", text, "", NMStartShapes, (PetscEnum *)shapes, &nshapes, &set_shapes));
@@ -108,8 +110,10 @@ PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
   if (!set_phases) nphases = def.nphases;
   PetscCheck(nshapes > 0, comm, PETSC_ERR_USER_INPUT, "Option -starts needs at least one profile");
   PetscCheck(nphases > 0, comm, PETSC_ERR_USER_INPUT, "Option -start_phases needs at least one phase");
-  PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %g)", (double)amplitude);
-  for (PetscInt k = 0; k < nphases; k++) PetscCheck(!PetscIsInfOrNanReal(phases[k]) && phases[k] >= 0.0 && phases[k] <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_phases: each phase must lie in [0, pi/2] (got %g)", (double)phases[k]);
+  PetscCheck(!PetscIsInfOrNanReal(amplitude) && amplitude > 0.0 && amplitude < PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_amplitude must lie in (0, pi/2) radians (got %.17g; pi/2 = %.17g)", (double)amplitude, (double)(PETSC_PI / 2));
+  for (PetscInt k = 0; k < nphases; k++)
+    PetscCheck(!PetscIsInfOrNanReal(phases[k]) && phases[k] >= 0.0 && phases[k] <= PETSC_PI / 2, comm, PETSC_ERR_USER_INPUT, "Option -start_phases: each phase must lie in [0, pi/2] (got %.17g; pi/2 = %.17g)", (double)phases[k],
+               (double)(PETSC_PI / 2));
   PetscCall(PetscArraycpy(opt->shapes, shapes, nshapes));
   PetscCall(PetscArraycpy(opt->phases, phases, nphases));
   opt->nshapes   = nshapes;
@@ -127,7 +131,7 @@ PetscErrorCode NMStartListCreate(const NMStartOptions *opt, const NMParams *p, N
   const NMStartShape *shapes    = opt->shapes;
   const PetscReal     amplitude = opt->amplitude;
   const PetscInt      nshapes   = opt->nshapes;
-  PetscReal           phases[16];
+  PetscReal           phases[NM_MAX_START_LIST];
   PetscInt            nphases = opt->nphases, count = 0;
 
   PetscFunctionBeginUser;

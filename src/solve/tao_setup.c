@@ -12,6 +12,12 @@
    the gradient has fallen tenfold since, once it is within this factor of the floor. */
 #define NM_FLOOR_REFRESH 100.0
 
+/* A gradient at its rounding floor converges only while the floor is below this: the
+   floor grows like n^1.5 (5e-7 at n = 1e6 on Fig. 2c, docs/model.md "Stopping"; about
+   5e-4 at the largest -n, 1e8); a larger floor means a scene whose gradient is rounding
+   noise (cells too narrow for double precision), never a converged state. */
+#define NM_MAX_GRADIENT_FLOOR 1e-3
+
 /* The rounding floor at TAO's iterate Xt, from the Hessian a Newton type assembled
    since the last floor if there is one (no extra assembly), else assembled here. */
 static PetscErrorCode update_floor(NMTaoSolver *s, Vec Xt)
@@ -308,7 +314,7 @@ PetscErrorCode NMTaoSolverRun(NMSolver solver, NMProblem prob, NMTaoRole role, N
   PetscCall(projected_gradient_norm(prob, m->X, &m->gnorm));
   PetscCall(update_floor(s, Xt));
   m->gradient_floor = s->floor;
-  m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
+  m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, PetscMin(m->gradient_floor, NM_MAX_GRADIENT_FLOOR)));
   m->iterations += its;
   m->solve_time += t1 - t0;
   if (!solver->opt.reuse) { /* not kept for the next start */

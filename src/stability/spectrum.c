@@ -47,7 +47,7 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   PetscCall(NMStabilityOptionsSetDefaults(opt));
   PetscOptionsBegin(comm, NULL, "nemamorph Hessian spectrum", "");
   PetscCall(NMOptionHelp("-stability_nev", &text));
-  PetscCall(PetscOptionsInt("-stability_nev", text, "", opt->nev, &opt->nev, NULL));
+  PetscCall(NMOptionsInt("-stability_nev", text, "", opt->nev, &opt->nev, NULL));
   PetscCall(NMOptionHelp("-stability_marginal_tol", &text));
   PetscCall(PetscOptionsReal("-stability_marginal_tol", text, "", opt->marginal_tol, &opt->marginal_tol, NULL));
   PetscOptionsEnd();
@@ -194,6 +194,26 @@ static PetscErrorCode factor_package(Mat A, Mat B, PetscReal target, MatSolverTy
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* SLEPc's options of the eigen-solve that SLEPc refuses with a message (and a
+   traceback) naming no option: -eps_tol must be finite and > 0, -eps_max_it an
+   integer >= 1. */
+static PetscErrorCode check_eps_options(MPI_Comm comm)
+{
+  static const char *const reals[] = {"-eps_tol", NULL};
+  PetscReal                tol;
+  PetscInt                 maxit;
+  PetscBool                set;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMOptionsCheckNumbers(comm, reals, PETSC_FALSE));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_tol", &tol, &set));
+  PetscCheck(!set || (!PetscIsInfOrNanReal(tol) && tol > 0.0), comm, PETSC_ERR_USER_INPUT, "Option -eps_tol must be a finite number > 0 (got %g)", (double)tol);
+  PetscCall(NMOptionsCheckInt(comm, NULL, NULL, "-eps_max_it"));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-eps_max_it", &maxit, &set));
+  PetscCheck(!set || maxit >= 1, comm, PETSC_ERR_USER_INPUT, "Option -eps_max_it must be >= 1 (got %" PetscInt_FMT ")", maxit);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NMPairs *pairs)
 {
   MatSolverType package;
@@ -221,6 +241,7 @@ static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NM
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCLU));
   PetscCall(PCFactorSetMatSolverType(pc, package));
+  PetscCall(check_eps_options(comm));
   PetscCall(EPSSetFromOptions(eps));
   PetscCall(EPSSetTarget(eps, target)); /* -eps_target gives the first target, lowest_pairs() may move it */
   PetscCall(PetscLogEventBegin(NM_EVENT_EIGEN, A, B, 0, 0));

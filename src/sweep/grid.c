@@ -68,6 +68,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(NMOptionsTableCheckNumbers(comm, "-sweep_", PETSC_FALSE));
   PetscCall(check_real_list(comm, "-sweep_range"));
   PetscCall(check_real_list(comm, "-sweep_range2"));
+  PetscCall(NMOptionsCheckListLength(comm, "-sweep_range", 2));
+  PetscCall(NMOptionsCheckListLength(comm, "-sweep_range2", 2));
   s->space = NM_SWEEP_LINE;
   s->param = NM_PARAM_K1;
   /* the second axis of a ratio sweep: the phase the scene fixes (Fig. 1c, Fig. 3a-b) */
@@ -95,13 +97,13 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(NMOptionHelp("-sweep_range", &text));
   PetscCall(PetscOptionsRealArray("-sweep_range", text, "", s->range, &nrange, &set_range));
   PetscCall(NMOptionHelp("-sweep_points", &text));
-  PetscCall(PetscOptionsInt("-sweep_points", text, "", s->points, &s->points, &set_points));
+  PetscCall(NMOptionsInt("-sweep_points", text, "", s->points, &s->points, &set_points));
   PetscCall(NMOptionHelp("-sweep_param2", &text));
   PetscCall(NMParamsOptionsEnum(PetscOptionsObject, "-sweep_param2", text, PETSC_FALSE, &s->param2, &set_param2));
   PetscCall(NMOptionHelp("-sweep_range2", &text));
   PetscCall(PetscOptionsRealArray("-sweep_range2", text, "", s->range2, &nrange2, &set_range2));
   PetscCall(NMOptionHelp("-sweep_points2", &text));
-  PetscCall(PetscOptionsInt("-sweep_points2", text, "", s->points2, &s->points2, &set_points2));
+  PetscCall(NMOptionsInt("-sweep_points2", text, "", s->points2, &s->points2, &set_points2));
   PetscCall(NMOptionHelp("-sweep_step", &text));
   PetscCall(PetscOptionsReal("-sweep_step", text, "", s->step, &s->step, &set_step));
   PetscCall(NMOptionHelp("-sweep_sum", &text));
@@ -109,11 +111,11 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(NMOptionHelp("-sweep_reverse", &text));
   PetscCall(PetscOptionsBool("-sweep_reverse", text, "", s->reverse, &s->reverse, NULL));
   PetscCall(NMOptionHelp("-sweep_segment", &text));
-  PetscCall(PetscOptionsInt("-sweep_segment", text, "", s->segment, &s->segment, NULL));
+  PetscCall(NMOptionsInt("-sweep_segment", text, "", s->segment, &s->segment, NULL));
   PetscCall(NMOptionHelp("-sweep_starts", &text));
   PetscCall(PetscOptionsEnum("-sweep_starts", text, "", NMSweepStartModes, (PetscEnum)s->starts, (PetscEnum *)&s->starts, NULL));
   PetscCall(NMOptionHelp("-sweep_branches", &text));
-  PetscCall(PetscOptionsInt("-sweep_branches", text, "", s->branches, &s->branches, &set_branches));
+  PetscCall(NMOptionsInt("-sweep_branches", text, "", s->branches, &s->branches, &set_branches));
   PetscCall(NMOptionHelp("-sweep_flat_stability", &text));
   PetscCall(PetscOptionsBool("-sweep_flat_stability", text, "", s->flat_stability, &s->flat_stability, NULL));
   PetscOptionsEnd();

@@ -2,6 +2,7 @@
    scene-parameter table of src/problem/params.c). Each is registered where it is read,
    with its help from here (NMOptionHelp); tests/cli/options_doc.py fails when -help and
    this table (or docs/options.md) disagree. */
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -196,9 +197,77 @@ PetscErrorCode NMOptionCommandHelp(const char *name, unsigned command, const cha
 }
 
 /*
+  NMOptionsParseInt - the whole of text as a PetscInt: decimal digits with an optional
+  sign, nothing else, and within [PETSC_MIN_INT, PETSC_MAX_INT]. PETSc's own reading
+  (strtol, then a cast to PetscInt) wraps a value outside that range without a word
+  (-n 4294967496 is 200 with 32-bit PetscInt). Not collective.
+
+  Output:
+. value - the integer (untouched when text is not one)
+
+  Returns 0 for an integer, 1 for text that is not a decimal integer, 2 for an integer
+  outside the range of PetscInt.
+*/
+int NMOptionsParseInt(const char *text, PetscInt *value)
+{
+  char     *end;
+  long long v;
+
+  if (!text[0] || text[0] == ' ' || text[0] == '\t') return 1;
+  errno = 0;
+  v     = strtoll(text, &end, 10);
+  if (end == text || *end != '\0') return 1;
+  if (errno == ERANGE || v < (long long)PETSC_MIN_INT || v > (long long)PETSC_MAX_INT) return 2;
+  *value = (PetscInt)v;
+  return 0;
+}
+
+/*
+  NMOptionsCheckInt - an integer option, when given, must be a decimal integer within
+  the range of PetscInt: an error naming the option and its text otherwise. Collective.
+
+  Input:
++ comm    - where the error is raised
+. options - the database (NULL: the global one)
+. prefix  - the option's prefix (NULL: none)
+- name    - the option, with its dash
+*/
+PetscErrorCode NMOptionsCheckInt(MPI_Comm comm, PetscOptions options, const char *prefix, const char *name)
+{
+  char      value[256] = "";
+  PetscBool set;
+  PetscInt  v;
+  int       bad;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(options, prefix, name, value, sizeof(value), &set));
+  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCheck(value[0], comm, PETSC_ERR_USER_INPUT, "Option -%s%s needs a value", prefix ? prefix : "", name + 1);
+  bad = NMOptionsParseInt(value, &v);
+  PetscCheck(bad != 1, comm, PETSC_ERR_USER_INPUT, "Option -%s%s needs an integer (got \"%s\")", prefix ? prefix : "", name + 1, value);
+  PetscCheck(bad != 2, comm, PETSC_ERR_USER_INPUT, "Option -%s%s: %s is outside the integers this build can hold, [%" PetscInt_FMT ", %" PetscInt_FMT "]", prefix ? prefix : "", name + 1, value, (PetscInt)PETSC_MIN_INT, (PetscInt)PETSC_MAX_INT);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOptionsInt_Private - PetscOptionsInt() (register, help, read) after
+  NMOptionsCheckInt(): every integer option of nemamorph is read through this (the
+  macro NMOptionsInt, used as PetscOptionsInt inside PetscOptionsBegin/End), so that
+  none wraps. Collective.
+*/
+PetscErrorCode NMOptionsInt_Private(PetscOptionItems *PetscOptionsObject, const char *name, const char *help, const char *man, PetscInt current, PetscInt *value, PetscBool *set)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMOptionsCheckInt(PetscOptionsObject->comm, PetscOptionsObject->options, PetscOptionsObject->prefix, name));
+  PetscCall(PetscOptionsInt(name, help, man, current, value, set));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMOptionsCheckNumbers - every option of `names` that is given must carry a number
-  (an integer when `integer`): PETSc's own message for "-n abc" does not name the
-  option, and a missing value ("-kB -sigma 1") would silently keep the default.
+  (an integer within the range of PetscInt when `integer`): PETSc's own message for
+  "-n abc" does not name the option, a missing value ("-kB -sigma 1") would silently
+  keep the default, and an integer beyond PetscInt would wrap.
 */
 PetscErrorCode NMOptionsCheckNumbers(MPI_Comm comm, const char *const names[], PetscBool integer)
 {
@@ -206,12 +275,15 @@ PetscErrorCode NMOptionsCheckNumbers(MPI_Comm comm, const char *const names[], P
   for (const char *const *name = names; *name; name++) {
     char      value[256] = "", *end;
     PetscBool set;
+    if (integer) {
+      PetscCall(NMOptionsCheckInt(comm, NULL, NULL, *name));
+      continue;
+    }
     PetscCall(PetscOptionsGetString(NULL, NULL, *name, value, sizeof(value), &set));
     if (!set) continue;
     PetscCheck(value[0], comm, PETSC_ERR_USER_INPUT, "Option %s needs a value", *name);
-    if (integer) (void)strtol(value, &end, 10);
-    else (void)strtod(value, &end);
-    PetscCheck(end != value && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option %s needs %s (got \"%s\")", *name, integer ? "an integer" : "a number", value);
+    (void)strtod(value, &end);
+    PetscCheck(end != value && *end == '\0', comm, PETSC_ERR_USER_INPUT, "Option %s needs a number (got \"%s\")", *name, value);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -235,5 +307,24 @@ PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm comm, const char *prefix, Pet
     names[m] = NULL;
     PetscCall(NMOptionsCheckNumbers(comm, names, (PetscBool)integer));
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOptionsCheckListLength - a comma-separated list option, when given, must have at
+  most max entries: PETSc's PetscOptions*Array reads the first max and drops the rest
+  without a word. Collective.
+*/
+PetscErrorCode NMOptionsCheckListLength(MPI_Comm comm, const char *name, PetscInt max)
+{
+  char      value[PETSC_MAX_PATH_LEN] = "";
+  PetscBool set;
+  PetscInt  count = 1;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetString(NULL, NULL, name, value, sizeof(value), &set));
+  if (!set || !value[0]) PetscFunctionReturn(PETSC_SUCCESS);
+  for (const char *c = value; *c; c++) count += (*c == ',');
+  PetscCheck(count <= max, comm, PETSC_ERR_USER_INPUT, "Option %s takes at most %" PetscInt_FMT " values (got %" PetscInt_FMT ": \"%s\")", name, max, count, value);
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -212,7 +212,7 @@ def main():
             ("stability_nev 1e308", ["stability"], ["-stability_nev", "1e308"], ["-stability_nev"]),
             ("threshold_tol -1e308", ["threshold"], ["-threshold_tol", "-1e308"], ["-threshold_tol"]),
             ("threshold_core_radii 1e308", ["threshold"], ["-threshold_core_radii", "1e308"], ["-threshold_core_radii"]),
-            ("threshold_range -1e308,-1e307", ["threshold"], ["-threshold_param", "kB", "-threshold_range", "-1e308,-1e307"], ["-kB"]),
+            ("threshold_range -1e308,-1e307", ["threshold"], ["-threshold_param", "kB", "-threshold_range", "-1e308,-1e307"], ["-threshold_range"]),  # the range option, not the parameter (issue 14, class 11)
         ]
         # TAO takes these silently: a negative tolerance is ignored, inf makes every
         # start converge at once, nan none; a negative limit means no iteration

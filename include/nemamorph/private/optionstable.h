@@ -44,4 +44,15 @@ PETSC_EXTERN PetscErrorCode NMOptionCommandHelp(const char *, unsigned, const ch
 /* Its numbers whose names start with a prefix must parse (PETSc's, or nemamorph's). Collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm, const char *, PetscBool);
 
+/* Integers that never wrap: the text of an integer option must be a decimal integer
+   within the range of PetscInt (src/sys/options_table.c). NMOptionsInt is
+   PetscOptionsInt (inside PetscOptionsBegin/End) after that check; every integer
+   option of nemamorph is read with it. */
+PETSC_EXTERN int            NMOptionsParseInt(const char *, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMOptionsCheckInt(MPI_Comm, PetscOptions, const char *, const char *);
+PETSC_EXTERN PetscErrorCode NMOptionsInt_Private(PetscOptionItems *, const char *, const char *, const char *, PetscInt, PetscInt *, PetscBool *);
+#define NMOptionsInt(name, help, man, current, value, set) NMOptionsInt_Private(PetscOptionsObject, name, help, man, current, value, set)
+/* A list option of at most max entries: more is an error naming the option and max. */
+PETSC_EXTERN PetscErrorCode NMOptionsCheckListLength(MPI_Comm, const char *, PetscInt);
+
 #endif

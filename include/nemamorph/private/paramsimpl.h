@@ -15,6 +15,7 @@ PETSC_EXTERN PetscErrorCode NMParamsOptionsEnum(PetscOptionItems *, const char *
 /* the parameter of a name (with threshold, only one a threshold search varies) */
 PETSC_EXTERN PetscErrorCode NMParamsFind(const char *, PetscBool threshold, NMParamName *, PetscBool *);
 /* the ends of a sweep's interval must be admissible values of the parameter (range[1] just above pi/2 becomes pi/2) */
+PETSC_EXTERN PetscErrorCode NMParamsCheckMemory(MPI_Comm, const NMParams *);
 PETSC_EXTERN PetscErrorCode NMParamsCheckInterval(MPI_Comm, const char *, NMParamName, PetscReal[2]);
 /* a parameter can vary only when the scene's boundary conditions give it a meaning */
 PETSC_EXTERN PetscErrorCode NMParamsCheckApplies(MPI_Comm, const char *, NMParamName, const NMParams *);

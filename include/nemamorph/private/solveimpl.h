@@ -16,10 +16,12 @@ typedef struct {
 } NMStart;
 
 /* The start options (-starts, -start_phases, -start_amplitude); the list of a scene
-   follows from them and the scene (NMStartListCreate). */
+   follows from them and the scene (NMStartListCreate). A longer list of profiles or
+   phases than NM_MAX_START_LIST is refused (NMStartOptionsFromOptions). */
+#define NM_MAX_START_LIST 16
 typedef struct {
-  NMStartShape shapes[16];
-  PetscReal    phases[16], amplitude;
+  NMStartShape shapes[NM_MAX_START_LIST];
+  PetscReal    phases[NM_MAX_START_LIST], amplitude;
   PetscInt     nshapes, nphases;
 } NMStartOptions;
 
