@@ -92,6 +92,11 @@ add_subdirectory(install)
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
 
+# Issue 14, classes 2, 3, 4, 10, 11: integers that wrap, lists that truncate, options
+# files that hang or crash PetscInitialize, misleading messages, degenerate scenes
+add_test(NAME input_hardening COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_input_hardening.py ${NM_EXE})
+set_tests_properties(input_hardening PROPERTIES LABELS "cli" TIMEOUT 400)
+
 add_test(NAME solver_paths COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solver_paths.py ${NM_EXE})
 set_tests_properties(solver_paths PROPERTIES LABELS "solve" TIMEOUT 300)
 nm_sanitize_tests()

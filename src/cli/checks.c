@@ -50,16 +50,16 @@ static size_t utf8_length(const unsigned char *s, size_t n)
   return len;
 }
 
-static int check_file(const char *path, int depth);
+static int check_file_from(const char *what, const char *path, int depth);
 
 /* One line of an options file, as PETSc reads it: text from '#' on is a comment; the
    first token must be an option (or PETSc's "alias"); quotes must pair up. */
-static int check_line(const char *path, int lineno, char *line, size_t len, int depth)
+static int check_line(const char *what, const char *path, int lineno, char *line, size_t len, int depth)
 {
-  char   where[PETSC_MAX_PATH_LEN + 64];
+  char   where[2 * PETSC_MAX_PATH_LEN + 256];
   size_t quotes = 0;
 
-  snprintf(where, sizeof(where), "Option -options_file %s, line %d", path, lineno);
+  snprintf(where, sizeof(where), "%s %s, line %d", what, path, lineno);
   for (size_t k = 0; k < len;) {
     const unsigned char c = (unsigned char)line[k];
     if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
@@ -95,7 +95,7 @@ static int check_line(const char *path, int lineno, char *line, size_t len, int 
     if (check_token(where, tok, strlen(tok))) return 1;
     if (!strcmp(tok, "-options_file")) {
       char *nested = strtok_r(NULL, " \t\r", &save);
-      if (nested && check_file(nested, depth + 1)) return 1;
+      if (nested && check_file_from(what, nested, depth + 1)) return 1; /* named after the file that started it */
     }
   }
   return 0;
@@ -141,7 +141,7 @@ static int check_file_from(const char *what, const char *path, int depth)
   for (size_t start = 0; start < size && !bad;) {
     const char  *nl  = memchr(text + start, '\n', size - start);
     const size_t end = nl ? (size_t)(nl - text) : size;
-    bad              = check_line(path, ++lineno, text + start, end - start, depth);
+    bad              = check_line(what, path, ++lineno, text + start, end - start, depth);
     start            = end + 1;
   }
   free(text);
@@ -221,7 +221,7 @@ static int check_default_files(int argc, char **argv)
     struct stat st;
     char        what[PETSC_MAX_PATH_LEN + 96];
     if (lstat(files[k], &st) && errno == ENOENT) continue;
-    snprintf(what, sizeof(what), "PETSc's start-up options file %s (skip it with -skip_petscrc)", files[k]);
+    snprintf(what, sizeof(what), "PETSc's start-up options file %s (-skip_petscrc skips it)", files[k]);
     if (check_file_from(what, files[k], 1)) return 1;
   }
   return 0;
