@@ -284,6 +284,8 @@ PetscErrorCode NMParamsCheckMemory(MPI_Comm comm, const NMParams *p)
   PetscCallMPI(MPI_Comm_size(comm, &size));
   if (!sysinfo(&si)) avail = ((double)si.totalram + (double)si.totalswap) * (double)si.mem_unit;
   if (!getrlimit(RLIMIT_AS, &rl) && rl.rlim_cur != RLIM_INFINITY && (avail < 0 || (double)rl.rlim_cur * size < avail)) avail = (double)rl.rlim_cur * size;
+  /* every rank decides alike: the largest estimate of any rank (nodes may differ) */
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &avail, 1, MPI_DOUBLE, MPI_MAX, comm));
   PetscCheck(avail < 0 || need <= avail, comm, PETSC_ERR_USER_INPUT, "Option -n %" PetscInt_FMT " needs at least %.3g GB of memory (%.0f bytes per cell), more than the %.3g GB of memory and swap (or address-space limit) here: use fewer cells", p->n,
              need / 1e9, NM_MIN_BYTES_PER_CELL, avail / 1e9);
   PetscFunctionReturn(PETSC_SUCCESS);
