@@ -14,9 +14,17 @@
 
 /* BLMVM's initial Hessian (-solve_lmvm_h0 hessian) is the exact Hessian at the start
    and again every this many iterations: an old one slows the BFGS update down as the
-   iterate moves (fig. 2c, 15 starts: 34 iterations in all with 3, 48 with 10, 62 with
-   30; 10 was fastest in time, docs/benchmarks.md "A fast BLMVM"). */
+   iterate moves (Fig. 2c, 15 starts: the listed minima took 34 iterations with a
+   refresh every 3, 48 every 10, 62 every 30, 76 without; Fig. 3c without a refresh
+   11166 and two polishes). Each refresh costs one Hessian assembly and one banded
+   factorization. */
 #define NM_H0_REFRESH_ITS 10
+
+/* A gradient at its rounding floor converges only while the floor is below this: the
+   floor grows like n^1.5 (5e-7 at n = 1e6 on Fig. 2c, docs/model.md "Stopping"; about
+   5e-4 at the largest -n, 1e8); a larger floor means a scene whose gradient is rounding
+   noise (cells too narrow for double precision), never a converged state. */
+#define NM_MAX_GRADIENT_FLOOR 1e-3
 
 /* The rounding floor at TAO's iterate Xt, from the Hessian a Newton type assembled
    since the last floor if there is one (no extra assembly), else assembled here. */
@@ -327,7 +335,7 @@ PetscErrorCode NMTaoSolverRun(NMSolver solver, NMProblem prob, NMTaoRole role, N
   PetscCall(projected_gradient_norm(prob, m->X, &m->gnorm));
   PetscCall(update_floor(s, Xt));
   m->gradient_floor = s->floor;
-  m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, m->gradient_floor));
+  m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, PetscMin(m->gradient_floor, NM_MAX_GRADIENT_FLOOR)));
   m->iterations += its;
   m->solve_time += t1 - t0;
   if (!solver->opt.reuse) { /* not kept for the next start */
