@@ -38,7 +38,8 @@ PETSC_EXTERN void           nm_json_end(NMJson *);
 PETSC_EXTERN PetscErrorCode NMJsonGetText(NMJson *, char **text, size_t *len);
 
 /* A file written under a temporary name in the target's directory and renamed over
-   the target once complete, so that a crash leaves the old file or none. */
+   the target once complete, so that a crash leaves the old file or none. SIGINT and
+   SIGTERM remove the temporary files in flight (then the previous disposition runs). */
 typedef struct {
   const char *path;                    /* the target (the caller's string) */
   char        tmp[PETSC_MAX_PATH_LEN]; /* path + ".tmp-<pid>" */
@@ -48,5 +49,34 @@ PETSC_EXTERN PetscErrorCode NMAtomicFileBegin(const char *path, NMAtomicFile *);
 PETSC_EXTERN PetscErrorCode NMAtomicFileRename(NMAtomicFile *, int *err);
 PETSC_EXTERN PetscErrorCode NMAtomicFileCommit(MPI_Comm, NMAtomicFile *, const char *option);
 PETSC_EXTERN PetscErrorCode NMAtomicFileAbort(NMAtomicFile *);
+
+/* The error code of NMAtomicFileRename() for a target that has become something else
+   than a regular file (a symbolic link, directory, FIFO, device or socket): it is never
+   followed or replaced. Not an errno value; NMOutputStrerror() names it. */
+#define NM_ENOTREGULAR 100001
+PETSC_EXTERN const char *NMOutputStrerror(int err);
+
+/* The longest output path (as given) that is written through HDF5: Open MPI's
+   shared-file-pointer component (sharedfp/lockedfile, queried on every MPI_File_open)
+   prints the name of the temporary file, path + ".tmp-<pid>" (at most 12 more
+   characters), and ".locktest.0" into a 256-byte buffer and aborts when it does not
+   fit: 255 - 11 - 12 = 232. */
+#define NM_OUTPUT_HDF5_PATH_MAX 232
+
+typedef enum {
+  NM_OUTPUT_TEXT, /* written with stdio (XDMF, journal) */
+  NM_OUTPUT_HDF5  /* written through PetscViewerHDF5 and MPI-IO */
+} NMOutputKind;
+
+/* The checks every output gets before any work (docs/robustness.md, "Hardening:
+   outputs"): the target is a regular file or absent (never a symbolic link), its path
+   fits, its directory takes a new file, and the stale temporaries NAME.tmp-<pid> of
+   dead processes are removed. NMOutputTargetCheck is not collective (msg[0] is 0 when
+   the target is fine); NMOutputCheckTarget is, rank 0 checks. */
+PETSC_EXTERN PetscErrorCode NMOutputTargetCheck(const char *option, const char *path, NMOutputKind, char *msg, size_t len);
+PETSC_EXTERN PetscErrorCode NMOutputCheckTarget(MPI_Comm, const char *option, const char *path, NMOutputKind);
+/* Refuse two outputs that name one file: the same device and inode when both exist,
+   else the same canonical directory and base name. Collective; rank 0 checks. */
+PETSC_EXTERN PetscErrorCode NMOutputCheckDistinct(MPI_Comm, PetscInt n, const char *const options[], const char *const paths[]);
 
 #endif
