@@ -9,42 +9,50 @@
 
 #include "nemamorph/private/io.h"
 
-/* Close the viewer of rank 0 and rename its temporary file into place (removed on failure). */
-static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, NMAtomicFile *af)
+/* Close the viewer of rank 0 and rename its temporary file into place; when a write
+   failed (werr, werrno: the first failure, e.g. a full disk), the temporary file is
+   removed instead, the target is left as it was, and every rank stops with one line. */
+static PetscErrorCode finish_file(MPI_Comm comm, PetscViewer *viewer, NMAtomicFile *af, const char *option, PetscErrorCode werr, int werrno)
 {
   PetscMPIInt rank;
-
-  PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) PetscCall(PetscViewerDestroy(viewer));
-  PetscCall(NMAtomicFileCommit(comm, af, "-output"));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/*
-  NMOutputCheckWritable - fail early, before any solve, when `path` cannot be written.
-*/
-PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const char *path)
-{
-  PetscMPIInt rank;
-  int         err = 0;
+  char        msg[512] = "";
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank == 0) {
-    struct stat  st;
-    FILE        *fp;
-    NMAtomicFile af;
-    PetscCall(NMAtomicFileBegin(path, &af));
-    if (!stat(path, &st) && S_ISDIR(st.st_mode)) err = EISDIR;
-    else if (!(fp = fopen(af.tmp, "w"))) err = errno;
-    else {
-      fclose(fp);
-      PetscCall(NMAtomicFileAbort(&af));
+    PetscCall(NMViewerHDF5Close(viewer, af->tmp, &werr, &werrno));
+    if (werr) {
+      PetscCall(NMAtomicFileAbort(af));
+      NMOutputWriteErrorText(werr, werrno, msg, sizeof(msg));
     }
   }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  PetscCheck(!err, comm, PETSC_ERR_USER_INPUT, "Option %s: cannot write %s (%s)", option, path, strerror(err));
+  PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
+  PetscCheck(!msg[0], comm, PETSC_ERR_FILE_WRITE, "Option %s: cannot write %s (%s); it is left as it was and no temporary file remains", option, af->path, msg);
+  PetscCall(NMAtomicFileCommit(comm, af, option));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* A quiet write on rank 0: skipped after a failure, which is kept (finish_file() reports it). */
+#define NM_WRITE(werr, werrno, call)                                                                                                                                                                                                                     \
+  do {                                                                                                                                                                                                                                                   \
+    if (!*(werr)) {                                                                                                                                                                                                                                      \
+      PetscCall(NMOutputQuietBegin());                                                                                                                                                                                                                   \
+      NMOutputWriteFailed((call), (werr), (werrno));                                                                                                                                                                                                     \
+      PetscCall(NMOutputQuietEnd());                                                                                                                                                                                                                     \
+    }                                                                                                                                                                                                                                                    \
+  } while (0)
+
+/*
+  NMOutputCheckWritable - fail early, before any solve, when the HDF5 output `path`
+  cannot be written (NMOutputCheckTarget(): not a regular file, a symbolic link, too
+  long, a directory that takes no file).
+
+  Collective.
+*/
+PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const char *path)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMOutputCheckTarget(comm, option, path, NM_OUTPUT_HDF5));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -143,7 +151,7 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, co
 }
 
 /* One profile per written state; computed collectively, written by rank 0. */
-static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, PetscViewer viewer, PetscMPIInt rank)
+static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, PetscViewer viewer, PetscMPIInt rank, PetscErrorCode *werr, int *werrno)
 {
   const NMMinimum *best = NMSolveResultAnswer(res);
   char             group[64];
@@ -160,11 +168,24 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     else if (saddle) PetscCall(PetscSNPrintf(group, sizeof(group), "/saddles/%" PetscInt_FMT, k - res->nminima));
     else PetscCall(PetscSNPrintf(group, sizeof(group), "/minima/%" PetscInt_FMT, k));
     if (rank == 0) {
-      PetscCall(write_state(viewer, group, &prof, m));
-      if (k >= 0) PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m->lambda_min));
+      NM_WRITE(werr, werrno, write_state(viewer, group, &prof, m));
+      if (k >= 0) NM_WRITE(werr, werrno, NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m->lambda_min));
     }
     PetscCall(NMProfileDestroy(&prof));
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The solve file's parameters and counts (rank 0). */
+static PetscErrorCode write_header(PetscViewer viewer, const NMParams *params, const NMSolveResult *res)
+{
+  PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
+
+  PetscFunctionBeginUser;
+  PetscCall(write_parameters(viewer, params, res->tao_type));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -180,6 +201,8 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   NMAtomicFile    af;
   const NMParams *params;
   MPI_Comm        comm;
+  PetscErrorCode  werr   = 0;
+  int             werrno = 0;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &params));
@@ -187,15 +210,58 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(NMAtomicFileBegin(path, &af));
   if (rank == 0) {
-    PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
-    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, params, res->tao_type));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
+    NM_WRITE(&werr, &werrno, PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
+    NM_WRITE(&werr, &werrno, write_header(viewer, params, res));
   }
-  PetscCall(write_states(prob, res, viewer, rank));
-  PetscCall(finish_file(comm, &viewer, &af));
+  PetscCall(write_states(prob, res, viewer, rank, &werr, &werrno));
+  PetscCall(finish_file(comm, &viewer, &af, "-output", werr, werrno));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The stability file's parameters, state and spectrum (rank 0). */
+static PetscErrorCode write_spectrum(PetscViewer viewer, const NMParams *params, const NMProfile *prof, const NMSpectrum *spec)
+{
+  PetscReal     *blocks;
+  PetscInt       nconv     = spec->nconv;
+  const PetscInt converged = spec->converged;
+
+  PetscFunctionBeginUser;
+  PetscCall(write_parameters(viewer, params, "none"));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
+  PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof->r, prof->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof->phi, prof->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof->psi, prof->n + 1, 1));
+  if (nconv > 0) {
+    PetscCall(NMViewerHDF5WriteReals(viewer, "eigenvalues", spec->eigenvalues, nconv, 1));
+    PetscCall(NMViewerHDF5WriteReals(viewer, "residuals", spec->residuals, nconv, 1));
+    PetscCall(PetscMalloc1(nconv, &blocks));
+    for (PetscInt k = 0; k < nconv; k++) blocks[k] = (PetscReal)spec->blocks[k];
+    PetscCall(NMViewerHDF5WriteReals(viewer, "blocks", blocks, nconv, 1)); /* 0 shape, 1 director, 2 mixed */
+    PetscCall(PetscFree(blocks));
+  }
+  PetscCall(PetscViewerHDF5PopGroup(viewer));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "nconv", PETSC_INT, &nconv));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "verdict", PETSC_STRING, NMVerdicts[spec->verdict]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "converged", PETSC_INT, &converged));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "lambda_min", spec->lambda_min));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "coupling_norm", spec->coupling_norm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Mode k of the spectrum (rank 0). */
+static PetscErrorCode write_mode(PetscViewer viewer, PetscInt k, const NMProfile *mode, const NMSpectrum *spec)
+{
+  char group[64];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(group, sizeof(group), "/stability/modes/%" PetscInt_FMT, k));
+  PetscCall(PetscViewerHDF5PushGroup(viewer, group));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", mode->phi, mode->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", mode->psi, mode->n + 1, 1));
+  PetscCall(PetscViewerHDF5PopGroup(viewer));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda", spec->eigenvalues[k]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "block", PETSC_STRING, NMBlocks[spec->blocks[k]]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -213,6 +279,8 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
   NMProfile       prof;
   const NMParams *params;
   MPI_Comm        comm;
+  PetscErrorCode  werr   = 0;
+  int             werrno = 0;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &params));
@@ -221,49 +289,16 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
   PetscCall(NMAtomicFileBegin(path, &af));
   PetscCall(NMProfileCompute(prob, X, &prof));
   if (rank == 0) {
-    PetscReal *blocks;
-    PetscInt   nconv = spec->nconv;
-    PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    PetscCall(write_parameters(viewer, params, "none"));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
-    PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
-    PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof.r, prof.n + 1, 1));
-    PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof.phi, prof.n + 1, 1));
-    PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof.psi, prof.n + 1, 1));
-    if (nconv > 0) {
-      PetscCall(NMViewerHDF5WriteReals(viewer, "eigenvalues", spec->eigenvalues, nconv, 1));
-      PetscCall(NMViewerHDF5WriteReals(viewer, "residuals", spec->residuals, nconv, 1));
-      PetscCall(PetscMalloc1(nconv, &blocks));
-      for (PetscInt k = 0; k < nconv; k++) blocks[k] = (PetscReal)spec->blocks[k];
-      PetscCall(NMViewerHDF5WriteReals(viewer, "blocks", blocks, nconv, 1)); /* 0 shape, 1 director, 2 mixed */
-      PetscCall(PetscFree(blocks));
-    }
-    PetscCall(PetscViewerHDF5PopGroup(viewer));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "nconv", PETSC_INT, &nconv));
-    PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "verdict", PETSC_STRING, NMVerdicts[spec->verdict]));
-    {
-      const PetscInt converged = spec->converged;
-      PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "converged", PETSC_INT, &converged));
-    }
-    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "lambda_min", spec->lambda_min));
-    PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "coupling_norm", spec->coupling_norm));
+    NM_WRITE(&werr, &werrno, PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
+    NM_WRITE(&werr, &werrno, write_spectrum(viewer, params, &prof, spec));
   }
   for (PetscInt k = 0; k < spec->nconv; k++) {
     NMProfile mode;
-    char      group[64];
     PetscCall(NMProfileCompute(prob, spec->modes[k], &mode));
-    PetscCall(PetscSNPrintf(group, sizeof(group), "/stability/modes/%" PetscInt_FMT, k));
-    if (rank == 0) {
-      PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-      PetscCall(NMViewerHDF5WriteReals(viewer, "phi", mode.phi, mode.n + 1, 1));
-      PetscCall(NMViewerHDF5WriteReals(viewer, "psi", mode.psi, mode.n + 1, 1));
-      PetscCall(PetscViewerHDF5PopGroup(viewer));
-      PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda", spec->eigenvalues[k]));
-      PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "block", PETSC_STRING, NMBlocks[spec->blocks[k]]));
-    }
+    if (rank == 0) NM_WRITE(&werr, &werrno, write_mode(viewer, k, &mode, spec));
     PetscCall(NMProfileDestroy(&mode));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCall(finish_file(comm, &viewer, &af));
+  PetscCall(finish_file(comm, &viewer, &af, "-output", werr, werrno));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,6 +1,13 @@
 /* The pieces of every HDF5 file nemamorph writes through PetscViewerHDF5: a real
-   array as a sequential Vec viewed into the current group, and scalar attributes. */
+   array as a sequential Vec viewed into the current group, scalar attributes, and
+   the error path of a write (a full disk): quiet, the file closed, one line. */
+#include <errno.h>
 #include <petscviewerhdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
 
 #include "nemamorph/private/io.h"
 
@@ -44,4 +51,120 @@ PetscErrorCode NMViewerHDF5WriteIntAttribute(PetscViewer viewer, const char *gro
   PetscFunctionBeginUser;
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, name, PETSC_INT, &value));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The HDF5 error stack printing of the library, saved while a write is quiet. */
+static H5E_auto2_t quiet_func;
+static void       *quiet_data;
+static int         quiet_depth;
+
+/*
+  NMOutputQuietBegin - start a part of rank 0's write whose failure is reported once,
+  at the end, in one line: PETSc returns errors without a traceback and HDF5 prints no
+  error stack until NMOutputQuietEnd(). Clears errno, so that the one of a failed
+  write can be reported.
+
+  Not collective.
+*/
+PetscErrorCode NMOutputQuietBegin(void)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+  if (!quiet_depth++) {
+    H5Eget_auto2(H5E_DEFAULT, &quiet_func, &quiet_data);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  }
+  errno = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMOutputQuietEnd - end what NMOutputQuietBegin() began. Not collective. */
+PetscErrorCode NMOutputQuietEnd(void)
+{
+  PetscFunctionBeginUser;
+  if (!--quiet_depth) H5Eset_auto2(H5E_DEFAULT, quiet_func, quiet_data);
+  PetscCall(PetscPopErrorHandler());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* PETSc's message of the first failed write (PetscErrorMessage() gives the last one's). */
+static char first_failure[256];
+
+/*
+  NMOutputWriteFailed - keep the first failure of a write: *werr (0 until one failed)
+  takes ierr, *werrno the errno of that moment (0 when none was set), and its message
+  is kept for NMOutputWriteErrorText().
+
+  Not collective.
+*/
+void NMOutputWriteFailed(PetscErrorCode ierr, PetscErrorCode *werr, int *werrno)
+{
+  const char *text     = NULL;
+  char       *specific = NULL;
+
+  if (!ierr || *werr) return;
+  *werr   = ierr;
+  *werrno = errno;
+  PetscErrorMessage(ierr, &text, &specific);
+  snprintf(first_failure, sizeof(first_failure), "%s", specific && specific[0] ? specific : (text ? text : "error"));
+}
+
+/* Give back the room a temporary file took (it is removed afterwards); first, when
+   the failure set no errno (a short write), ENOSPC if its file system is full. */
+static void empty_file(const char *tmp, int *werrno)
+{
+  struct statvfs fs;
+
+  if (!*werrno && !statvfs(tmp, &fs) && fs.f_bavail == 0) *werrno = ENOSPC;
+  if (truncate(tmp, 0)) errno = 0; /* nothing more to do: the close reports its failure */
+}
+
+/*
+  NMViewerHDF5Close - close rank 0's viewer of the temporary file `tmp` being written.
+  The close flushes the file's last metadata: on a full disk it fails, and HDF5 keeps
+  the file open, closes it again at MPI_Finalize and crashes there. So after a failed
+  write, and when the close fails, the temporary file (removed afterwards anyway) is
+  truncated to nothing first, which gives the flush back the room the file took, and
+  the close is tried again. A failure is kept in *werr, *werrno.
+
+  Not collective.
+*/
+PetscErrorCode NMViewerHDF5Close(PetscViewer *viewer, const char *tmp, PetscErrorCode *werr, int *werrno)
+{
+  hid_t fid = -1;
+
+  PetscFunctionBeginUser;
+  if (!*viewer) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMOutputQuietBegin());
+  if (PetscViewerHDF5GetFileId(*viewer, &fid)) fid = -1;
+  if (*werr) empty_file(tmp, werrno);
+  else if (fid >= 0 && H5Fflush(fid, H5F_SCOPE_GLOBAL) < 0) {
+    NMOutputWriteFailed(PETSC_ERR_FILE_WRITE, werr, werrno);
+    snprintf(first_failure, sizeof(first_failure), "H5Fflush() failed");
+    empty_file(tmp, werrno);
+  }
+  {
+    PetscErrorCode ierr = PetscViewerDestroy(viewer);
+    NMOutputWriteFailed(ierr, werr, werrno);
+    if (ierr) {
+      *viewer = NULL;
+      empty_file(tmp, werrno);
+      if (fid >= 0 && H5Iis_valid(fid) > 0) H5Fclose(fid);
+    }
+  }
+  PetscCall(NMOutputQuietEnd());
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMOutputWriteErrorText - the reason of a failed write, for one line: the errno's
+  text when one was set (NMViewerHDF5Close() sets ENOSPC when the file system was
+  full), then PETSc's message of the first failure.
+
+  Not collective.
+*/
+void NMOutputWriteErrorText(PetscErrorCode werr, int werrno, char *buf, size_t len)
+{
+  if (werrno) snprintf(buf, len, "%s; %s", strerror(werrno), werr == PETSC_ERR_FILE_WRITE && !first_failure[0] ? "the file cannot be flushed" : first_failure);
+  else snprintf(buf, len, "%s", first_failure[0] ? first_failure : "the write failed");
 }

@@ -21,8 +21,13 @@ typedef struct {
   PetscInt  *quads;                    /* 4 per quadrilateral */
 } NMSurface;
 
-/* <xmf_path without .xmf>.surface.h5 */
-static PetscErrorCode default_surface_path(const char *xmf_path, char *h5, size_t len)
+/*
+  NMSolveXDMFSurfacePath - the surface file of -output_xdmf: <xmf_path without .xmf>.surface.h5
+  (also checked as an output of its own before the solve).
+
+  Not collective.
+*/
+PetscErrorCode NMSolveXDMFSurfacePath(const char *xmf_path, char *h5, size_t len)
 {
   size_t n;
 
@@ -141,13 +146,11 @@ static PetscErrorCode write_quads(PetscViewer viewer, const char *name, const NM
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_surface_h5(const char *path, const NMSurface *s, const NMMinimum *m)
+static PetscErrorCode write_surface_data(PetscViewer viewer, const NMSurface *s, const NMMinimum *m)
 {
-  PetscViewer viewer;
-  PetscInt    nr = s->nr, nt = s->nt;
+  PetscInt nr = s->nr, nt = s->nt;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5Open(PETSC_COMM_SELF, path, FILE_MODE_WRITE, &viewer));
   PetscCall(NMViewerHDF5WriteReals(viewer, "geometry", s->xyz, 3 * s->nnodes, 3));
   PetscCall(write_quads(viewer, "connectivity", s));
   PetscCall(NMViewerHDF5WriteReals(viewer, "K", s->K, s->nnodes, 1));
@@ -161,7 +164,22 @@ static PetscErrorCode write_surface_h5(const char *path, const NMSurface *s, con
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "energy", PETSC_REAL, &m->energy));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nr", PETSC_INT, &nr));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "ntheta", PETSC_INT, &nt));
-  PetscCall(PetscViewerDestroy(&viewer));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The surface file (rank 0); a failed write is kept in werr, werrno and the file closed. */
+static PetscErrorCode write_surface_h5(const char *path, const NMSurface *s, const NMMinimum *m, PetscErrorCode *werr, int *werrno)
+{
+  PetscViewer    viewer = NULL;
+  PetscErrorCode ierr;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMOutputQuietBegin());
+  ierr = PetscViewerHDF5Open(PETSC_COMM_SELF, path, FILE_MODE_WRITE, &viewer);
+  if (!ierr) ierr = write_surface_data(viewer, s, m);
+  NMOutputWriteFailed(ierr, werr, werrno);
+  PetscCall(NMOutputQuietEnd());
+  PetscCall(NMViewerHDF5Close(&viewer, path, werr, werrno));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -230,9 +248,11 @@ static int write_xmf(const char *path, const char *ref, const NMSurface *s, cons
   xml_attribute(fp, ref, "psi", s->nnodes, 1);
   xml_attribute(fp, ref, "director", s->nnodes, 3);
   fprintf(fp, "    </Grid>\n  </Domain>\n</Xdmf>\n");
-  if (ferror(fp)) {
+  errno = 0;
+  if (fflush(fp) || ferror(fp)) { /* a full disk: the errno of the failed write */
+    const int err = errno ? errno : EIO;
     fclose(fp);
-    return EIO;
+    return err;
   }
   return fclose(fp) ? (errno ? errno : EIO) : 0;
 }
@@ -262,8 +282,7 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
   const NMMinimum *best = NMSolveResultAnswer(res);
   NMProfile        prof;
   PetscMPIInt      rank;
-  char             h5[PETSC_MAX_PATH_LEN], ref[PETSC_MAX_PATH_LEN];
-  int              err[2] = {0, 0};
+  char             h5[PETSC_MAX_PATH_LEN], ref[PETSC_MAX_PATH_LEN], failed[PETSC_MAX_PATH_LEN] = "", msg[512] = "";
   MPI_Comm         comm;
 
   PetscFunctionBeginUser;
@@ -272,27 +291,44 @@ PetscErrorCode NMSolveWriteXDMF(NMProblem prob, const NMSolveResult *res, const 
   PetscCheck(xmf_path && xmf_path[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (h5_path && h5_path[0]) PetscCall(PetscStrncpy(h5, h5_path, sizeof(h5)));
-  else PetscCall(default_surface_path(xmf_path, h5, sizeof(h5)));
+  else PetscCall(NMSolveXDMFSurfacePath(xmf_path, h5, sizeof(h5)));
   PetscCall(NMProfileCompute(prob, best->X, &prof));
   if (rank == 0) {
-    NMSurface    surf;
-    NMAtomicFile h5_file, xmf_file;
+    NMSurface      surf;
+    NMAtomicFile   h5_file, xmf_file;
+    PetscErrorCode werr   = 0;
+    int            werrno = 0;
 
     PetscCall(surface_reference(xmf_path, h5, ref, sizeof(ref)));
     PetscCall(NMAtomicFileBegin(h5, &h5_file));
     PetscCall(NMAtomicFileBegin(xmf_path, &xmf_file));
     PetscCall(surface_create(&prof, &surf));
-    PetscCall(write_surface_h5(h5_file.tmp, &surf, best));
-    PetscCall(NMAtomicFileRename(&h5_file, &err[0]));
-    if (!err[0]) {
-      if ((err[1] = write_xmf(xmf_file.tmp, ref, &surf, best))) PetscCall(NMAtomicFileAbort(&xmf_file));
-      else PetscCall(NMAtomicFileRename(&xmf_file, &err[1]));
+    PetscCall(write_surface_h5(h5_file.tmp, &surf, best, &werr, &werrno));
+    if (werr) {
+      PetscCall(NMAtomicFileAbort(&h5_file));
+      NMOutputWriteErrorText(werr, werrno, msg, sizeof(msg));
+    } else {
+      int rerr;
+      PetscCall(NMAtomicFileRename(&h5_file, &rerr));
+      if (rerr) snprintf(msg, sizeof(msg), "%s", NMOutputStrerror(rerr));
+    }
+    if (msg[0]) {
+      PetscCall(NMAtomicFileAbort(&xmf_file));
+      PetscCall(PetscStrncpy(failed, h5, sizeof(failed)));
+    } else {
+      int xerr = write_xmf(xmf_file.tmp, ref, &surf, best);
+      if (xerr) PetscCall(NMAtomicFileAbort(&xmf_file));
+      else PetscCall(NMAtomicFileRename(&xmf_file, &xerr));
+      if (xerr) {
+        snprintf(msg, sizeof(msg), "%s", NMOutputStrerror(xerr));
+        PetscCall(PetscStrncpy(failed, xmf_path, sizeof(failed)));
+      }
     }
     PetscCall(surface_destroy(&surf));
   }
   PetscCall(NMProfileDestroy(&prof));
-  PetscCallMPI(MPI_Bcast(err, 2, MPI_INT, 0, comm));
-  PetscCheck(!err[0], comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", h5, strerror(err[0]));
-  PetscCheck(!err[1], comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s)", xmf_path, strerror(err[1]));
+  PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
+  PetscCallMPI(MPI_Bcast(failed, (PetscMPIInt)sizeof(failed), MPI_CHAR, 0, comm));
+  PetscCheck(!msg[0], comm, PETSC_ERR_FILE_WRITE, "Option -output_xdmf: cannot write %s (%s); it is left as it was and no temporary file remains", failed, msg);
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -3,6 +3,7 @@
    docs/sweep.md). Real arrays are Vecs viewed into the file (NMViewerHDF5WriteReals,
    as the solve's file does); integer and string arrays, which a Vec cannot hold, are
    written with the HDF5 calls on the viewer's file. */
+#include <errno.h>
 #include <petscviewerhdf5.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -244,19 +245,23 @@ PetscErrorCode NMSweepWriteHDF5(const NMSweepSpec *spec, const NMSweepGrid *grid
 {
   PetscViewer    viewer = NULL;
   NMAtomicFile   af;
-  PetscErrorCode ierr;
+  PetscErrorCode werr   = 0;
+  int            werrno = 0;
+  char           msg[512];
 
   PetscFunctionBeginUser;
   PetscCall(NMAtomicFileBegin(path, &af));
-  ierr = PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer);
-  if (!ierr) ierr = write_file(viewer, spec, grid, base, rec);
-  if (viewer) {
-    PetscErrorCode ierr2 = PetscViewerDestroy(&viewer);
-    if (!ierr) ierr = ierr2;
-  }
-  if (ierr) {
+  /* quiet (one line at the end), the file closed and the temporary removed on any failure */
+  PetscCall(NMOutputQuietBegin());
+  werr = PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer);
+  if (!werr) werr = write_file(viewer, spec, grid, base, rec);
+  if (werr) werrno = errno;
+  PetscCall(NMOutputQuietEnd());
+  PetscCall(NMViewerHDF5Close(&viewer, af.tmp, &werr, &werrno));
+  if (werr) {
     PetscCall(NMAtomicFileAbort(&af));
-    PetscCall(ierr);
+    NMOutputWriteErrorText(werr, werrno, msg, sizeof(msg));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Option -sweep_output: cannot write %s (%s); it is left as it was and no temporary file remains", path, msg);
   }
   PetscCall(NMAtomicFileCommit(PETSC_COMM_SELF, &af, "-sweep_output"));
   PetscFunctionReturn(PETSC_SUCCESS);

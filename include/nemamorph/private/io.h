@@ -22,4 +22,13 @@ PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteIntAttribute(PetscViewer, const cha
 PETSC_EXTERN PetscErrorCode NMParamsWriteHDF5(PetscViewer, const NMParams *);
 PETSC_EXTERN PetscErrorCode NMOutputCheckWritable(MPI_Comm, const char *option, const char *path);
 
+/* The error path of rank 0's writes (src/io/hdf5_write.c): a failed write is kept,
+   the later ones skipped, the file closed, and every rank reports one line. */
+PETSC_EXTERN PetscErrorCode NMOutputQuietBegin(void);
+PETSC_EXTERN PetscErrorCode NMOutputQuietEnd(void);
+PETSC_EXTERN void           NMOutputWriteFailed(PetscErrorCode ierr, PetscErrorCode *werr, int *werrno);
+PETSC_EXTERN PetscErrorCode NMViewerHDF5Close(PetscViewer *, const char *tmp, PetscErrorCode *werr, int *werrno);
+PETSC_EXTERN void           NMOutputWriteErrorText(PetscErrorCode werr, int werrno, char *buf, size_t len);
+PETSC_EXTERN PetscErrorCode NMSolveXDMFSurfacePath(const char *xmf_path, char *h5, size_t len);
+
 #endif
