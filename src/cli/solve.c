@@ -45,13 +45,22 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   NMSolver       solver;
   NMSolveResult  res;
   PetscBool      help;
+  char           surface[PETSC_MAX_PATH_LEN];
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(comm, &params));
   PetscCall(solve_options(comm, &opt));
   if (opt.write_output) PetscCall(NMOutputCheckWritable(comm, "-output", opt.output));
-  if (opt.write_xdmf) PetscCall(NMOutputCheckWritable(comm, "-output_xdmf", opt.output_xdmf));
+  if (opt.write_xdmf) {
+    /* the XDMF file and its surface file (an HDF5 file), each an output of its own */
+    const char *options[3] = {"-output", "-output_xdmf", "-output_xdmf (its surface file)"};
+    const char *paths[3]   = {opt.write_output ? opt.output : NULL, opt.output_xdmf, surface};
+    PetscCall(NMSolveXDMFSurfacePath(opt.output_xdmf, surface, sizeof(surface)));
+    PetscCall(NMOutputCheckTarget(comm, "-output_xdmf", opt.output_xdmf, NM_OUTPUT_TEXT));
+    PetscCall(NMOutputCheckWritable(comm, "-output_xdmf (its surface file)", surface));
+    PetscCall(NMOutputCheckDistinct(comm, 3, options, paths));
+  }
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   /* read every solver option now (with -help: list them), so that a bad one, such as a

@@ -230,6 +230,13 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(NMOutputCheckWritable(comm, "-sweep_output", opt.run.output));
+  if (spec.solve == NM_SWEEP_SOLVE_NUMERIC) {
+    /* the journal is an output too; it must name another file than the sweep file */
+    const char *options[2] = {"-sweep_output", "-sweep_journal"};
+    const char *paths[2]   = {opt.run.output, opt.run.journal};
+    PetscCall(NMOutputCheckTarget(comm, "-sweep_journal", opt.run.journal, NM_OUTPUT_TEXT));
+    PetscCall(NMOutputCheckDistinct(comm, 2, options, paths));
+  }
   PetscCall(NMSweepGridCreate(comm, &spec, &params, &grid));
   if (spec.solve != NM_SWEEP_SOLVE_NUMERIC) {
     PetscCall(analytic_sweep(comm, &opt, &spec, &grid, &params));

@@ -184,6 +184,10 @@ PetscErrorCode NMSweepJournalOpen(NMSweepRunCtx *run, const NMSweepRunOptions *r
 
   PetscFunctionBeginUser;
   *err = 0;
+  /* never a symbolic link, FIFO, device or directory (docs/robustness.md, "Hardening: outputs") */
+  PetscCall(NMOutputTargetCheck("-sweep_journal", ro->journal, NM_OUTPUT_TEXT, msg, msglen));
+  if (msg[0]) *err = PETSC_ERR_USER_INPUT;
+  if (msg[0]) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscMemzero(&js, sizeof(js)));
   PetscCall(read_file(ro->journal, &buf, &len, &js.exists));
   if (js.exists && len > 0) PetscCall(scan_journal(run, buf, len, fp, ro->resume, &js));
