@@ -1,11 +1,15 @@
 /* The pieces of every HDF5 file nemamorph writes through PetscViewerHDF5: a real
    array as a sequential Vec viewed into the current group, scalar attributes, and
    the error path of a write (a full disk): quiet, the file closed, one line. */
+#define _GNU_SOURCE /* memfd_create */
+#include <dirent.h>
 #include <errno.h>
 #include <petscviewerhdf5.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -103,29 +107,46 @@ void NMOutputWriteFailed(PetscErrorCode ierr, PetscErrorCode *werr, int *werrno)
   char       *specific = NULL;
 
   if (!ierr || *werr) return;
-  *werr   = ierr;
-  *werrno = errno;
+  *werr = ierr;
+  /* only an errno that a failed write sets (another may be left from any earlier call) */
+  *werrno = (errno == ENOSPC || errno == EDQUOT || errno == EFBIG || errno == EIO || errno == EROFS) ? errno : 0;
   PetscErrorMessage(ierr, &text, &specific);
   snprintf(first_failure, sizeof(first_failure), "%s", specific && specific[0] ? specific : (text ? text : "error"));
 }
 
-/* Give back the room a temporary file took (it is removed afterwards); first, when
-   the failure set no errno (a short write), ENOSPC if its file system is full. */
-static void empty_file(const char *tmp, int *werrno)
+/* The temporary file of a failed write is discarded, but HDF5 still flushes its last
+   metadata when it closes the file, and on a full disk that flush fails again: HDF5
+   then keeps the file half-closed and crashes when it closes it at MPI_Finalize. So
+   the descriptors open on it are pointed at an anonymous memory file (memfd_create:
+   the flush and the final ftruncate succeed there) and the file is emptied, which
+   gives its room back at once. First, when the failure set no errno (a short write),
+   ENOSPC if its file system is full. */
+static void discard_file(const char *tmp, int *werrno)
 {
+  struct stat    st, fst;
   struct statvfs fs;
+  DIR           *fds;
+  struct dirent *e;
+  int            mfd;
 
   if (!*werrno && !statvfs(tmp, &fs) && fs.f_bavail == 0) *werrno = ENOSPC;
+  if (stat(tmp, &st)) return;
+  if ((mfd = memfd_create("nemamorph-discarded-output", MFD_CLOEXEC)) >= 0 && (fds = opendir("/proc/self/fd"))) {
+    while ((e = readdir(fds))) {
+      const int fd = atoi(e->d_name);
+      if (e->d_name[0] != '.' && fd != mfd && fd != dirfd(fds) && !fstat(fd, &fst) && fst.st_dev == st.st_dev && fst.st_ino == st.st_ino) dup2(mfd, fd);
+    }
+    closedir(fds);
+  }
+  if (mfd >= 0) close(mfd);
   if (truncate(tmp, 0)) errno = 0; /* nothing more to do: the close reports its failure */
 }
 
 /*
-  NMViewerHDF5Close - close rank 0's viewer of the temporary file `tmp` being written.
-  The close flushes the file's last metadata: on a full disk it fails, and HDF5 keeps
-  the file open, closes it again at MPI_Finalize and crashes there. So after a failed
-  write, and when the close fails, the temporary file (removed afterwards anyway) is
-  truncated to nothing first, which gives the flush back the room the file took, and
-  the close is tried again. A failure is kept in *werr, *werrno.
+  NMViewerHDF5Close - close rank 0's viewer of the temporary file `tmp` being written;
+  after a failed write (or a failed flush or close) the file is discarded first
+  (discard_file()), so that the close succeeds and no HDF5 file stays open to the end
+  of the run. A failure is kept in *werr, *werrno.
 
   Not collective.
 */
@@ -137,18 +158,17 @@ PetscErrorCode NMViewerHDF5Close(PetscViewer *viewer, const char *tmp, PetscErro
   if (!*viewer) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(NMOutputQuietBegin());
   if (PetscViewerHDF5GetFileId(*viewer, &fid)) fid = -1;
-  if (*werr) empty_file(tmp, werrno);
-  else if (fid >= 0 && H5Fflush(fid, H5F_SCOPE_GLOBAL) < 0) {
+  if (!*werr && fid >= 0 && H5Fflush(fid, H5F_SCOPE_GLOBAL) < 0) {
     NMOutputWriteFailed(PETSC_ERR_FILE_WRITE, werr, werrno);
     snprintf(first_failure, sizeof(first_failure), "H5Fflush() failed");
-    empty_file(tmp, werrno);
   }
+  if (*werr) discard_file(tmp, werrno);
   {
     PetscErrorCode ierr = PetscViewerDestroy(viewer);
     NMOutputWriteFailed(ierr, werr, werrno);
     if (ierr) {
       *viewer = NULL;
-      empty_file(tmp, werrno);
+      discard_file(tmp, werrno);
       if (fid >= 0 && H5Iis_valid(fid) > 0) H5Fclose(fid);
     }
   }
