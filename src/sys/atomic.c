@@ -269,7 +269,14 @@ PetscErrorCode NMOutputTargetCheck(const char *option, const char *path, NMOutpu
   remove_stale(dir, base);
   snprintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid());
   fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
-  if (fd < 0) snprintf(msg, len, "Option %s: cannot write %s (%s)", option, path, strerror(errno));
+  if (fd < 0 && errno == EEXIST && !target_kind(tmp, &err) && !err) {
+    /* a regular file with this process's temporary name, not made by it: left by a dead
+       process that had the same pid */
+    unlink(tmp);
+    fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
+  }
+  if (fd < 0 && errno == EEXIST) snprintf(msg, len, "Option %s: cannot write %s: its temporary name %s is taken by something that is not a regular file", option, path, tmp);
+  else if (fd < 0) snprintf(msg, len, "Option %s: cannot write %s (%s)", option, path, strerror(errno));
   else {
     close(fd);
     unlink(tmp);
