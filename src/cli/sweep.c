@@ -144,13 +144,21 @@ static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt
   PetscCall(PetscTime(&t0));
   {
     /* rank 0 writes; its failure is every rank's error (no rank waits forever) */
-    int err = 0;
+    int  err                           = 0;
+    char msg[PETSC_MAX_PATH_LEN + 512] = "";
     if (rank == 0) {
       PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
       err = (int)NMSweepWriteHDF5(spec, grid, params, NULL, opt->run.output);
       PetscCall(PetscPopErrorHandler());
+      if (err) { /* its one line, which names the option and the reason */
+        char *specific = NULL;
+        PetscCall(PetscErrorMessage(err, NULL, &specific));
+        PetscCall(PetscStrncpy(msg, specific ? specific : "", sizeof(msg)));
+      }
     }
     PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
+    PetscCallMPI(MPI_Bcast(msg, (PetscMPIInt)sizeof(msg), MPI_CHAR, 0, comm));
+    PetscCheck(!err || !msg[0], comm, PETSC_ERR_FILE_WRITE, "%s", msg);
     PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Option -sweep_output: cannot write %s", opt->run.output);
   }
   PetscCall(PetscTime(&t1));
