@@ -72,6 +72,11 @@ set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)
 add_test(NAME crash_safety COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_crash_safety.py ${NM_EXE})
 set_tests_properties(crash_safety PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
 
+# Output targets (docs/robustness.md, "Hardening: outputs"): not regular files, a full
+# disk (a small tmpfs when root), long paths, aliases, signals and stale temporaries.
+add_test(NAME output_targets COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_output_targets.py ${NM_EXE})
+set_tests_properties(output_targets PROPERTIES LABELS "stress" TIMEOUT 300 RUN_SERIAL TRUE)
+
 # NMInitializePackage: the SLEPc check, registration, a second initialize/finalize cycle.
 add_executable(test_package test_package.c)
 target_include_directories(test_package PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
