@@ -6,7 +6,8 @@ sweep -sweep_output and -sweep_journal.
 1. A target that exists and is not a regular file (FIFO, directory, socket, character
    device when root, symbolic link to a file, to a device or FIFO, dangling) is refused
    before any work (nothing on stdout) in one stderr line naming the option; the target
-   is left as it was (a link still a link, its file unchanged); nothing hangs.
+   is left as it was (a link still a link, its file unchanged); nothing hangs. A target
+   made a symlink or a FIFO during the solve is refused at the rename.
 7. A full disk (a small tmpfs in the temporary directory, filled to several levels;
    skipped with a message when it cannot be mounted): one line naming the option and
    "No space left on device", no traceback, no HDF5 error stack, no crash, the old
@@ -35,6 +36,7 @@ sys.dont_write_bytecode = True
 from testlib import Checker, TempDir
 
 EXE = os.path.abspath(sys.argv[1])
+CLASSES = sys.argv[2].split(",") if len(sys.argv) > 2 else ["1", "7", "8", "9", "12"]  # a subset, e.g. "1,9"
 SOLVE = ["solve", "-n", "20", "-starts", "cone", "-start_phases", "0", "-tao_type", "bnls"]
 STABILITY = ["stability", "-n", "20"]
 SWEEP = ["sweep", "-n", "20", "-starts", "cone", "-start_phases", "0", "-tao_type", "bnls", "-sweep_param", "k1", "-sweep_range", "0.1,0.2", "-sweep_points", "2", "-sweep_quiet"]
@@ -348,10 +350,40 @@ def class12(top):
                 chk.check(os.path.lexists(n), "%s: %s is kept (a live pid, another name, not a file)" % (option, os.path.basename(n)))
 
 
+def class1_rename(top):
+    """The check is repeated at the rename: a target replaced by a symlink or a FIFO
+    while the solve runs is not replaced."""
+    for kind in ("symlink", "fifo"):
+        with TempDir("nm_rename_") as d:
+            out = os.path.join(d, "out.h5")
+            with open(out, "w") as f:
+                f.write("old\n")
+            print("+ %s -output %s, the target made a %s during the solve" % (" ".join(SLOW), out, kind), flush=True)
+            p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            time.sleep(1.5)  # the check is done at once; the write begins seconds later
+            os.remove(out)
+            if kind == "symlink":
+                os.symlink(os.path.join(d, "elsewhere"), out)
+            else:
+                os.mkfifo(out)
+            before = snapshot(out)
+            se = p.communicate(timeout=120)[1].decode()
+            err = lines(se)
+            chk.check(p.returncode == 1 and len(err) == 1 and "-output" in err[0] and "not a regular file" in err[0], "target made a %s after the check: refused at the rename in one line (rc %s): %r" % (kind, p.returncode, se[-300:]))
+            chk.check(snapshot(out) == before and not os.path.lexists(os.path.join(d, "elsewhere")), "target made a %s after the check: not replaced, not followed" % kind)
+            chk.check(not temporaries(d), "target made a %s after the check: no temporary left: %s" % (kind, temporaries(d)))
+
+
 with TempDir("nm_outputs_") as top:
-    class1(top)
-    class7(top)
-    class8(top)
-    class9(top)
-    class12(top)
+    if "1" in CLASSES:
+        class1(top)
+        class1_rename(top)
+    if "7" in CLASSES:
+        class7(top)
+    if "8" in CLASSES:
+        class8(top)
+    if "9" in CLASSES:
+        class9(top)
+    if "12" in CLASSES:
+        class12(top)
 chk.finish()
