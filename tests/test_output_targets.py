@@ -305,26 +305,32 @@ SLOW = ["solve", "-n", "200000", "-starts", "cone", "-start_phases", "0", "-tao_
 
 def class12(top):
     for sig in (signal.SIGTERM, signal.SIGINT):
-        with TempDir("nm_signal_") as d:
-            out = os.path.join(d, "out.h5")
-            with open(out, "w") as f:
-                f.write("old\n")
-            print("+ %s -output %s, %s while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
-            p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            t0, seen = time.time(), False
-            while time.time() - t0 < 60 and p.poll() is None:
-                tmps = glob.glob(out + ".tmp-*")
-                if tmps and os.path.exists(tmps[0]) and os.path.getsize(tmps[0]) > 100000:  # the check's empty probe is no write
-                    seen = True
-                    break
-                time.sleep(0.005)
-            p.send_signal(sig)
-            p.wait(timeout=60)
-            chk.check(seen, "%s: the signal came while the temporary file was written" % sig.name)
-            chk.check(p.returncode == -sig, "%s: the run ends by the signal (got %s)" % (sig.name, p.returncode))
-            chk.check(not temporaries(d), "%s during the write: no NAME.tmp-* left: %s" % (sig.name, temporaries(d)))
-            with open(out) as f:
-                chk.check(f.read() == "old\n", "%s: the old file is intact" % sig.name)
+        for attempt in range(3):  # a write can be over before it is caught: try again
+            with TempDir("nm_signal_") as d:
+                out = os.path.join(d, "out.h5")
+                with open(out, "w") as f:
+                    f.write("old\n")
+                print("+ %s -output %s, %s while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
+                p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                t0, seen = time.time(), False
+                while time.time() - t0 < 60 and p.poll() is None:
+                    tmps = [t for t in glob.glob(out + ".tmp-*") if os.path.exists(t) and os.path.getsize(t) > 0]  # the check's probe is empty
+                    if tmps:
+                        p.send_signal(signal.SIGSTOP)  # hold it in the write, then make sure it is still there
+                        seen = os.path.exists(tmps[0])
+                        break
+                    time.sleep(0.001)
+                p.send_signal(sig)
+                p.send_signal(signal.SIGCONT)
+                se = p.communicate(timeout=60)[1].decode("utf-8", "replace")
+                if not seen and attempt < 2:
+                    continue
+                chk.check(seen, "%s: the signal came while the temporary file was written" % sig.name)
+                chk.check(p.returncode == -sig, "%s: the run ends by the signal (got %s): %s" % (sig.name, p.returncode, se[-300:]))
+                chk.check(not temporaries(d), "%s during the write: no NAME.tmp-* left: %s" % (sig.name, temporaries(d)))
+                with open(out, "rb") as f:
+                    chk.check(f.read() == b"old\n", "%s: the old file is intact" % sig.name)
+                break
     # stale temporaries of dead processes, for every output
     for option in OPTIONS:
         with TempDir("nm_stale_") as d:
@@ -360,14 +366,19 @@ def class1_rename(top):
                 f.write("old\n")
             print("+ %s -output %s, the target made a %s during the solve" % (" ".join(SLOW), out, kind), flush=True)
             p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-            time.sleep(1.5)  # the check is done at once; the write begins seconds later
+            t0 = time.time()  # wait for the write (the check's empty probe is long gone) and hold it there
+            while time.time() - t0 < 60 and p.poll() is None and not any(os.path.exists(t) and os.path.getsize(t) > 0 for t in glob.glob(out + ".tmp-*")):
+                time.sleep(0.001)
+            p.send_signal(signal.SIGSTOP)
+            chk.check(p.poll() is None and glob.glob(out + ".tmp-*"), "target made a %s after the check: caught while writing" % kind)
             os.remove(out)
             if kind == "symlink":
                 os.symlink(os.path.join(d, "elsewhere"), out)
             else:
                 os.mkfifo(out)
             before = snapshot(out)
-            se = p.communicate(timeout=120)[1].decode()
+            p.send_signal(signal.SIGCONT)
+            se = p.communicate(timeout=120)[1].decode("utf-8", "replace")
             err = lines(se)
             chk.check(p.returncode == 1 and len(err) == 1 and "-output" in err[0] and "not a regular file" in err[0], "target made a %s after the check: refused at the rename in one line (rc %s): %r" % (kind, p.returncode, se[-300:]))
             chk.check(snapshot(out) == before and not os.path.lexists(os.path.join(d, "elsewhere")), "target made a %s after the check: not replaced, not followed" % kind)
