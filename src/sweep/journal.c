@@ -410,6 +410,12 @@ PetscErrorCode NMSweepJournalOpen(NMSweepRunCtx *run, const NMSweepRunOptions *r
 
   PetscFunctionBeginUser;
   *err = 0;
+  /* never a symbolic link, FIFO, device or directory (docs/robustness.md, "Hardening: outputs") */
+  PetscCall(NMOutputTargetCheck("-sweep_journal", ro->journal, NM_OUTPUT_TEXT, msg, msglen));
+  if (msg[0]) {
+    *err = PETSC_ERR_USER_INPUT;
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   PetscCall(journal_open_locked(ro->journal, ro->resume, &fd, err, msg, msglen));
   if (*err) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(read_fd(fd, &buf, &len, &ok));
