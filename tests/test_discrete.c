@@ -1,12 +1,14 @@
 /* The discrete energy: Taylor tests of the assembled gradient and Hessian at random,
-   non-symmetric fields on both grids, and flat-disc and exact-cone energies against
-   the closed forms of model.md with errors that shrink like n^-2. */
+   non-symmetric fields on both grids and with both quadratures, and flat-disc and
+   exact-cone energies against the closed forms of model.md with errors that shrink
+   like n^-2 with the midpoint rule and n^-4 with two-point Gauss (the fields are
+   uniform, so the integrand is smooth in x and only the rule's error is left). */
 #include "nemamorph.h"
 #include "nemamorph/analytic.h"
 #include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA, radii and Hessian matrix */
 #include "nm_test.h"
 
-static PetscErrorCode make_problem(NMGridType grid, PetscInt n, NMProblem *prob)
+static PetscErrorCode make_problem(NMGridType grid, NMQuadratureType quad, PetscInt n, NMProblem *prob)
 {
   NMParams p;
 
@@ -16,6 +18,7 @@ static PetscErrorCode make_problem(NMGridType grid, PetscInt n, NMProblem *prob)
   p.grid   = grid;
   p.n      = n;
   PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
+  PetscCall(NMProblemSetQuadrature(*prob, quad));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -57,15 +60,17 @@ static PetscErrorCode taylor_tests(void)
   PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
   PetscCall(PetscRandomSetSeed(rnd, 20261212));
   PetscCall(PetscRandomSeed(rnd));
-  for (int grid = 0; grid < 2; grid++) {
-    NMProblem prob;
-    Vec       X, D;
-    NMNode   *x;
-    PetscInt  xs, xm;
-    PetscReal order[2];
-    char      what[96];
+  for (int cs = 0; cs < 4; cs++) {
+    const int              grid = cs % 2;
+    const NMQuadratureType quad = (NMQuadratureType)(cs / 2);
+    NMProblem              prob;
+    Vec                    X, D;
+    NMNode                *x;
+    PetscInt               xs, xm;
+    PetscReal              order[2];
+    char                   what[96];
 
-    PetscCall(make_problem((NMGridType)grid, 60, &prob));
+    PetscCall(make_problem((NMGridType)grid, quad, 60, &prob));
     PetscCall(DMCreateGlobalVector(prob->da, &X));
     PetscCall(VecDuplicate(X, &D));
     PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
@@ -81,9 +86,9 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(VecSetRandom(D, rnd));
     PetscCall(VecShift(D, -0.5));
     PetscCall(taylor_orders(prob, X, D, 1e-3, order));
-    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid: gradient Taylor remainder order", NMGridTypes[grid]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s: gradient Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad]));
     nm_check_range(what, order[0], 1.9, 2.1);
-    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid: Hessian Taylor remainder order", NMGridTypes[grid]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s: Hessian Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad]));
     nm_check_range(what, order[1], 2.9, 3.1);
     PetscCall(VecDestroy(&X));
     PetscCall(VecDestroy(&D));
@@ -94,7 +99,7 @@ static PetscErrorCode taylor_tests(void)
 }
 
 /* F of uniform fields phi, psi on an n-cell grid */
-static PetscErrorCode uniform_energy(NMGridType grid, PetscInt n, PetscReal phi, PetscReal psi, PetscReal *F)
+static PetscErrorCode uniform_energy(NMGridType grid, NMQuadratureType quad, PetscInt n, PetscReal phi, PetscReal psi, PetscReal *F)
 {
   NMProblem prob;
   Vec       X;
@@ -102,7 +107,7 @@ static PetscErrorCode uniform_energy(NMGridType grid, PetscInt n, PetscReal phi,
   PetscInt  xs, xm;
 
   PetscFunctionBeginUser;
-  PetscCall(make_problem(grid, n, &prob));
+  PetscCall(make_problem(grid, quad, n, &prob));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
   PetscCall(DMDAVecGetArray(prob->da, X, &x));
@@ -118,22 +123,23 @@ static PetscErrorCode uniform_energy(NMGridType grid, PetscInt n, PetscReal phi,
 }
 
 /* errors at n, 2n, 4n against `exact`: the finest error is small and the observed
-   order between the two finest grids is 2 */
-static PetscErrorCode closed_form_study(const char *name, NMGridType grid, PetscInt n0, PetscReal phi, PetscReal psi, PetscReal exact)
+   order between the two finest grids is 2 (midpoint) or 4 (Gauss) */
+static PetscErrorCode closed_form_study(const char *name, NMGridType grid, NMQuadratureType quad, PetscInt n0, PetscReal phi, PetscReal psi, PetscReal exact)
 {
-  PetscReal err[3];
-  char      what[128];
+  const PetscReal want = quad == NM_QUADRATURE_GAUSS ? 4.0 : 2.0;
+  PetscReal       err[3];
+  char            what[128];
 
   PetscFunctionBeginUser;
   for (int k = 0; k < 3; k++) {
     PetscReal F;
-    PetscCall(uniform_energy(grid, n0 << k, phi, psi, &F));
+    PetscCall(uniform_energy(grid, quad, n0 << k, phi, psi, &F));
     err[k] = PetscAbsReal(F - exact) / exact;
   }
-  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid: relative error at n = %d", name, NMGridTypes[grid], (int)(n0 << 2)));
+  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid, %s: relative error at n = %d", name, NMGridTypes[grid], NMQuadratureTypes[quad], (int)(n0 << 2)));
   nm_check_range(what, err[2], 0.0, 1e-4);
-  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid: observed order n = %d..%d", name, NMGridTypes[grid], (int)(n0 << 1), (int)(n0 << 2)));
-  nm_check_range(what, PetscLog2Real(err[1] / err[2]), 1.8, 2.2);
+  PetscCall(PetscSNPrintf(what, sizeof(what), "%s, %s grid, %s: observed order n = %d..%d", name, NMGridTypes[grid], NMQuadratureTypes[quad], (int)(n0 << 1), (int)(n0 << 2)));
+  nm_check_range(what, PetscLog2Real(err[1] / err[2]), want - 0.2, want + 0.2);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -144,12 +150,14 @@ static PetscErrorCode closed_form_tests(void)
   const PetscInt   n0[2] = {100, 400}; /* the uniform grid must resolve the core, h << Delta */
 
   PetscFunctionBeginUser;
-  for (int grid = 0; grid < 2; grid++) {
-    PetscCall(closed_form_study("flat aster", (NMGridType)grid, n0[grid], 0.0, 0.0, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, 0.0)));
-    PetscCall(closed_form_study("flat vortex", (NMGridType)grid, n0[grid], 0.0, PETSC_PI / 2, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, PETSC_PI / 2)));
-    PetscCall(closed_form_study("flat spiral psi = 0.6", (NMGridType)grid, n0[grid], 0.0, spiral, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, spiral)));
+  for (int cs = 0; cs < 4; cs++) {
+    const int              grid = cs % 2;
+    const NMQuadratureType quad = (NMQuadratureType)(cs / 2);
+    PetscCall(closed_form_study("flat aster", (NMGridType)grid, quad, n0[grid], 0.0, 0.0, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, 0.0)));
+    PetscCall(closed_form_study("flat vortex", (NMGridType)grid, quad, n0[grid], 0.0, PETSC_PI / 2, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, PETSC_PI / 2)));
+    PetscCall(closed_form_study("flat spiral psi = 0.6", (NMGridType)grid, quad, n0[grid], 0.0, spiral, nm_an_flat_energy(mod.k1, mod.k3, mod.sigma, delta, spiral)));
     /* apex up: phi = -atan(slope) */
-    PetscCall(closed_form_study("exact cone m = 1.7, psi = 0.6", (NMGridType)grid, n0[grid], -PetscAtanReal(slope), spiral, nm_an_cone_total_energy(&mod, delta, spiral, slope)));
+    PetscCall(closed_form_study("exact cone m = 1.7, psi = 0.6", (NMGridType)grid, quad, n0[grid], -PetscAtanReal(slope), spiral, nm_an_cone_total_energy(&mod, delta, spiral, slope)));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -67,14 +67,22 @@ PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
 typedef struct _n_NMProblem *NMProblem;
 
 /* The discretizations behind NMProblem (NMProblemRegister): today one, the Monge
-   gauge with P1 elements and midpoint quadrature (src/problem/monge_p1.c). */
+   gauge with P1 elements (src/problem/monge_p1.c). */
 typedef const char *NMProblemType;
 #define NMPROBLEMMONGEP1 "monge_p1"
+
+/* The quadrature of the cell integrals (-quadrature): the one-point midpoint rule, or
+   two-point Gauss-Legendre (the default; exact for cubics, so for every product of
+   the P1 element's polynomials). docs/model.md. */
+typedef enum { NM_QUADRATURE_MIDPOINT, NM_QUADRATURE_GAUSS } NMQuadratureType;
+PETSC_EXTERN const char *const NMQuadratureTypes[];
 
 PETSC_EXTERN PetscErrorCode NMProblemCreate(MPI_Comm, const NMParams *, NMProblem *);
 PETSC_EXTERN PetscErrorCode NMProblemRegister(const char[], PetscErrorCode (*)(NMProblem));
 PETSC_EXTERN PetscErrorCode NMProblemSetType(NMProblem, NMProblemType);
 PETSC_EXTERN PetscErrorCode NMProblemGetType(NMProblem, NMProblemType *);
+PETSC_EXTERN PetscErrorCode NMProblemSetQuadrature(NMProblem, NMQuadratureType);
+PETSC_EXTERN PetscErrorCode NMProblemGetQuadrature(NMProblem, NMQuadratureType *);
 PETSC_EXTERN PetscErrorCode NMProblemGetComm(NMProblem, MPI_Comm *);
 PETSC_EXTERN PetscErrorCode NMProblemGetParams(NMProblem, const NMParams **);
 PETSC_EXTERN PetscErrorCode NMProblemGetDM(NMProblem, DM *);
@@ -100,7 +108,8 @@ PETSC_EXTERN PetscErrorCode NMProblemGetTaoSolution(NMProblem, Vec *);
 PETSC_EXTERN PetscErrorCode NMProblemTaoGradientFloor(NMProblem, Vec, PetscBool, PetscReal *);
 
 /* A gathered copy of a state on every rank, with the derived fields. Node arrays have
-   n + 1 entries; cell arrays (midpoint quantities, as the energy uses them) have n. */
+   n + 1 entries; cell arrays (the density's terms at the cell midpoint, with either
+   quadrature) have n. */
 typedef struct {
   PetscInt        n;
   PetscReal      *r, *phi, *psi, *zeta; /* nodes */

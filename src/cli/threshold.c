@@ -230,7 +230,12 @@ PetscErrorCode NMCommandThreshold(MPI_Comm comm)
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(threshold_options(comm, &params, &opt));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
-  if (help) PetscFunctionReturn(PETSC_SUCCESS);
+  if (help) { /* list the discretization's options (-quadrature), read where the problem is created */
+    NMProblem prob;
+    PetscCall(NMProblemCreate(comm, &params, &prob));
+    PetscCall(NMProblemDestroy(&prob));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   if (opt.do_scan) PetscCall(run_scan(comm, &params, &opt, &converged));
   else PetscCall(run_threshold(comm, &params, &opt, &converged));
   PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: %s (see the report)", opt.do_scan ? "an eigen-solve of the scan did not converge" : "a critical value was not found");

@@ -1,7 +1,8 @@
-/* The discrete energy of the P1/midpoint scheme, its gradient and its Hessian, all
-   from the pointwise density nm_density(). On cell i (nodes i, i+1) the density is
-   evaluated once, at the midpoint, with the averages of the nodal values and their
-   difference quotients; the core cap is added at node 0. */
+/* The discrete energy of the P1 scheme, its gradient and its Hessian, all from the
+   pointwise density nm_density(). On cell i (nodes i, i+1) the density is evaluated at
+   each point of the type's quadrature rule (one: the midpoint; two: Gauss-Legendre),
+   with the interpolated nodal values there and their difference quotients, and summed
+   with the rule's weights; the core cap is added at node 0. */
 #include "nemamorph/private/problemimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
@@ -9,61 +10,87 @@
 #define NM_ELEM 4
 
 typedef struct {
-  PetscReal width;  /* cell width in the grid coordinate */
-  NMMetric  metric; /* radius and dr/dx at the midpoint */
+  PetscReal width;               /* cell width in the grid coordinate */
+  PetscInt  npoints;             /* quadrature points */
+  PetscReal xi[NM_QUAD_MAX];     /* their place in the cell, in [0, 1] */
+  PetscReal weight[NM_QUAD_MAX]; /* 2 pi width w_q */
+  NMMetric  metric[NM_QUAD_MAX]; /* radius and dr/dx there */
 } NMCell;
 
 static NMCell cell_geometry(NMProblem prob, PetscInt i)
 {
-  NMCell cell;
+  const NMQuadRule *rule = &((NMProblem_MongeP1 *)prob->data)->rule;
+  NMCell            cell;
 
-  cell.metric = NMProblemCellMetric(prob, i, &cell.width);
+  cell.width   = prob->x[i + 1] - prob->x[i];
+  cell.npoints = rule->npoints;
+  for (PetscInt q = 0; q < rule->npoints; q++) {
+    cell.xi[q]     = rule->xi[q];
+    cell.weight[q] = 2.0 * PETSC_PI * cell.width * rule->w[q];
+    cell.metric[q] = NMProblemPointMetric_MongeP1(prob, i, rule->xi[q]);
+  }
   return cell;
 }
 
-/* The linear map from the element unknowns to the density arguments:
-   args = A elem, with rows (phi, dphi/dx, psi, dpsi/dx). */
-static void cell_map(PetscReal width, PetscReal A[NM_NARG][NM_ELEM])
+/* The linear map from the element unknowns to the density arguments at the point xi
+   of the cell: args = A elem, with rows (phi, dphi/dx, psi, dpsi/dx). */
+static void point_map(PetscReal xi, PetscReal width, PetscReal A[NM_NARG][NM_ELEM])
 {
   const PetscReal inv = 1.0 / width;
 
   PetscMemzero(A, sizeof(PetscReal) * NM_NARG * NM_ELEM);
-  A[NM_ARG_PHI][0] = A[NM_ARG_PHI][2] = 0.5;
-  A[NM_ARG_DPHI][0]                   = -inv;
-  A[NM_ARG_DPHI][2]                   = inv;
-  A[NM_ARG_PSI][1] = A[NM_ARG_PSI][3] = 0.5;
-  A[NM_ARG_DPSI][1]                   = -inv;
-  A[NM_ARG_DPSI][3]                   = inv;
+  A[NM_ARG_PHI][0]  = 1.0 - xi;
+  A[NM_ARG_PHI][2]  = xi;
+  A[NM_ARG_DPHI][0] = -inv;
+  A[NM_ARG_DPHI][2] = inv;
+  A[NM_ARG_PSI][1]  = 1.0 - xi;
+  A[NM_ARG_PSI][3]  = xi;
+  A[NM_ARG_DPSI][1] = -inv;
+  A[NM_ARG_DPSI][3] = inv;
 }
 
-/* Energy of one cell, 2 pi width g(midpoint); with order >= 1 its gradient and with
-   order >= 2 its Hessian in the element unknowns. */
+/*
+  NMCellArguments - the density's arguments at the point xi of a cell of the given
+  width from its two nodes: the interpolated fields and their difference quotients.
+*/
+void NMCellArguments(PetscReal xi, PetscReal width, const NMNode *left, const NMNode *right, PetscReal u[NM_NARG])
+{
+  u[NM_ARG_PHI]  = (1.0 - xi) * left->phi + xi * right->phi;
+  u[NM_ARG_DPHI] = (right->phi - left->phi) / width;
+  u[NM_ARG_PSI]  = (1.0 - xi) * left->psi + xi * right->psi;
+  u[NM_ARG_DPSI] = (right->psi - left->psi) / width;
+}
+
+/* Energy of one cell, sum_q 2 pi width w_q g(x_q); with order >= 1 its gradient and
+   with order >= 2 its Hessian in the element unknowns. */
 static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNode *left, const NMNode *right, int order, PetscReal elem_grad[NM_ELEM], PetscReal elem_hess[NM_ELEM * NM_ELEM])
 {
-  const PetscReal weight = 2.0 * PETSC_PI * cell->width;
-  PetscReal       A[NM_NARG][NM_ELEM], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
-  PetscReal       g;
+  PetscReal energy = 0.0;
 
-  u[NM_ARG_PHI]  = 0.5 * (left->phi + right->phi);
-  u[NM_ARG_DPHI] = (right->phi - left->phi) / cell->width;
-  u[NM_ARG_PSI]  = 0.5 * (left->psi + right->psi);
-  u[NM_ARG_DPSI] = (right->psi - left->psi) / cell->width;
-  g              = nm_density(mod, cell->metric, u, order, grad, hess, NULL);
-  if (order < 1) return weight * g;
-  cell_map(cell->width, A);
-  for (int a = 0; a < NM_ELEM; a++) {
-    elem_grad[a] = 0.0;
-    for (int k = 0; k < NM_NARG; k++) elem_grad[a] += weight * A[k][a] * grad[k];
+  if (order >= 1)
+    for (int a = 0; a < NM_ELEM; a++) elem_grad[a] = 0.0;
+  if (order >= 2)
+    for (int a = 0; a < NM_ELEM * NM_ELEM; a++) elem_hess[a] = 0.0;
+  for (PetscInt q = 0; q < cell->npoints; q++) {
+    const PetscReal weight = cell->weight[q];
+    PetscReal       A[NM_NARG][NM_ELEM], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
+
+    NMCellArguments(cell->xi[q], cell->width, left, right, u);
+    energy += weight * nm_density(mod, cell->metric[q], u, order, grad, hess, NULL);
+    if (order < 1) continue;
+    point_map(cell->xi[q], cell->width, A);
+    for (int a = 0; a < NM_ELEM; a++)
+      for (int k = 0; k < NM_NARG; k++) elem_grad[a] += weight * A[k][a] * grad[k];
+    if (order < 2) continue;
+    for (int a = 0; a < NM_ELEM; a++)
+      for (int b = 0; b < NM_ELEM; b++) {
+        PetscReal s = 0.0;
+        for (int k = 0; k < NM_NARG; k++)
+          for (int l = 0; l < NM_NARG; l++) s += A[k][a] * hess[k * NM_NARG + l] * A[l][b];
+        elem_hess[a * NM_ELEM + b] += weight * s;
+      }
   }
-  if (order < 2) return weight * g;
-  for (int a = 0; a < NM_ELEM; a++)
-    for (int b = 0; b < NM_ELEM; b++) {
-      PetscReal s = 0.0;
-      for (int k = 0; k < NM_NARG; k++)
-        for (int l = 0; l < NM_NARG; l++) s += A[k][a] * hess[k * NM_NARG + l] * A[l][b];
-      elem_hess[a * NM_ELEM + b] = weight * s;
-    }
-  return weight * g;
+  return energy;
 }
 
 /* Cells this rank evaluates: those whose left node it owns. */
@@ -94,7 +121,7 @@ PetscErrorCode NMProblemEnergy_MongeP1(NMProblem prob, Vec X, PetscReal *energy,
   const NMNode   *x;
   NMNode         *g     = NULL;
   PetscInt        first = 0, end = 0;
-  PetscReal       local     = 0.0, elem_grad[NM_ELEM];
+  PetscReal       local = 0.0, elem_grad[NM_ELEM] = {0};
   PetscBool       in_domain = PETSC_TRUE;
 
   PetscFunctionBeginUser;

@@ -1,8 +1,11 @@
 /* The discretization NMPROBLEMMONGEP1: the surface in the Monge gauge (tangent angle
    phi(r), director phase psi(r)), P1 elements on a radial grid uniform in t = ln r or
-   in r, the density evaluated once per cell at its midpoint (energy.c, profile.c).
-   A second gauge, element order or quadrature is a new file like this one that
-   registers its type (NMProblemRegister) and fills NMProblemOps. */
+   in r, the cell integrals by a quadrature rule of the type's data: two-point
+   Gauss-Legendre (default) or the one-point midpoint rule (energy.c, profile.c).
+   The rule is an option of this type (NMProblemSetQuadrature), not a type of its own:
+   it changes no unknown, bound or matrix pattern, only the points where the one
+   density is evaluated. A second gauge or element order is a new file like this one
+   that registers its type (NMProblemRegister) and fills NMProblemOps. */
 #include "nemamorph/private/problemimpl.h"
 
 static PetscErrorCode build_grid(NMProblem prob)
@@ -58,18 +61,61 @@ static PetscErrorCode build_bounds(NMProblem prob)
 }
 
 /*
+  NMProblemPointMetric_MongeP1 - the radius and dr/dx at the point x_i + xi h_i of cell
+  i (xi in [0, 1]). x is formed as (1 - xi) x_i + xi x_i+1, which at xi = 1/2 is
+  0.5 (x_i + x_i+1) to the last bit.
+*/
+NMMetric NMProblemPointMetric_MongeP1(NMProblem prob, PetscInt i, PetscReal xi)
+{
+  const PetscReal x = (1.0 - xi) * prob->x[i] + xi * prob->x[i + 1];
+  NMMetric        met;
+
+  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x) : x;
+  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
+  return met;
+}
+
+/*
   NMProblemCellMetric - width (in the grid coordinate x) of cell i, and the radius and
-  dr/dx at its midpoint, where the energy is evaluated.
+  dr/dx at its midpoint (where the midpoint rule evaluates the energy, and the profile
+  its cell fields with either rule).
 */
 NMMetric NMProblemCellMetric(NMProblem prob, PetscInt i, PetscReal *width)
 {
-  const PetscReal x_mid = 0.5 * (prob->x[i] + prob->x[i + 1]);
-  NMMetric        met;
+  *width = prob->x[i + 1] - prob->x[i];
+  return NMProblemPointMetric_MongeP1(prob, i, 0.5);
+}
 
-  *width   = prob->x[i + 1] - prob->x[i];
-  met.r    = prob->params.grid == NM_GRID_LOG ? PetscExpReal(x_mid) : x_mid;
-  met.drdx = prob->params.grid == NM_GRID_LOG ? met.r : 1.0;
-  return met;
+/* The rule on [0, 1]: midpoint (xi 1/2, w 1) or two-point Gauss-Legendre
+   (xi = 1/2 -+ 1/(2 sqrt 3), w 1/2 each; exact for cubics). */
+static PetscErrorCode set_quadrature(NMProblem prob, NMQuadratureType type)
+{
+  NMProblem_MongeP1 *mp = (NMProblem_MongeP1 *)prob->data;
+
+  PetscFunctionBeginUser;
+  switch (type) {
+  case NM_QUADRATURE_MIDPOINT:
+    mp->rule.npoints = 1;
+    mp->rule.xi[0]   = 0.5;
+    mp->rule.w[0]    = 1.0;
+    break;
+  case NM_QUADRATURE_GAUSS: {
+    const PetscReal d = 0.5 / PetscSqrtReal(3.0);
+    mp->rule.npoints  = 2;
+    mp->rule.xi[0]    = 0.5 - d;
+    mp->rule.xi[1]    = 0.5 + d;
+    mp->rule.w[0] = mp->rule.w[1] = 0.5;
+  } break;
+  default: SETERRQ(prob->comm, PETSC_ERR_ARG_OUTOFRANGE, "Unknown quadrature %d: -quadrature takes midpoint or gauss", (int)type);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode destroy(NMProblem prob)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree(prob->data));
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* The flat state phi = 0 with the uniform phase psi, projected into the bounds. */
@@ -99,10 +145,18 @@ static PetscErrorCode setup(NMProblem prob)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* NMProblemCreate_MongeP1 - fill the operations of the Monge-gauge P1 midpoint type. */
+/* NMProblemCreate_MongeP1 - fill the operations of the Monge-gauge P1 type; its rule is
+   the problem's quadrature. */
 PetscErrorCode NMProblemCreate_MongeP1(NMProblem prob)
 {
+  NMProblem_MongeP1 *mp;
+
   PetscFunctionBeginUser;
+  PetscCall(PetscNew(&mp));
+  prob->data               = mp;
+  prob->ops.destroy        = destroy;
+  prob->ops.set_quadrature = set_quadrature;
+  PetscCall(set_quadrature(prob, prob->quadrature));
   prob->ops.setup      = setup;
   prob->ops.energy     = NMProblemEnergy_MongeP1;
   prob->ops.hessian    = NMProblemHessian_MongeP1;

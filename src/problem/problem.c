@@ -1,6 +1,9 @@
 /* NMProblem: the radial grid, the DMDA of the nodal fields (phi, psi), the bounds
    that carry the boundary conditions, and the Hessian matrix. */
+#include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/problemimpl.h"
+
+const char *const NMQuadratureTypes[] = {"midpoint", "gauss", "NMQuadratureType", "NM_QUADRATURE_", NULL};
 
 static PetscFunctionList NMProblemList       = NULL;
 static PetscBool         NMProblemRegistered = PETSC_FALSE;
@@ -75,6 +78,47 @@ PetscErrorCode NMProblemSetType(NMProblem prob, NMProblemType type)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemSetQuadrature - the quadrature of the cell integrals (NM_QUADRATURE_GAUSS,
+  the default, or NM_QUADRATURE_MIDPOINT), for this problem and its coarser grids.
+  NMProblemCreate reads it from -quadrature.
+
+  Collective.
+*/
+PetscErrorCode NMProblemSetQuadrature(NMProblem prob, NMQuadratureType quadrature)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(quadrature == NM_QUADRATURE_MIDPOINT || quadrature == NM_QUADRATURE_GAUSS, prob->comm, PETSC_ERR_ARG_OUTOFRANGE, "Unknown quadrature %d: -quadrature takes midpoint or gauss", (int)quadrature);
+  if (quadrature != prob->quadrature) {
+    PetscCheck(prob->ops.set_quadrature, prob->comm, PETSC_ERR_SUP, "Option -quadrature %s: the problem type %s has one quadrature of its own", NMQuadratureTypes[quadrature], prob->type_name);
+    PetscCall((*prob->ops.set_quadrature)(prob, quadrature));
+    prob->quadrature = quadrature;
+  }
+  if (prob->coarse) PetscCall(NMProblemSetQuadrature(prob->coarse, quadrature));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetQuadrature - the quadrature of the cell integrals. Not collective. */
+PetscErrorCode NMProblemGetQuadrature(NMProblem prob, NMQuadratureType *quadrature)
+{
+  PetscFunctionBeginUser;
+  *quadrature = prob->quadrature;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -quadrature (with -help: listed in "nemamorph discretization"). */
+static PetscErrorCode quadrature_from_options(MPI_Comm comm, NMQuadratureType *quadrature)
+{
+  const char *text;
+
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, NULL, "nemamorph discretization", "");
+  PetscCall(NMOptionHelp("-quadrature", &text));
+  PetscCall(PetscOptionsEnum("-quadrature", text, "", NMQuadratureTypes, (PetscEnum)*quadrature, (PetscEnum *)quadrature, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMProblemGetType - the discretization type of the problem. Not collective. */
 PetscErrorCode NMProblemGetType(NMProblem prob, NMProblemType *type)
 {
@@ -83,8 +127,8 @@ PetscErrorCode NMProblemGetType(NMProblem prob, NMProblemType *type)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over), of the given type. */
-static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProblemType type, DM da, NMProblem *prob)
+/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over), of the given type and quadrature. */
+static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProblemType type, NMQuadratureType quadrature, DM da, NMProblem *prob)
 {
   NMProblem p;
   PetscInt  nodes;
@@ -93,9 +137,10 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProb
   PetscCall(DMDAGetInfo(da, NULL, &nodes, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
   PetscCheck(nodes == params->n + 1, comm, PETSC_ERR_USER_INPUT, "Option -da_grid_x (or -da_refine) changed the number of nodes to %" PetscInt_FMT "; set the grid with -n instead", nodes);
   PetscCall(PetscNew(&p));
-  p->comm   = comm;
-  p->params = *params;
-  p->da     = da;
+  p->comm       = comm;
+  p->params     = *params;
+  p->quadrature = quadrature;
+  p->da         = da;
   PetscCall(DMDASetFieldName(p->da, 0, "phi"));
   PetscCall(DMDASetFieldName(p->da, 1, "psi"));
   PetscCall(DMCreateMatrix(p->da, &p->hessian));
@@ -107,7 +152,8 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProb
 }
 
 /*
-  NMProblemCreate - build the discretized problem of a validated scene.
+  NMProblemCreate - build the discretized problem of a validated scene, with the
+  quadrature of -quadrature (default gauss; NMProblemSetQuadrature changes it).
 
   Collective.
 
@@ -120,15 +166,17 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProb
 */
 PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem *prob)
 {
-  DM da;
+  DM               da;
+  NMQuadratureType quadrature = NM_QUADRATURE_GAUSS;
 
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
   PetscCall(NMParamsValidate(comm, params));
+  PetscCall(quadrature_from_options(comm, &quadrature));
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
   PetscCall(DMSetFromOptions(da));
   PetscCall(DMSetUp(da));
-  PetscCall(create_on_da(comm, params, NMPROBLEMMONGEP1, da, prob));
+  PetscCall(create_on_da(comm, params, NMPROBLEMMONGEP1, quadrature, da, prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -150,7 +198,7 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
                "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
     params.n = prob->params.n / 2;
     PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
-    PetscCall(create_on_da(prob->comm, &params, prob->type_name, cda, &prob->coarse));
+    PetscCall(create_on_da(prob->comm, &params, prob->type_name, prob->quadrature, cda, &prob->coarse));
     PetscCall(DMCreateInterpolation(cda, prob->da, &prob->coarse->interpolation, NULL));
   }
   *coarse = prob->coarse;

@@ -23,11 +23,14 @@ static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The profile of X (NMProfileCompute): cell quantities at the midpoints. */
+/* The profile of X (NMProfileCompute): the cell fields at the midpoints (with either
+   quadrature: they are the density's terms at one point of each cell, what a plot
+   shows), and the height by the problem's quadrature rule, as the energy. */
 PetscErrorCode NMProfileCompute_MongeP1(NMProblem prob, Vec X, NMProfile *prof)
 {
-  const PetscInt  n   = prob->params.n;
-  const NMModuli *mod = &prob->params.moduli;
+  const PetscInt    n    = prob->params.n;
+  const NMModuli   *mod  = &prob->params.moduli;
+  const NMQuadRule *rule = &((NMProblem_MongeP1 *)prob->data)->rule;
 
   PetscFunctionBeginUser;
   prof->n = n;
@@ -38,18 +41,21 @@ PetscErrorCode NMProfileCompute_MongeP1(NMProblem prob, Vec X, NMProfile *prof)
   prof->zeta[n]     = 0.0;
   prof->max_abs_phi = PetscAbsReal(prof->phi[n]);
   for (PetscInt i = n - 1; i >= 0; i--) {
-    PetscReal      width;
+    const NMNode   left = {prof->phi[i], prof->psi[i]}, right = {prof->phi[i + 1], prof->psi[i + 1]};
+    PetscReal      width, dzeta                               = 0.0;
     const NMMetric met = NMProblemCellMetric(prob, i, &width);
     PetscReal      u[NM_NARG];
 
-    u[NM_ARG_PHI]  = 0.5 * (prof->phi[i] + prof->phi[i + 1]);
-    u[NM_ARG_DPHI] = (prof->phi[i + 1] - prof->phi[i]) / width;
-    u[NM_ARG_PSI]  = 0.5 * (prof->psi[i] + prof->psi[i + 1]);
-    u[NM_ARG_DPSI] = (prof->psi[i + 1] - prof->psi[i]) / width;
+    NMCellArguments(0.5, width, &left, &right, u);
     (void)nm_density(mod, met, u, 0, NULL, NULL, &prof->terms[i]);
     prof->r_mid[i] = met.r;
-    /* zeta(r) = -integral_r^1 tan(phi) dr, midpoint rule in the grid coordinate */
-    prof->zeta[i]     = prof->zeta[i + 1] - width * met.drdx * PetscTanReal(u[NM_ARG_PHI]);
+    /* zeta(r) = -integral_r^1 tan(phi) dr, by the rule in the grid coordinate */
+    for (PetscInt q = 0; q < rule->npoints; q++) {
+      const NMMetric mq = NMProblemPointMetric_MongeP1(prob, i, rule->xi[q]);
+      NMCellArguments(rule->xi[q], width, &left, &right, u);
+      dzeta += rule->w[q] * width * mq.drdx * PetscTanReal(u[NM_ARG_PHI]);
+    }
+    prof->zeta[i]     = prof->zeta[i + 1] - dzeta;
     prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(prof->phi[i]));
   }
   prof->phi_core    = prof->phi[0];

@@ -20,6 +20,8 @@ static const NMOptionInfo options[] = {
     {"-output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE, NULL},
     {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "Write the answer's surface as XDMF (+ .surface.h5) for ParaView"},
     {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
+    /* discretization (src/problem/problem.c) */
+    {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the cell integrals: gauss (two-point Gauss-Legendre) or midpoint (one point)"},
     /* multi-start (src/solve) */
     {"-starts", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted"},
     {"-start_phases", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Uniform phases of the starts, comma separated (default 0,0.8,1.5)"},

@@ -13,22 +13,37 @@ typedef struct {
   PetscErrorCode (*hessian)(NMProblem, Vec, Mat);
   PetscErrorCode (*profile)(NMProblem, Vec, NMProfile *);
   PetscErrorCode (*flat_state)(NMProblem, PetscReal, Vec);
-  PetscErrorCode (*destroy)(NMProblem); /* the type's data; may be NULL */
+  PetscErrorCode (*set_quadrature)(NMProblem, NMQuadratureType); /* the rule of the cell integrals; NULL: the type has one */
+  PetscErrorCode (*destroy)(NMProblem);                          /* the type's data; may be NULL */
 } NMProblemOps;
 
+/* A quadrature rule on the reference cell [0, 1]: points xi_q and weights w_q
+   (summing to 1); a cell integral of width h is h sum_q w_q f(x_i + xi_q h). */
+#define NM_QUAD_MAX 2
+typedef struct {
+  PetscInt  npoints;
+  PetscReal xi[NM_QUAD_MAX], w[NM_QUAD_MAX];
+} NMQuadRule;
+
+/* The data of the type monge_p1: its quadrature rule. */
+typedef struct {
+  NMQuadRule rule;
+} NMProblem_MongeP1;
+
 struct _n_NMProblem {
-  NMProblemOps ops;
-  char         type_name[64];
-  void        *data; /* the type's own */
-  MPI_Comm     comm;
-  NMParams     params;
-  DM           da;
-  PetscReal   *x; /* grid coordinate of every node (t = ln r or r), length n + 1 */
-  PetscReal   *r; /* radius of every node, length n + 1 */
-  Vec          lower, upper;
-  Mat          hessian;
-  PetscInt     hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
-  Vec          local_x, local_g;
+  NMProblemOps     ops;
+  char             type_name[64];
+  void            *data;       /* the type's own */
+  NMQuadratureType quadrature; /* the rule the type was asked for (NMProblemSetQuadrature) */
+  MPI_Comm         comm;
+  NMParams         params;
+  DM               da;
+  PetscReal       *x; /* grid coordinate of every node (t = ln r or r), length n + 1 */
+  PetscReal       *r; /* radius of every node, length n + 1 */
+  Vec              lower, upper;
+  Mat              hessian;
+  PetscInt         hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
+  Vec              local_x, local_g;
   /* The unknowns TAO iterates on (src/problem/tao_space.c): all nodal fields, or with a
      prescribed phase only phi. Set up on first use by NMProblemTaoSpaceSetUp. */
   struct {
@@ -44,10 +59,12 @@ struct _n_NMProblem {
   Mat                  interpolation;
 };
 
-/* The Monge-gauge P1 midpoint type (src/problem/monge_p1.c, energy.c, profile.c). */
+/* The Monge-gauge P1 type (src/problem/monge_p1.c, energy.c, profile.c). */
 PETSC_INTERN PetscErrorCode NMProblemCreate_MongeP1(NMProblem);
 PETSC_INTERN PetscErrorCode NMProblemEnergy_MongeP1(NMProblem, Vec, PetscReal *, Vec);
 PETSC_INTERN PetscErrorCode NMProblemHessian_MongeP1(NMProblem, Vec, Mat);
 PETSC_INTERN PetscErrorCode NMProfileCompute_MongeP1(NMProblem, Vec, NMProfile *);
+PETSC_INTERN NMMetric       NMProblemPointMetric_MongeP1(NMProblem, PetscInt, PetscReal);
+PETSC_INTERN void           NMCellArguments(PetscReal, PetscReal, const NMNode *, const NMNode *, PetscReal[NM_NARG]);
 
 #endif
