@@ -100,6 +100,10 @@ set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
 
 add_test(NAME solver_paths COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solver_paths.py ${NM_EXE})
 set_tests_properties(solver_paths PROPERTIES LABELS "solve" TIMEOUT 300)
+
+# Fig. 4f's inverted vortex-to-aster: a stable minimum with Gauss, a saddle with the midpoint rule.
+add_test(NAME stability_fig4f COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fig4f_stable.py ${NM_EXE} ${PROJECT_SOURCE_DIR}/options/fig4f.opts)
+set_tests_properties(stability_fig4f PROPERTIES LABELS "stability" TIMEOUT 180)
 nm_sanitize_tests()
 
 # direct tests of issue 17 (tests/direct/CMakeLists.txt)
