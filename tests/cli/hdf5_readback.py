@@ -3,11 +3,15 @@ consistent with each other and with docs/model.md.
 
 Usage: hdf5_readback.py NM_EXE
 
-Three solves (n = 100, Newton from one cone start):
+Four solves (n = 100, Newton from one cone start):
   A. Fig. 2c scene (k1 0.5, k2 0.1, k3 0.4), psi 0, log grid: the conical aster;
   B. Fig. 2d scene (k1 0.65, k2 0.1, k3 0.25), psi 0.8, log grid: the spiral cone,
      so that the psi-dependent terms (twist, bend, psi_r) are exercised;
-  C. scene A on -grid uniform (dr/dx = 1 instead of r).
+  C. scene A on -grid uniform (dr/dx = 1 instead of r);
+  D. scene B with -quadrature midpoint (A-C use the default, two-point Gauss).
+The energy and the height are checked against the rule of the run (docs/model.md):
+the sum over the rule's points of the density recomputed here; the cell fields are
+the terms at the cell midpoints with either rule.
 Every check below is computed here from the nodal fields with the formulas of
 shared/docs/model.md (physics), docs/model.md (the P1/midpoint scheme and the state
 labels) and docs/output.md (the layout), not taken from the program.
@@ -41,6 +45,7 @@ REFERENCE = {
     "A": {"F": 7.78099871, "apex": 2.9061272, "psi_center": 0.0, "psi_edge": 0.0},
     "B": {"F": 8.62385586, "apex": 0.4669954, "psi_center": 0.0048699, "psi_edge": 1.4273177},
 }
+REFERENCE["D"] = REFERENCE["B"]  # scene B with the midpoint rule
 F_RTOL, APEX_RTOL, PSI_ATOL = 1e-4, 2e-3, 2e-3
 
 
@@ -58,13 +63,27 @@ def grid_cells(grid, r):
     return np.diff(r), 0.5 * (r[1:] + r[:-1]), np.ones(len(r) - 1)
 
 
-def spec_terms(P, r, phi, psi):
-    """The cell terms of model.md at the cell midpoints: midpoint values are the average
-    of the two nodes, derivatives the difference over the cell width in x
-    (d/dr = (dx/dr) d/dx)."""
-    h, rm, drdx = grid_cells(P["grid"], r)
-    pm = 0.5 * (phi[1:] + phi[:-1])
-    qm = 0.5 * (psi[1:] + psi[:-1])
+# The quadrature rules of docs/model.md on the reference cell [0, 1]: (points, weights).
+RULES = {"midpoint": ([0.5], [1.0]), "gauss": ([0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0)], [0.5, 0.5])}
+
+
+def point_geometry(grid, r, xi):
+    """At the point xi of every cell: the radius and dr/dx (x = ln r or x = r)."""
+    if grid == "log":
+        x = np.log(r)
+        rq = np.exp((1 - xi) * x[:-1] + xi * x[1:])
+        return rq, rq
+    return (1 - xi) * r[:-1] + xi * r[1:], np.ones(len(r) - 1)
+
+
+def spec_terms(P, r, phi, psi, xi=0.5):
+    """The cell terms of model.md at the point xi of each cell (default the midpoint):
+    the P1 interpolation of the two nodes there, derivatives the difference over the
+    cell width in x (d/dr = (dx/dr) d/dx)."""
+    h = grid_cells(P["grid"], r)[0]
+    rm, drdx = point_geometry(P["grid"], r, xi)
+    pm = (1 - xi) * phi[:-1] + xi * phi[1:]
+    qm = (1 - xi) * psi[:-1] + xi * psi[1:]
     phi_r = np.diff(phi) / h / drdx
     psi_r = np.diff(psi) / h / drdx
     c1 = np.cos(pm) * phi_r
@@ -159,10 +178,11 @@ def check_group(chk, f, gname, P, tag):
     zscale = max(1e-3, float(np.max(np.abs(zeta))))
     chk.check(np.max(np.abs(zeta - ztrap)) <= 2e-3 * zscale,
               tag + "%s: zeta is a quadrature of -int tan(phi) dr (max diff %.3g, scale %.3g)" % (gname, np.max(np.abs(zeta - ztrap)), zscale))
-    # and it is the documented one (docs/model.md): zeta_i = zeta_i+1 - h_i (dr/dx)_m tan(phi_m)
-    pm = 0.5 * (phi[1:] + phi[:-1])
-    zmid = -np.concatenate([np.cumsum((h * drdx * np.tan(pm))[::-1])[::-1], [0.0]])
-    chk.check(np.max(np.abs(zeta - zmid)) <= 1e-12 * zscale, tag + "%s: zeta by the midpoint rule of docs/model.md (max diff %.3g)" % (gname, np.max(np.abs(zeta - zmid))))
+    # and it is the documented one (docs/model.md): zeta_i = zeta_i+1 - h_i sum_q w_q (dr/dx)_q tan(phi_q)
+    points, weights = RULES[P["quadrature"]]
+    dz = sum(w * h * point_geometry(P["grid"], r, xi)[1] * np.tan((1 - xi) * phi[:-1] + xi * phi[1:]) for xi, w in zip(points, weights))
+    zrule = -np.concatenate([np.cumsum(dz[::-1])[::-1], [0.0]])
+    chk.check(np.max(np.abs(zeta - zrule)) <= 1e-12 * zscale, tag + "%s: zeta by the %s rule of docs/model.md (max diff %.3g)" % (gname, P["quadrature"], np.max(np.abs(zeta - zrule))))
 
     # the apex includes the core cap: zeta(0) = zeta(Delta) - Delta tan(phi0/2)
     apex = zeta[0] - Delta * math.tan(phi[0] / 2)
@@ -179,22 +199,30 @@ def check_group(chk, f, gname, P, tag):
     want_label = spec_label(phi, psi, r)
     chk.check(text(A["state"]) == want_label, tag + "%s: state %r is the docs/model.md label of the fields, %r" % (gname, text(A["state"]), want_label))
 
-    # the core cap of model.md, and the energy by the midpoint rule in t: per unit t the
-    # density is f r^2 / cos(phi), with dr_cell = r_mid * (t[i+1] - t[i])
+    # the core cap of model.md, and the energy by the run's rule: per unit x the density
+    # is f r (dr/dx) / cos(phi) at each point of the rule (log grid: dr/dx = r)
     phi0 = phi[0]
     core = 2 * math.pi * P["kB"] * (1 - math.cos(phi0)) + 2 * math.pi * P["sigma"] * Delta ** 2 / (1 + math.cos(phi0))
     chk.check(rel_diff(A["core_energy"], core) < 1e-12, tag + "%s: core_energy (%r) == F_core(phi0) of model.md (%r)" % (gname, A["core_energy"], core))
-    rm = D["r_mid"]
-    F = 2 * math.pi * float(np.sum(D["energy_density"] * rm * (drdx * h) / np.cos(pm))) + A["core_energy"]
-    chk.check(rel_diff(A["energy"], F) < 1e-10, tag + "%s: energy (%r) == 2 pi sum(f r dr / cos phi) + F_core (%r)" % (gname, A["energy"], F))
+    F = A["core_energy"]
+    for xi, w in zip(points, weights):
+        t = spec_terms(P, r, phi, psi, xi)
+        f_q = t["bending"] + t["tension"] + t["splay"] + t["twist"] + t["bend"]
+        rq, drdx_q = point_geometry(P["grid"], r, xi)
+        F += 2 * math.pi * w * float(np.sum(f_q * rq * drdx_q * h / np.cos((1 - xi) * phi[:-1] + xi * phi[1:])))
+    chk.check(rel_diff(A["energy"], F) < 1e-10, tag + "%s: energy (%r) == 2 pi sum_q w_q sum(f r dr / cos phi) + F_core (%r), %s rule" % (gname, A["energy"], F, P["quadrature"]))
+    if P["quadrature"] == "midpoint":  # the same sum from the stored cell fields
+        pm = 0.5 * (phi[1:] + phi[:-1])
+        Fc = 2 * math.pi * float(np.sum(D["energy_density"] * D["r_mid"] * (drdx * h) / np.cos(pm))) + A["core_energy"]
+        chk.check(rel_diff(A["energy"], Fc) < 1e-10, tag + "%s: energy (%r) == 2 pi sum(f r dr / cos phi) + F_core from the cell fields (%r)" % (gname, A["energy"], Fc))
     chk.check(int(A["converged"]) == 1, tag + "%s: converged" % gname)
     chk.check(len(text(A["state"])) > 0, tag + "%s: state label is a non-empty string" % gname)
     return A, D
 
 
-def solve_and_check(chk, d, key, args, start_phase, grid="log"):
+def solve_and_check(chk, d, key, args, start_phase, grid="log", quadrature="gauss"):
     out = os.path.join(d, "F_%s.h5" % key)
-    argv = [EXE] + args + ["-n", str(N)] + (["-grid", grid] if grid != "log" else []) + ["-starts", "cone", "-start_phases", start_phase, "-tao_type", "bnls", "-output", out, "-summary_format", "json"]
+    argv = [EXE] + args + ["-n", str(N)] + (["-grid", grid] if grid != "log" else []) + (["-quadrature", quadrature] if quadrature != "gauss" else []) + ["-starts", "cone", "-start_phases", start_phase, "-tao_type", "bnls", "-output", out, "-summary_format", "json"]
     rc, so, se = run(argv)
     tag = "[%s] " % key
     if not chk.check(rc == 0, tag + "solve exits 0, got %d: %s" % (rc, se[-2000:])):
@@ -221,6 +249,7 @@ def solve_and_check(chk, d, key, args, start_phase, grid="log"):
         if len(chk.failures) > nfail:
             return
         P = {k: (text(pg.attrs[k]) if isinstance(pg.attrs[k], (bytes, str)) else pg.attrs[k]) for k in PARAM_ATTRS}
+        P["quadrature"] = quadrature  # the run's rule (not a scene parameter: in /parameters' options only)
         # the scene as asked (explicit options) and the documented defaults (model.md)
         want = {"kB": 0.1, "sigma": 0.1, "core_radius": 0.01, "n": N, "slope": 0.0, "phase_edge": 0.0, "phase": 0.0}
         for i in range(0, len(args), 2):
@@ -267,6 +296,7 @@ def main():
         solve_and_check(chk, d, "A", ["-k1", "0.5", "-k2", "0.1", "-k3", "0.4"], "0")
         solve_and_check(chk, d, "B", ["-k1", "0.65", "-k2", "0.1", "-k3", "0.25"], "0.8")
         solve_and_check(chk, d, "C", ["-k1", "0.5", "-k2", "0.1", "-k3", "0.4"], "0", grid="uniform")
+        solve_and_check(chk, d, "D", ["-k1", "0.65", "-k2", "0.1", "-k3", "0.25"], "0.8", quadrature="midpoint")
     chk.finish()
 
 

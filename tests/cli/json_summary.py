@@ -12,8 +12,9 @@ A second run where no start converges must still print one object, with
 Besides the layout, two numbers are checked against model.md:
  - the flat vortex, when found: psi = pi/2 and phi = 0 everywhere are exact nodal
    values, so its discrete energy is known in closed form for the documented scheme
-   (midpoint rule in t = ln r, per unit t the density f r^2 / cos(phi) =
-   k3 + sigma r_mid^2, plus F_core(0) = pi sigma Delta^2), to rounding: 1e-9 relative;
+   (the default two-point Gauss rule in t = ln r, points t_i + (1/2 -+ 1/(2 sqrt 3)) h
+   with weights h/2, per unit t the density f r^2 / cos(phi) = k3 + sigma r_q^2, plus
+   F_core(0) = pi sigma Delta^2), to rounding: 1e-9 relative;
    and it is L k3 + pi sigma = 7.5479437 (model.md) to O(h^2): 1e-4 relative.
  - the lowest minimum is the flat vortex, and the spiral cone (F = 8.62385586 in the
    continuum, 1e-4 relative at n = 100) is found too (model.md).
@@ -43,7 +44,8 @@ def director(p):
 
 def flat_vortex_discrete():
     h = math.log(1 / DELTA) / N
-    s = sum(K3 + SIGMA * math.exp(2 * (math.log(DELTA) + (i + 0.5) * h)) for i in range(N))
+    points = (0.5 - 0.5 / math.sqrt(3.0), 0.5 + 0.5 / math.sqrt(3.0))
+    s = sum(0.5 * (K3 + SIGMA * math.exp(2 * (math.log(DELTA) + (i + xi) * h))) for i in range(N) for xi in points)
     return 2 * math.pi * h * s + math.pi * SIGMA * DELTA ** 2
 
 
@@ -107,7 +109,7 @@ def main():
     fv = [m for m in minima if abs(m["apex_height"]) < 1e-8 and abs(m["psi_center"] - math.pi / 2) < 1e-6 and abs(m["psi_edge"] - math.pi / 2) < 1e-6]
     if chk.check(len(fv) == 1, "exactly one flat vortex (apex 0, psi = pi/2) among the minima: %s" % [(m["state"], m["apex_height"], m["psi_center"]) for m in minima]):
         Fd, Fc = flat_vortex_discrete(), 2 * math.pi * math.log(1 / DELTA) * K3 + math.pi * SIGMA
-        chk.check(rel_diff(fv[0]["energy"], Fd) < 1e-9, "flat vortex energy %r == midpoint-rule value %r" % (fv[0]["energy"], Fd))
+        chk.check(rel_diff(fv[0]["energy"], Fd) < 1e-9, "flat vortex energy %r == Gauss-rule value %r" % (fv[0]["energy"], Fd))
         chk.check(rel_diff(fv[0]["energy"], Fc) < 1e-4, "flat vortex energy %r == L k3 + pi sigma = %r to O(h^2)" % (fv[0]["energy"], Fc))
         chk.check(fv[0] is minima[0], "the flat vortex is the lowest minimum (model.md)")
     # model.md reference: the spiral cone of Fig. 2d, F = 8.62385586 (1e-4 relative at n = 100)

@@ -16,6 +16,11 @@ psi = 0.3, 0.3005, 0.302, 1.0:
 So solve lists 3 minima, and every point of a sweep line in sigma records 3 (the sweep
 adds continued states from the neighbours: each is one of these and must be merged).
 The field tolerance widened (x 1000) merges them all; narrowed below 5e-4 it keeps 4.
+The scene runs with -quadrature midpoint: the rule is quadrature-independent, and with
+the default Gauss rule at n = 50 the start psi = 0.302 does not converge (BLMVM and then
+the Newton polish stall at a projected gradient of 8.5e-9 > gatol 1e-9 on this scene's
+neutral psi direction; n = 60 and 100 converge), so the test would count a failed start
+instead of checking the rule.
 """
 import json
 import os
@@ -28,7 +33,7 @@ import numpy as np  # noqa: E402
 from testlib import Checker, TempDir, run  # noqa: E402
 
 EXE = sys.argv[1]
-SCENE = ["-k1", "0.1", "-k2", "0.1", "-k3", "0.1", "-kB", "1", "-sigma", "1", "-n", "50", "-starts", "flat"]
+SCENE = ["-k1", "0.1", "-k2", "0.1", "-k3", "0.1", "-kB", "1", "-sigma", "1", "-n", "50", "-starts", "flat", "-quadrature", "midpoint"]
 PHASES = "0.3,0.3005,0.302,1.0"
 WANT = [0.3, 0.302, 1.0]  # the distinct minima's phases (the first of each merged group)
 

@@ -11,8 +11,14 @@ terms). For beta^2 > a c the half-line problem has the bound state
 exp(-beta (t - ln Delta)/c) with eigenvalue 2 (a - beta^2/c) in the dt mass of
 docs/stability.md, whatever Delta: an instability SI eq:43 (the bulk condition a = 0)
 does not see. `nemamorph threshold -threshold_scan` must give that eigenvalue for
-k3 = 1, kB = sigma = 0.1, k1 = 0 and 0.1, at psi = pi/4 and 1.1: the relative error must
-fall at second order from n = 200 to 400 (ratio in [3.5, 4.5]) and be below 3e-3 at n = 400.
+k3 = 1, kB = sigma = 0.1, k1 = 0 and 0.1, at psi = pi/4 and 1.1, with both quadratures:
+the relative error must fall at second order from n = 200 to 400 (ratio in [3.5, 4.5])
+and be below BOUND at n = 400. The bounds come from convergence studies (n = 200 to
+1600, docs/validation.md): error n^2 tends to 1555 (Gauss) and 358 (midpoint) at
+psi = 1.1, i.e. 9.7e-3 and 2.2e-3 at n = 400; each bound is that times 1.35. The
+Gauss rule's larger constant is the P1 stiffness error (beta^2/c)(kappa h)^2/12 of the
+bound state (kappa = beta/c) relative to |lambda|/2, about 8e-3 at n = 400, which the
+midpoint rule's error in the potential terms partly cancels.
 """
 import json
 import math
@@ -25,6 +31,7 @@ from testlib import Checker, run  # noqa: E402
 
 EXE = sys.argv[1]
 KB, K3 = 0.1, 1.0
+BOUND = {"gauss": 1.3e-2, "midpoint": 3e-3}
 
 
 def bound_state(k1, psi):
@@ -37,23 +44,24 @@ def bound_state(k1, psi):
 
 def main():
     chk = Checker("core_mode")
-    for psi in (math.pi / 4, 1.1):
-        errs = {}
-        for n in (200, 400):
-            rc, so, se = run([EXE, "threshold", "-kB", repr(KB), "-sigma", "0.1", "-k2", "0", "-k3", repr(K3), "-phase_mode", "prescribed", "-phase", repr(psi),
-                              "-core_radius", "1e-8", "-threshold_scan", "k1:0:0.1:2", "-n", str(n), "-summary_format", "json"], timeout=60)
-            if not chk.check(rc == 0, "threshold scan psi %.4f n %d exits 0: %s" % (psi, n, se[-300:])):
-                chk.finish()
-            d = json.loads(so)
-            for k1, lam in zip(d["values"], d["lambda_min_shape"]):
-                want = bound_state(k1, psi)
-                chk.check(want is not None and want < 0, "psi %.4f k1 %.1f: a bound state exists (beta^2 > a c): %r" % (psi, k1, want))
-                errs[(k1, n)] = abs(lam - want) / abs(want)
-                print("psi %.4f k1 %.1f n %d: lambda_min_shape %.7f, bound state %.7f, rel. error %.2e" % (psi, k1, n, lam, want, errs[(k1, n)]))
-        for k1 in (0.0, 0.1):
-            ratio = errs[(k1, 200)] / errs[(k1, 400)]
-            chk.check(3.5 <= ratio <= 4.5, "psi %.4f k1 %.1f: error ratio n 200 -> 400 %.2f in [3.5, 4.5]" % (psi, k1, ratio))
-            chk.check(errs[(k1, 400)] < 3e-3, "psi %.4f k1 %.1f: rel. error %.2e < 3e-3 at n = 400" % (psi, k1, errs[(k1, 400)]))
+    for quad in ("gauss", "midpoint"):
+        for psi in (math.pi / 4, 1.1):
+            errs = {}
+            for n in (200, 400):
+                rc, so, se = run([EXE, "threshold", "-kB", repr(KB), "-sigma", "0.1", "-k2", "0", "-k3", repr(K3), "-phase_mode", "prescribed", "-phase", repr(psi),
+                                  "-core_radius", "1e-8", "-threshold_scan", "k1:0:0.1:2", "-n", str(n), "-quadrature", quad, "-summary_format", "json"], timeout=60)
+                if not chk.check(rc == 0, "threshold scan %s psi %.4f n %d exits 0: %s" % (quad, psi, n, se[-300:])):
+                    chk.finish()
+                d = json.loads(so)
+                for k1, lam in zip(d["values"], d["lambda_min_shape"]):
+                    want = bound_state(k1, psi)
+                    chk.check(want is not None and want < 0, "psi %.4f k1 %.1f: a bound state exists (beta^2 > a c): %r" % (psi, k1, want))
+                    errs[(k1, n)] = abs(lam - want) / abs(want)
+                    print("%s psi %.4f k1 %.1f n %d: lambda_min_shape %.7f, bound state %.7f, rel. error %.2e" % (quad, psi, k1, n, lam, want, errs[(k1, n)]))
+            for k1 in (0.0, 0.1):
+                ratio = errs[(k1, 200)] / errs[(k1, 400)]
+                chk.check(3.5 <= ratio <= 4.5, "%s psi %.4f k1 %.1f: error ratio n 200 -> 400 %.2f in [3.5, 4.5]" % (quad, psi, k1, ratio))
+                chk.check(errs[(k1, 400)] < BOUND[quad], "%s psi %.4f k1 %.1f: rel. error %.2e < %g at n = 400" % (quad, psi, k1, errs[(k1, 400)], BOUND[quad]))
     chk.finish()
 
 
