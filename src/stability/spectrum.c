@@ -101,7 +101,10 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
    both fields. The defect's energy is scale invariant (per unit t it is O(1) from the
    core to the edge), so this is the measure in which the Hessian is a well-conditioned
    Sturm-Liouville operator for any core radius; the area measure r dr would span
-   2 log10(1/Delta) decades (docs/stability.md). */
+   2 log10(1/Delta) decades (docs/stability.md). It is the norm of the eigenproblem,
+   not part of the energy, and does not depend on -quadrature: on the log grid
+   (dr/dx = r) it is the exact integral of each hat function, on the uniform grid the
+   midpoint value of int N_i dr/r (docs/model.md). */
 static PetscErrorCode mass_vector(NMProblem prob, Vec m)
 {
   NMNode         *w;
