@@ -70,7 +70,7 @@ def summary(js):
     gap = (lows[1][0], lows[1][1] - lows[0][1], lows[0][0]) if len(lows) > 1 else None
     return {
         "answer": a["state"] if a else "none", "F": a["energy"] if a else float("nan"), "lambda": a["lambda_min"] if a else None,
-        "stable": bool(a and a["stable"]), "nmin": len(minima), "nsad": len(js.get("saddles", [])), "labels": set(labels), "gap": gap,
+        "stable": bool(a and a["stable"]), "gauge": bool(a and a["gauge_limited"]), "ngauge": sum(bool(m["gauge_limited"]) for m in minima), "nmin": len(minima), "nsad": len(js.get("saddles", [])), "labels": set(labels), "gap": gap,
         "saddle_labels": {s["state"].replace(" (saddle)", "") for s in js.get("saddles", [])},
     }
 
@@ -91,22 +91,22 @@ def main():
     jobs = [(p, n, q) for p in panels for n in ns for q in RULES]
     with cf.ThreadPoolExecutor(args.jobs) as ex:
         res = dict(zip(jobs, ex.map(lambda j: solve(args.exe, args.out, *j), jobs)))
-    print("| panel | n | midpoint: answer, F, lambda_min | gauss: answer, F, lambda_min | minima / saddles (mid, gauss) | minimum only with midpoint | minimum only with gauss | lowest two labels, gap F2 - F1 (mid; gauss) | verdict |")
+    print("| panel | n | midpoint: answer, F, lambda_min | gauss: answer, F, lambda_min | minima (gauge-limited) / saddles (mid, gauss) | minimum only with midpoint | minimum only with gauss | lowest two labels, gap F2 - F1 (mid; gauss) | verdict |")
     print("|---|---|---|---|---|---|---|---|---|")
     for p in panels:
         for n in ns:
             m, g = summary(res[(p, n, "midpoint")]), summary(res[(p, n, "gauss")])
 
             def ans(s):
-                return "%s, %.6f, %s" % (s["answer"], s["F"], "%.3g" % s["lambda"] if s["lambda"] is not None else "null")
+                return "%s%s, %.6f, %s" % (s["answer"], " (gauge-limited)" if s["gauge"] else "", s["F"], "%.3g" % s["lambda"] if s["lambda"] is not None else "null")
 
             def gap(s):
-                return "%s below %s by %+.4f" % (s["gap"][2], s["gap"][0], s["gap"][1]) if s["gap"] else "-"
+                return "%s, then %s at +%.4f" % (s["gap"][2], s["gap"][0], s["gap"][1]) if s["gap"] else "-"
 
-            changed = (m["answer"] != g["answer"] or m["stable"] != g["stable"] or m["labels"] != g["labels"]
+            changed = (m["answer"] != g["answer"] or m["stable"] != g["stable"] or m["gauge"] != g["gauge"] or m["labels"] != g["labels"]
                        or (m["gap"] and g["gap"] and (m["gap"][2], m["gap"][0]) != (g["gap"][2], g["gap"][0])))
-            print("| %s | %d | %s | %s | %d / %d, %d / %d | %s | %s | %s; %s | %s |" % (
-                p, n, ans(m), ans(g), m["nmin"], m["nsad"], g["nmin"], g["nsad"], ", ".join(sorted(m["labels"] - g["labels"])) or "-",
+            print("| %s | %d | %s | %s | %d (%d) / %d, %d (%d) / %d | %s | %s | %s; %s | %s |" % (
+                p, n, ans(m), ans(g), m["nmin"], m["ngauge"], m["nsad"], g["nmin"], g["ngauge"], g["nsad"], ", ".join(sorted(m["labels"] - g["labels"])) or "-",
                 ", ".join(sorted(g["labels"] - m["labels"])) or "-", gap(m), gap(g), "CHANGED" if changed else "same"))
     if args.sweeps:
         print()

@@ -97,28 +97,30 @@ def check_flat_disc(js, results):
     """k1 = k2 = k3 = 0: the energy is the integral of kB H^2 + sigma over the surface;
     H^2 >= 0 and the area is at least pi (its projection), so the flat disc, pi sigma,
     is the minimum. Discretely the flat energy is the exact cap pi sigma Delta^2 plus
-    the midpoint rule for 2 pi sigma int e^(2t) dt over the annulus (t = ln r, cells of
-    width h = ln(1/Delta)/n): on one cell the rule gives h e^(2 t_mid) and the integral
-    e^(2 t_mid) sinh(h), so the rule is exactly h/sinh(h) times the integral."""
+    the default two-point Gauss rule (docs/model.md) for 2 pi sigma int e^(2t) dt over the
+    annulus (t = ln r, cells of width h = ln(1/Delta)/n): on one cell the rule gives
+    (h/2) (e^(2 t_mid - h/sqrt 3) + e^(2 t_mid + h/sqrt 3)) = h e^(2 t_mid) cosh(h/sqrt 3)
+    and the integral e^(2 t_mid) sinh(h), so the rule is exactly
+    h cosh(h/sqrt 3)/sinh(h) times the integral (the midpoint rule: h/sinh(h))."""
     want = flat_tension_energy()
     got = js.get("energy")
     ok = got is not None and abs(got - want) <= 1e-12 * want and js.get("state", "").startswith("flat")
-    return ok, "energy %s vs pi sigma (Delta^2 + (1 - Delta^2) h/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
+    return ok, "energy %s vs pi sigma (Delta^2 + (1 - Delta^2) h cosh(h/sqrt 3)/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
 
 
 def flat_tension_energy(delta=0.01, n=200):
     h = math.log(1.0 / delta) / n
-    return math.pi * BASE["sigma"] * (delta ** 2 + (1 - delta ** 2) * h / math.sinh(h))
+    return math.pi * BASE["sigma"] * (delta ** 2 + (1 - delta ** 2) * h * math.cosh(h / math.sqrt(3.0)) / math.sinh(h))
 
 
 def check_flat_vortex(js, results):
     """The flat vortex (phi = 0, psi = pi/2): S = T = B2 = H = 0 and r B1 = 1, so per unit
-    t the density is k3 + sigma r^2 and the energy 2 pi k3 ln(1/Delta) (the midpoint rule
+    t the density is k3 + sigma r^2 and the energy 2 pi k3 ln(1/Delta) (the quadrature
     is exact for a constant) plus the tension part of check_flat_disc."""
     want = 2 * math.pi * BASE["k3"] * math.log(100.0) + flat_tension_energy()
     got = js.get("energy")
     ok = got is not None and abs(got - want) <= 1e-12 * want and js.get("state") == "flat vortex"
-    return ok, "energy %s vs 2 pi k3 ln(1/Delta) + pi sigma (Delta^2 + (1 - Delta^2) h/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
+    return ok, "energy %s vs 2 pi k3 ln(1/Delta) + pi sigma (Delta^2 + (1 - Delta^2) h cosh(h/sqrt 3)/sinh h) = %.15g (1e-12); state %r" % (got, want, js.get("state"))
 
 
 def check_scaled(base_id, factor, keys, same=()):
@@ -218,7 +220,7 @@ def matrix():
       "as s-kB0-sigma0, from one start: the aster cone's energy falls monotonically towards the wall", fast=True)
     S("s-frank0", "solve", ["-k1", "0", "-k2", "0", "-k3", "0"], "converged", "no Frank energy: the flat disc, pi sigma (every phase is a minimum)")
     S("s-frank0-newton", "solve", ["-k1", "0", "-k2", "0", "-k3", "0"] + ONE_NEWTON, "converged",
-      "no Frank energy: the flat disc, energy pi sigma (Delta^2 + (1 - Delta^2) h/sinh h)", fast=True, check=check_flat_disc)
+      "no Frank energy: the flat disc, energy pi sigma (Delta^2 + (1 - Delta^2) h cosh(h/sqrt 3)/sinh h)", fast=True, check=check_flat_disc)
     # core radius
     for d in ["1e-14", "1e-8", "0.1", "0.5"]:
         S("s-core-" + d, "solve", ["-core_radius", d], "converged", "the log grid gives every decade of r the same cells: any core radius is resolved")
