@@ -110,7 +110,7 @@ def main():
                 ", ".join(sorted(g["labels"] - m["labels"])) or "-", gap(m), gap(g), "CHANGED" if changed else "same"))
     if args.sweeps:
         print()
-        print("| sweep panel | n | points | answer label differs | stable flag differs | examples (values: midpoint -> gauss) |")
+        print("| sweep panel | n | points | answer label differs | stable flag differs | examples ((k1,k2,k3,kB,sigma,phase,phase_edge): midpoint -> gauss) |")
         print("|---|---|---:|---:|---:|---|")
         sjobs = [(p, args.sweep_n, q) for p in SWEEPS for q in RULES]
         with cf.ThreadPoolExecutor(1) as ex:  # a sweep uses the ranks it is given; one at a time
@@ -120,7 +120,7 @@ def main():
             common = sorted(set(a) & set(b))
             lab = [k for k in common if a[k][0] != b[k][0]]
             stb = [k for k in common if a[k][1] != b[k][1]]
-            ex_ = "; ".join("%s: %s -> %s" % (",".join("%g" % x for x in k[:5]), a[k][0], b[k][0]) for k in lab[:3])
+            ex_ = "; ".join("(%s): %s -> %s" % (",".join("%g" % x for x in k[:7]), a[k][0], b[k][0]) for k in lab[:2])
             print("| %s | %d | %d | %d | %d | %s |" % (p, args.sweep_n, len(common), len(lab), len(stb), ex_ or "-"))
     return 0
 
