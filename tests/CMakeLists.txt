@@ -42,7 +42,13 @@ target_include_directories(test_discrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_discrete PRIVATE nemamorph)
 add_test(NAME discrete COMMAND test_discrete)
 
-set_tests_properties(density analytic discrete PROPERTIES LABELS "unit" TIMEOUT 120)
+# No odd-even director modes with Gauss quadrature; the midpoint rule has them.
+add_executable(test_oddeven test_oddeven.c)
+target_include_directories(test_oddeven PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_oddeven PRIVATE nemamorph)
+add_test(NAME discrete_oddeven COMMAND test_oddeven)
+
+set_tests_properties(density analytic discrete discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).
 add_test(NAME layers COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
@@ -104,6 +110,10 @@ set_tests_properties(input_hardening PROPERTIES LABELS "cli" TIMEOUT 400)
 
 add_test(NAME solver_paths COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_solver_paths.py ${NM_EXE})
 set_tests_properties(solver_paths PROPERTIES LABELS "solve" TIMEOUT 300)
+
+# Fig. 4f's inverted vortex-to-aster: a stable minimum with Gauss, a saddle with the midpoint rule.
+add_test(NAME stability_fig4f COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fig4f_stable.py ${NM_EXE} ${PROJECT_SOURCE_DIR}/options/fig4f.opts)
+set_tests_properties(stability_fig4f PROPERTIES LABELS "stability" TIMEOUT 180)
 nm_sanitize_tests()
 
 # direct tests of issue 17 (tests/direct/CMakeLists.txt)
