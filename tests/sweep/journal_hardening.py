@@ -35,7 +35,7 @@ import sys
 import time
 
 sys.dont_write_bytecode = True
-from sweep_common import SCENE, Checker, TempDir, compare_sweeps, run
+from sweep_common import SCENE, Checker, TempDir, compare_sweeps, journal_records, run
 
 EXE = sys.argv[1]
 BASE = SCENE + ["-n", "40", "-starts", "cone,flat", "-start_phases", "0,1.5", "-tao_type", "bnls", "-sweep_space", "simplex", "-sweep_quiet", "-summary_format", "json"]
@@ -240,14 +240,6 @@ def class6(chk, d):
         compare_sweeps(chk, ref, out, "resumed vs uninterrupted")
 
 
-def records(journal):
-    try:
-        with open(journal, "rb") as f:
-            return sum(1 for line in f if line.startswith(b'{"index":') and line.endswith(b"\n"))
-    except FileNotFoundError:
-        return 0
-
-
 def class5(chk, d):
     host = socket.gethostname()
     # two sweeps of the same output started together
@@ -276,7 +268,7 @@ def class5(chk, d):
     print("+ " + " ".join(argv) + "  (in the background)", flush=True)
     first = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     t0 = time.time()
-    while records(journal) < 10 and first.poll() is None and time.time() - t0 < 100:
+    while journal_records(journal) < 10 and first.poll() is None and time.time() - t0 < 100:
         time.sleep(0.02)
     head = read_bytes(journal)
     for extra, option, text in [(["-sweep_resume"], "-sweep_resume", "still being written by another sweep"), ([], "-sweep_journal", "in use by another sweep"),

@@ -22,20 +22,12 @@ import sys
 import time
 
 sys.dont_write_bytecode = True
-from sweep_common import FAST, SCENE, Checker, TempDir, compare_sweeps, mpi_argv, run
+from sweep_common import FAST, SCENE, Checker, TempDir, compare_sweeps, journal_records, mpi_argv, run
 
 EXE = sys.argv[1]
 MPIEXEC = sys.argv[2] if len(sys.argv) > 2 and sys.argv[2] else None
 ARGS = SCENE + FAST + ["-sweep_space", "simplex", "-sweep_step", "0.05", "-sweep_quiet", "-summary_format", "json"]
 KILL_AFTER = 30  # finished points in the journal
-
-
-def records(journal):
-    try:
-        with open(journal, "rb") as f:
-            return sum(1 for line in f if line.startswith(b'{"index":') and line.endswith(b"\n"))
-    except FileNotFoundError:
-        return 0
 
 
 def main():
@@ -54,13 +46,13 @@ def main():
         print("+ " + " ".join(argv) + "  (to be killed)", flush=True)
         p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         t0 = time.time()
-        while records(journal) < KILL_AFTER and p.poll() is None and time.time() - t0 < 100:
+        while journal_records(journal) < KILL_AFTER and p.poll() is None and time.time() - t0 < 100:
             time.sleep(0.02)
         killed = p.poll() is None
         if killed:
             p.send_signal(signal.SIGKILL)
         p.wait()
-        n = records(journal)
+        n = journal_records(journal)
         print("killed after %.1f s with %d finished points in the journal" % (time.time() - t0, n))
         if not chk.check(killed and p.returncode == -signal.SIGKILL, "the sweep was killed midway by SIGKILL (returncode %r)" % p.returncode):
             chk.finish()

@@ -63,3 +63,12 @@ def compare_sweeps(chk, a, b, tag):
                 for i in bad:
                     print("   entry %d: %r vs %r" % (i, x[i], y[i]))
     return ndiff == 0
+
+
+def journal_records(journal):
+    """The complete records (lines) of a sweep journal so far; 0 while it does not exist."""
+    try:
+        with open(journal, "rb") as f:
+            return sum(1 for line in f if line.startswith(b'{"index":') and line.endswith(b"\n"))
+    except FileNotFoundError:
+        return 0
