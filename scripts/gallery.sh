@@ -100,7 +100,13 @@ PAPER = {
     "fig3e": dict(title="Fig. 3e: pointy with a vortex-to-aster transition",
                   caption="“(e) pointy with a vortex-to-aster transition” (pink star, ψ_R = π/2); the text: “the "
                           "transition in the phase is localized to a ring of negative Gaussian curvature”.",
-                  want=r"^pointy vortex-to-aster$", up=True),
+                  want=r"^pointy vortex-to-aster$", up=True,
+                  remark="**Not converged in n:** the order of the two lowest states depends on n and on the "
+                         "quadrature. With the Gauss rule the pointy vortex-to-aster is the lowest at n = 200 and "
+                         "400 and the flat state is the lowest at n = 800; extrapolated in n, both rules put the "
+                         "flat state 0.011 below the pointy one (docs/validation.md, “The quadrature: every "
+                         "verdict with both rules”). The converged answer is the flat state; the picture below "
+                         "is the n = 400 lowest state."),
     "fig4b": dict(title="Fig. 4b: the pointy aster mode (black curve of Fig. 4a)",
                   caption="The text: “when k2 is reduced to near zero, the director will locally distort to reduce "
                           "splay and introduce twist, Fig. 4b”. The SI table gives Fig. 4b the parameters of Fig. 3c "
@@ -309,6 +315,8 @@ for p in PANELS:
                      f"{m['state']}, ζ(0) = {m['apex_height']:.4f}, F = {m['energy']:.6f}, "
                      f"λ_min = {m.get('lambda_min', float('nan')):.3g}" for m in saddles[:4])
                  + (f" (and {len(saddles) - 4} more)" if len(saddles) > 4 else "") + ".")
+    if spec.get("remark"):
+        s += ["", spec["remark"]]
     if answer is not None:
         s += [""] + caveats(h5, "/state", answer, minima)
     s += ["", f"![{p}: lowest state](figures/{p}.png)", ""]
