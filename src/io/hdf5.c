@@ -142,10 +142,16 @@ PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_parameters(PetscViewer viewer, const NMParams *p, const char *tao_type)
+static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const char *tao_type)
 {
+  const NMParams  *p;
+  NMQuadratureType quadrature;
+
   PetscFunctionBeginUser;
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMProblemGetQuadrature(prob, &quadrature));
   PetscCall(NMParamsWriteHDF5(viewer, p));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "quadrature", PETSC_STRING, NMQuadratureTypes[quadrature]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "tao_type", PETSC_STRING, tao_type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -177,12 +183,12 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
 }
 
 /* The solve file's parameters and counts (rank 0). */
-static PetscErrorCode write_header(PetscViewer viewer, const NMParams *params, const NMSolveResult *res)
+static PetscErrorCode write_header(PetscViewer viewer, NMProblem prob, const NMSolveResult *res)
 {
   PetscInt nminima = res->nminima, nsaddles = res->nsaddles;
 
   PetscFunctionBeginUser;
-  PetscCall(write_parameters(viewer, params, res->tao_type));
+  PetscCall(write_parameters(viewer, prob, res->tao_type));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
@@ -211,7 +217,7 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscCall(NMAtomicFileBegin(path, &af));
   if (rank == 0) {
     NM_WRITE(&werr, &werrno, PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    NM_WRITE(&werr, &werrno, write_header(viewer, params, res));
+    NM_WRITE(&werr, &werrno, write_header(viewer, prob, res));
   }
   PetscCall(write_states(prob, res, viewer, rank, &werr, &werrno));
   PetscCall(finish_file(comm, &viewer, &af, "-output", werr, werrno));
@@ -219,14 +225,14 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
 }
 
 /* The stability file's parameters, state and spectrum (rank 0). */
-static PetscErrorCode write_spectrum(PetscViewer viewer, const NMParams *params, const NMProfile *prof, const NMSpectrum *spec)
+static PetscErrorCode write_spectrum(PetscViewer viewer, NMProblem prob, const NMProfile *prof, const NMSpectrum *spec)
 {
   PetscReal     *blocks;
   PetscInt       nconv     = spec->nconv;
   const PetscInt converged = spec->converged;
 
   PetscFunctionBeginUser;
-  PetscCall(write_parameters(viewer, params, "none"));
+  PetscCall(write_parameters(viewer, prob, "none"));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
   PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
   PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof->r, prof->n + 1, 1));
@@ -273,24 +279,22 @@ static PetscErrorCode write_mode(PetscViewer viewer, PetscInt k, const NMProfile
 */
 PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
 {
-  PetscViewer     viewer = NULL;
-  PetscMPIInt     rank;
-  NMAtomicFile    af;
-  NMProfile       prof;
-  const NMParams *params;
-  MPI_Comm        comm;
-  PetscErrorCode  werr   = 0;
-  int             werrno = 0;
+  PetscViewer    viewer = NULL;
+  PetscMPIInt    rank;
+  NMAtomicFile   af;
+  NMProfile      prof;
+  MPI_Comm       comm;
+  PetscErrorCode werr   = 0;
+  int            werrno = 0;
 
   PetscFunctionBeginUser;
-  PetscCall(NMProblemGetParams(prob, &params));
   PetscCall(NMProblemGetComm(prob, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(NMAtomicFileBegin(path, &af));
   PetscCall(NMProfileCompute(prob, X, &prof));
   if (rank == 0) {
     NM_WRITE(&werr, &werrno, PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
-    NM_WRITE(&werr, &werrno, write_spectrum(viewer, params, &prof, spec));
+    NM_WRITE(&werr, &werrno, write_spectrum(viewer, prob, &prof, spec));
   }
   for (PetscInt k = 0; k < spec->nconv; k++) {
     NMProfile mode;

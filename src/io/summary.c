@@ -81,6 +81,11 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_string(&js, "state", best ? best->state : "none");
   nm_json_int(&js, "n", (long)p->n);
   nm_json_string(&js, "grid", NMGridTypes[p->grid]);
+  {
+    NMQuadratureType quadrature;
+    PetscCall(NMProblemGetQuadrature(prob, &quadrature));
+    nm_json_string(&js, "quadrature", NMQuadratureTypes[quadrature]);
+  }
   nm_json_real(&js, "core_radius", p->core_radius);
   nm_json_string(&js, "tao_type", res->tao_type);
   nm_json_int(&js, "iterations", best ? (long)best->iterations : 0);

@@ -34,7 +34,7 @@ CELL = ["r_mid", "H", "K", "bending", "tension", "splay", "twist", "bend", "ener
 STATE_ATTRS = ["energy", "apex_height", "psi_center", "psi_edge", "state", "converged", "core_energy",
                "phi_core", "max_abs_phi", "start", "tao_reason", "gauge_limited", "iterations"]
 PARAM_ATTRS = ["kB", "sigma", "k1", "k2", "k3", "core_radius", "n", "grid", "bc_slope", "slope", "bc_phase", "phase_edge",
-               "phase_mode", "phase", "gauge_margin", "tao_type", "options"]
+               "phase_mode", "phase", "gauge_margin", "quadrature", "tao_type", "options"]
 
 # Reference values of docs/model.md (continuum limit, spectral solver). A second-order
 # scheme at n = 100 on the log grid (h = ln(100)/100 = 0.046, h^2 = 2.1e-3) is off by
@@ -249,7 +249,8 @@ def solve_and_check(chk, d, key, args, start_phase, grid="log", quadrature="gaus
         if len(chk.failures) > nfail:
             return
         P = {k: (text(pg.attrs[k]) if isinstance(pg.attrs[k], (bytes, str)) else pg.attrs[k]) for k in PARAM_ATTRS}
-        P["quadrature"] = quadrature  # the run's rule (not a scene parameter: in /parameters' options only)
+        chk.check(P["quadrature"] == quadrature, tag + "/parameters quadrature is the run's rule %s (got %r)" % (quadrature, P["quadrature"]))
+        P["quadrature"] = quadrature
         # the scene as asked (explicit options) and the documented defaults (model.md)
         want = {"kB": 0.1, "sigma": 0.1, "core_radius": 0.01, "n": N, "slope": 0.0, "phase_edge": 0.0, "phase": 0.0}
         for i in range(0, len(args), 2):

@@ -30,7 +30,7 @@ EXE = sys.argv[1]
 N = 100
 K1, K2, K3, KB, SIGMA, DELTA = 0.65, 0.1, 0.25, 0.1, 0.1, 0.01
 ARGS = ["-k1", str(K1), "-k2", str(K2), "-k3", str(K3), "-n", str(N), "-starts", "flat,cone", "-start_phases", "0,0.8,1.5", "-summary_format", "json"]
-TOP = ["converged", "energy", "apex_height", "psi_center", "psi_edge", "phi_core", "max_abs_phi", "gauge_limited", "state", "n", "grid", "core_radius", "tao_type", "iterations", "minima"]
+TOP = ["converged", "energy", "apex_height", "psi_center", "psi_edge", "phi_core", "max_abs_phi", "gauge_limited", "state", "n", "grid", "quadrature", "core_radius", "tao_type", "iterations", "minima"]
 PER_MIN = ["energy", "apex_height", "psi_center", "psi_edge", "state", "converged"]
 
 
@@ -72,6 +72,7 @@ def main():
     chk.check(isinstance(js["n"], int) and js["n"] == N, "n == %d: %r" % (N, js["n"]))
     chk.check(isinstance(js["iterations"], int) and js["iterations"] >= 0, "iterations is a count: %r" % js["iterations"])
     chk.check(js["grid"] == "log", "grid == log (the default): %r" % js["grid"])
+    chk.check(js.get("quadrature") == "gauss", "quadrature == gauss (the default): %r" % js.get("quadrature"))
     chk.check(js["core_radius"] == DELTA, "core_radius == 0.01 (the default): %r" % js["core_radius"])
     chk.check(js["tao_type"] == "blmvm", "tao_type == blmvm (the default): %r" % js["tao_type"])
     chk.check(isinstance(js["state"], str) and js["state"], "state is a non-empty string")
