@@ -72,7 +72,9 @@ PetscErrorCode NMSweepRelevantOptions(char **out)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static unsigned long long fnv1a(unsigned long long h, const void *data, size_t len)
+/* NMSweepHash - FNV-1a 64 of len bytes, continuing from h (start from NM_SWEEP_HASH_BASIS):
+   the fingerprint and the checksum of every journal line (record.c). */
+unsigned long long NMSweepHash(unsigned long long h, const void *data, size_t len)
 {
   const unsigned char *p = (const unsigned char *)data;
   for (size_t k = 0; k < len; k++) {
@@ -90,21 +92,21 @@ static unsigned long long fnv1a(unsigned long long h, const void *data, size_t l
 */
 PetscErrorCode NMSweepFingerprint(const NMSweepSpec *spec, const NMSweepGrid *grid, const char *options, char out[17])
 {
-  unsigned long long h = 14695981039346656037ULL;
+  unsigned long long h = NM_SWEEP_HASH_BASIS;
 
   PetscFunctionBeginUser;
-  h = fnv1a(h, options, strlen(options));
-  h = fnv1a(h, grid->row_start, sizeof(PetscInt) * (size_t)(grid->nrows + 1));
-  h = fnv1a(h, grid->values, sizeof(PetscReal) * (size_t)grid->npoints * NM_SWEEP_NVALUES);
+  h = NMSweepHash(h, options, strlen(options));
+  h = NMSweepHash(h, grid->row_start, sizeof(PetscInt) * (size_t)(grid->nrows + 1));
+  h = NMSweepHash(h, grid->values, sizeof(PetscReal) * (size_t)grid->npoints * NM_SWEEP_NVALUES);
   for (PetscInt k = 0; k < grid->npoints; k++) {
     const NMParams *p    = &grid->params[k];
     const long      e[5] = {(long)p->n, (long)p->grid, (long)p->bc_slope, (long)p->bc_phase, (long)p->phase_mode};
-    h                    = fnv1a(h, e, sizeof(e));
-    h                    = fnv1a(h, &p->gauge_margin, sizeof(p->gauge_margin));
+    h                    = NMSweepHash(h, e, sizeof(e));
+    h                    = NMSweepHash(h, &p->gauge_margin, sizeof(p->gauge_margin));
   }
   {
     const long e[4] = {(long)spec->starts, (long)spec->flat_stability, (long)spec->reverse, (long)spec->branches};
-    h               = fnv1a(h, e, sizeof(e));
+    h               = NMSweepHash(h, e, sizeof(e));
   }
   snprintf(out, 17, "%016llx", h);
   PetscFunctionReturn(PETSC_SUCCESS);

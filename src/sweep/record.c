@@ -26,12 +26,7 @@ enum { SEAL_KEY_LEN = 10, SEAL_HEX = 16, SEAL_LEN = SEAL_KEY_LEN + SEAL_HEX + 2 
 
 static unsigned long long line_hash(const char *text, size_t len)
 {
-  unsigned long long h = 14695981039346656037ULL;
-  for (size_t k = 0; k < len; k++) {
-    h ^= (unsigned char)text[k];
-    h *= 1099511628211ULL;
-  }
-  return h;
+  return NMSweepHash(NM_SWEEP_HASH_BASIS, text, len);
 }
 
 /*

@@ -42,6 +42,8 @@ typedef struct {
 /* fingerprint.c: what must agree for a journal to be resumed */
 PETSC_INTERN PetscErrorCode NMSweepRelevantOptions(char **options);
 PETSC_INTERN PetscErrorCode NMSweepFingerprint(const NMSweepSpec *, const NMSweepGrid *, const char *options, char fingerprint[17]);
+#define NM_SWEEP_HASH_BASIS 14695981039346656037ULL
+PETSC_INTERN unsigned long long NMSweepHash(unsigned long long h, const void *data, size_t len);
 
 /* progress.c: the progress line on stderr (rank 0) */
 PETSC_INTERN PetscErrorCode NMSweepProgress(NMSweepRunCtx *, PetscBool final);
