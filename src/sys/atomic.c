@@ -92,6 +92,15 @@ const char *NMOutputStrerror(int err)
   return strerror(err);
 }
 
+/* The temporary name of path for this process, path + ".tmp-<pid>" (remove_stale()
+   recognizes the names of other processes by this pattern). */
+static PetscErrorCode temporary_name(const char *path, char *tmp, size_t len)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(tmp, len, "%s.tmp-%d", path, (int)getpid()));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMAtomicFileBegin - name the temporary file of `path`: path + ".tmp-<pid>".
 
@@ -107,7 +116,7 @@ PetscErrorCode NMAtomicFileBegin(const char *path, NMAtomicFile *af)
 {
   PetscFunctionBeginUser;
   af->path = path;
-  PetscCall(PetscSNPrintf(af->tmp, sizeof(af->tmp), "%s.tmp-%d", path, (int)getpid()));
+  PetscCall(temporary_name(path, af->tmp, sizeof(af->tmp)));
   inflight_add(af->tmp);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -267,7 +276,7 @@ PetscErrorCode NMOutputTargetCheck(const char *option, const char *path, NMOutpu
   }
   split_path(path, dir, sizeof(dir), &base);
   remove_stale(dir, base);
-  snprintf(tmp, sizeof(tmp), "%s.tmp-%d", path, (int)getpid());
+  PetscCall(temporary_name(path, tmp, sizeof(tmp)));
   fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
   if (fd < 0 && errno == EEXIST && !target_kind(tmp, &err) && !err) {
     /* a regular file with this process's temporary name, not made by it: left by a dead
