@@ -1,17 +1,16 @@
 /* BLMVM's (and LMVM's) initial Hessian H0 (-solve_lmvm_h0 hessian, the default): the
-   exact Hessian at the start of each TAO run, made positive definite, as the matrix
-   the BFGS update starts from (TaoLMVMSetH0). The scalar scaling that PETSc starts
-   from knows nothing of the stiff core and of the two fields' different scales: BLMVM
-   then needs thousands of iterations where Newton needs tens (docs/benchmarks.md,
-   "A fast BLMVM"). The Hessian is block tridiagonal, so its banded LDL^T costs O(n)
-   once per start and O(n) per iteration to apply; a pivot that is negative or tiny
-   (the start is often a saddle, e.g. the flat state) is replaced by its absolute
-   value, at least eps^(1/2) of the largest (band.c), so H0 = H + E with E diagonal
-   and non-negative: SPD, and equal to H where H is positive definite. */
+   exact Hessian at the start of each TAO run (and every NM_H0_REFRESH_ITS iterations,
+   tao_setup.c), made positive definite, as the matrix the BFGS update starts from
+   (TaoLMVMSetH0). The scalar scaling that PETSc starts from knows nothing of the stiff
+   core and of the two fields' different scales: BLMVM then needs thousands of
+   iterations where Newton needs tens (docs/benchmarks.md, "A fast BLMVM"). The Hessian
+   is block tridiagonal, so its banded LDL^T (src/stability/band.c) costs O(n) to
+   factor and O(n) per iteration to apply. Its pivots follow Gill and Murray's modified
+   factorization, so H0 = H + E with E diagonal and non-negative: SPD even at a saddle
+   (the flat start), and equal to H where H is safely positive definite; unknowns held
+   on a bound are decoupled, and a shift keeps the steps short (h0_solve). */
 #include "nemamorph/private/solveimpl.h"
 #include "nemamorph/private/stabilityimpl.h"
-#include <stdio.h>
-#include <stdlib.h>
 
 const char *const NMLMVMH0Types[] = {"hessian", "scalar", "NMLMVMH0Type", "NM_LMVM_H0_", NULL};
 
@@ -22,12 +21,10 @@ const char *const NMLMVMH0Types[] = {"hessian", "scalar", "NMLMVMH0Type", "NM_LM
 #define NM_H0_MAX_STEP 1.0
 
 typedef struct {
-  NMBand    band;
-  Vec       x, lower, upper;   /* TAO's iterate and bounds (borrowed) */
-  Vec       held;              /* 1 where the iterate is on a bound, else 0 */
-  PetscInt  negative, changed; /* of the last factorization at a new point: pivots below zero, pivots changed */
-  PetscInt  refactors;         /* factorizations for a new set of unknowns on a bound or a new shift */
-  PetscReal shift, scale;      /* the shift of H0 = H + shift I that keeps its steps short; the largest |H_ii| */
+  NMBand    band;            /* the Hessian at the last refresh, and its factors */
+  Vec       x, lower, upper; /* TAO's iterate and bounds (borrowed) */
+  Vec       held;            /* 1 where the iterate is on a bound, else 0 */
+  PetscReal shift, scale;    /* the shift of H0 = H + shift I that keeps its steps short; the largest |H_ii| */
 } H0Ctx;
 
 /* The unknowns on a bound are decoupled from the rest (their rows and columns keep
@@ -57,7 +54,7 @@ static PetscErrorCode h0_solve(Mat H0, Vec X, Vec Y)
   for (;;) {
     PetscReal ymax;
     PetscCall(NMBandRefactorDecoupled(ctx->band, ctx->held, ctx->shift, &refactored));
-    if (refactored) ctx->refactors++;
+    if (refactored) PetscCall(PetscInfo(H0, "LMVM H0: factored with shift %g\n", (double)ctx->shift));
     PetscCall(NMBandSolve(ctx->band, X, Y));
     PetscCall(VecNorm(Y, NORM_INFINITY, &ymax));
     if (ymax <= NM_H0_MAX_STEP || ctx->shift > 1e12 * ctx->scale) break;
@@ -125,14 +122,13 @@ PetscErrorCode NMTaoSolverSetUpH0(NMSolver solver, NMTaoSolver *s)
 }
 
 /*
-  NMTaoSolverRefreshH0 - assemble TAO's Hessian at TAO's iterate Xt and factor it into
-  the initial Hessian (positive definite). Nothing without one. Collective.
+  NMTaoSolverRefreshH0 - assemble TAO's Hessian at TAO's iterate Xt as the initial
+  Hessian, without a shift; the next solve factors it. Nothing without one. Collective.
 */
 PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
 {
-  PetscMPIInt rank;
-  H0Ctx      *ctx;
-  Mat         H, Hpre;
+  H0Ctx *ctx;
+  Mat    H, Hpre;
 
   PetscFunctionBeginUser;
   if (!s->h0) PetscFunctionReturn(PETSC_SUCCESS);
@@ -142,14 +138,8 @@ PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
   PetscCall(TaoComputeHessian(s->tao, Xt, H, Hpre));
   PetscCall(NMBandDestroy(&ctx->band));
   PetscCall(NMBandCreate(H, NULL, 0.0, &ctx->band));
-  PetscCallMPI(MPI_Comm_rank(PetscObjectComm((PetscObject)H), &rank));
-  if (rank == 0) PetscCall(NMBandFactor(ctx->band, PETSC_TRUE, NULL, &ctx->negative, &ctx->changed));
+  PetscCall(MatGetDiagonal(H, ctx->held)); /* work space until the next solve sets it */
+  PetscCall(VecNorm(ctx->held, NORM_INFINITY, &ctx->scale));
   ctx->shift = 0.0;
-  ctx->scale = 0.0;
-  if (rank == 0)
-    for (PetscInt i = 0; i < ctx->band->N; i++) ctx->scale = PetscMax(ctx->scale, PetscAbsReal(ctx->band->a[i * (ctx->band->b + 1)]));
-  PetscCallMPI(MPI_Bcast(&ctx->scale, 1, MPIU_REAL, 0, PetscObjectComm((PetscObject)H)));
-  ctx->band->factored = PETSC_TRUE; /* the first solve factors again with the unknowns on a bound decoupled */
-  PetscCall(PetscInfo(s->tao, "LMVM H0: the Hessian at the start, %" PetscInt_FMT " negative pivots, %" PetscInt_FMT " pivots made positive\n", ctx->negative, ctx->changed));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -190,6 +190,17 @@ static void band_mult(NMBand band, const PetscScalar *x, PetscScalar *y)
   }
 }
 
+/* the scatter of a distributed vector like X to rank 0 and back, made on first use */
+static PetscErrorCode band_scatter(NMBand band, Vec X)
+{
+  PetscFunctionBeginUser;
+  if (!band->scatter) {
+    PetscCall(VecScatterCreateToZero(X, &band->scatter, &band->x0));
+    PetscCall(VecDuplicate(band->x0, &band->y0));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* apply `op` of the factored band to the distributed X, result in Y (through rank 0) */
 static PetscErrorCode band_apply(NMBand band, void (*op)(NMBand, const PetscScalar *, PetscScalar *), Vec X, Vec Y)
 {
@@ -198,10 +209,7 @@ static PetscErrorCode band_apply(NMBand band, void (*op)(NMBand, const PetscScal
 
   PetscFunctionBeginUser;
   PetscCheck(band->factored, band->comm, PETSC_ERR_ARG_WRONGSTATE, "NMBandFactor() must be called before the band is applied");
-  if (!band->scatter) {
-    PetscCall(VecScatterCreateToZero(X, &band->scatter, &band->x0));
-    PetscCall(VecDuplicate(band->x0, &band->y0));
-  }
+  PetscCall(band_scatter(band, X));
   PetscCall(VecScatterBegin(band->scatter, X, band->x0, INSERT_VALUES, SCATTER_FORWARD));
   PetscCall(VecScatterEnd(band->scatter, X, band->x0, INSERT_VALUES, SCATTER_FORWARD));
   PetscCall(VecGetArrayRead(band->x0, &x));
@@ -215,9 +223,10 @@ static PetscErrorCode band_apply(NMBand band, void (*op)(NMBand, const PetscScal
 }
 
 /*
-  NMBandRefactorDecoupled - factor again (positive) with the rows whose entry of
-  `flags` is non-zero decoupled (NMBandFactor's `decouple`), if they are not those of
-  the last factorization, or the shift (NMBandFactorShifted) is new. Collective.
+  NMBandRefactorDecoupled - factor (positive) with the rows whose entry of `flags` is
+  non-zero decoupled (NMBandFactor's `decouple`), if the band was never factored, or
+  the rows are not those of the last factorization, or the shift (NMBandFactorShifted)
+  is new. Collective.
 
   Output:
 . refactored - whether it factored (the same on every rank)
@@ -229,10 +238,7 @@ PetscErrorCode NMBandRefactorDecoupled(NMBand band, Vec flags, PetscReal shift, 
   PetscInt           negative;
 
   PetscFunctionBeginUser;
-  if (!band->scatter) {
-    PetscCall(VecScatterCreateToZero(flags, &band->scatter, &band->x0));
-    PetscCall(VecDuplicate(band->x0, &band->y0));
-  }
+  PetscCall(band_scatter(band, flags));
   PetscCall(VecScatterBegin(band->scatter, flags, band->x0, INSERT_VALUES, SCATTER_FORWARD));
   PetscCall(VecScatterEnd(band->scatter, flags, band->x0, INSERT_VALUES, SCATTER_FORWARD));
   if (!band->decouple) PetscCall(PetscCalloc1(band->N + 1, &band->decouple));
@@ -243,10 +249,11 @@ PetscErrorCode NMBandRefactorDecoupled(NMBand band, Vec flags, PetscReal shift, 
     band->decouple[i] = d;
   }
   PetscCall(VecRestoreArrayRead(band->x0, &f));
-  if (shift != band->shift) changed = PETSC_TRUE;
+  if (shift != band->shift || !band->factored) changed = PETSC_TRUE;
   band->shift = shift;
   if (changed) PetscCall(NMBandFactorShifted(band, PETSC_TRUE, band->decouple, shift, &negative, NULL));
   PetscCallMPI(MPI_Bcast(&changed, 1, MPIU_BOOL, 0, band->comm));
+  if (changed) band->factored = PETSC_TRUE; /* on every rank: only rank 0 holds the factors */
   *refactored = changed;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
