@@ -142,7 +142,7 @@ static PetscErrorCode set_from_options_with_defaults(Tao tao, const char *prefix
   PetscCall(PetscOptionsHasName(NULL, NULL, option, &user_scale));
   if (!user_scale) PetscCall(PetscOptionsSetValue(NULL, option, "scalar"));
   /* the primary's -tao_converged_reason is printed by NMMinimize once the start is
-     finished, with the polish's final reason (NMSolverPrintReason) */
+     finished, with the polish's final reason */
   PetscCall(PetscSNPrintf(reason_option, sizeof(reason_option), "-%stao_converged_reason", prefix ? prefix : ""));
   if (own_reason) PetscCall(PetscOptionsGetString(NULL, NULL, reason_option, reason_value, sizeof(reason_value), &user_reason));
   if (user_reason) PetscCall(PetscOptionsSetValue(NULL, reason_option, "false"));
