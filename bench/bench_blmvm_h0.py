@@ -34,6 +34,21 @@ def run(argv):
     return json.loads(p.stdout), wall
 
 
+def interleaved(opts, r):
+    """Every method R times, interleaved: per method the solve times, the wall times and
+    the last run's summary."""
+    times = {m: [] for m, _ in METHODS}
+    walls = {m: [] for m, _ in METHODS}
+    last = {}
+    for _ in range(r):
+        for name, extra in METHODS:
+            d, wall = run(opts + extra)
+            times[name].append(d["solve_time"])
+            walls[name].append(wall)
+            last[name] = d
+    return times, walls, last
+
+
 def load():
     return os.getloadavg()[0]
 
@@ -49,15 +64,7 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     for scene in ["fig2c", "fig3c"]:
         opts = ["solve", "-options_file", os.path.join(ROOT, "options", scene + ".opts")]
-        times = {m: [] for m, _ in METHODS}
-        walls = {m: [] for m, _ in METHODS}
-        last = {}
-        for _ in range(args.r):
-            for name, extra in METHODS:
-                d, wall = run(opts + extra)
-                times[name].append(d["solve_time"])
-                walls[name].append(wall)
-                last[name] = d
+        times, walls, last = interleaved(opts, args.r)
         for name, _ in METHODS:
             d = last[name]
             print("| %s | %s | %.3f | %.3f | %.10f | %d | %d | %d |" % (scene, name, statistics.median(times[name]), statistics.median(walls[name]), d["energy"], len(d["minima"]), sum(m["polished"] for m in d["minima"]), sum(m["iterations"] for m in d["minima"])))
@@ -71,13 +78,7 @@ def main():
     print("|---|---|---|---|---|---|")
     for n in [200, 800, 3200]:
         opts = ["solve", "-options_file", os.path.join(ROOT, "options", "fig2c.opts"), "-n", str(n), "-starts", "cone", "-start_phases", "0", "-solve_polish", "false", "-solve_stability", "false", "-tao_gatol", "1e-10"]
-        times = {m: [] for m, _ in METHODS}
-        last = {}
-        for _ in range(args.r):
-            for name, extra in METHODS:
-                d, _ = run(opts + extra)
-                times[name].append(d["solve_time"])
-                last[name] = d
+        times, _, last = interleaved(opts, args.r)
         for name, _ in METHODS:
             d = last[name]
             m = (d["minima"] + d["failed_starts"])[0]

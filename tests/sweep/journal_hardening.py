@@ -32,10 +32,9 @@ import re
 import socket
 import subprocess
 import sys
-import time
 
 sys.dont_write_bytecode = True
-from sweep_common import SCENE, Checker, TempDir, compare_sweeps, journal_records, run
+from sweep_common import SCENE, Checker, TempDir, compare_sweeps, run, wait_for_records
 
 EXE = sys.argv[1]
 BASE = SCENE + ["-n", "40", "-starts", "cone,flat", "-start_phases", "0,1.5", "-tao_type", "bnls", "-sweep_space", "simplex", "-sweep_quiet", "-summary_format", "json"]
@@ -267,9 +266,7 @@ def class5(chk, d):
     argv = [EXE, "sweep"] + LONG + ["-sweep_output", out]
     print("+ " + " ".join(argv) + "  (in the background)", flush=True)
     first = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    t0 = time.time()
-    while journal_records(journal) < 10 and first.poll() is None and time.time() - t0 < 100:
-        time.sleep(0.02)
+    wait_for_records(journal, 10, first)
     head = read_bytes(journal)
     for extra, option, text in [(["-sweep_resume"], "-sweep_resume", "still being written by another sweep"), ([], "-sweep_journal", "in use by another sweep"),
                                 (["-sweep_overwrite"], "-sweep_journal", "in use by another sweep")]:

@@ -22,7 +22,7 @@ import sys
 import time
 
 sys.dont_write_bytecode = True
-from sweep_common import FAST, SCENE, Checker, TempDir, compare_sweeps, journal_records, mpi_argv, run
+from sweep_common import FAST, SCENE, Checker, TempDir, compare_sweeps, journal_records, mpi_argv, run, wait_for_records
 
 EXE = sys.argv[1]
 MPIEXEC = sys.argv[2] if len(sys.argv) > 2 and sys.argv[2] else None
@@ -46,8 +46,7 @@ def main():
         print("+ " + " ".join(argv) + "  (to be killed)", flush=True)
         p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         t0 = time.time()
-        while journal_records(journal) < KILL_AFTER and p.poll() is None and time.time() - t0 < 100:
-            time.sleep(0.02)
+        wait_for_records(journal, KILL_AFTER, p)
         killed = p.poll() is None
         if killed:
             p.send_signal(signal.SIGKILL)

@@ -4,6 +4,7 @@ Every test prints what it checked and exits non-zero when a check failed.
 """
 import os
 import sys
+import time
 
 import numpy as np
 
@@ -63,6 +64,14 @@ def compare_sweeps(chk, a, b, tag):
                 for i in bad:
                     print("   entry %d: %r vs %r" % (i, x[i], y[i]))
     return ndiff == 0
+
+
+def wait_for_records(journal, count, proc, limit=100):
+    """Wait until the journal holds `count` complete records, the process `proc` has
+    ended, or `limit` seconds have passed."""
+    t0 = time.time()
+    while journal_records(journal) < count and proc.poll() is None and time.time() - t0 < limit:
+        time.sleep(0.02)
 
 
 def journal_records(journal):
