@@ -7,3 +7,8 @@ set_tests_properties(offset_boundary PROPERTIES LABELS "validation" TIMEOUT 120 
 
 add_test(NAME core_mode COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/core_mode.py ${NM_EXE})
 set_tests_properties(core_mode PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# The independent spectral reference solver (docs/validation.md, "An independent spectral
+# reference"): its selftest and its Fig. 2c / 2d values against model.md's table.
+add_test(NAME spectral_reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/spectral_reference.py ${PROJECT_SOURCE_DIR}/scripts/spectral_reference.py)
+set_tests_properties(spectral_reference PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
