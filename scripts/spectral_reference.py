@@ -26,8 +26,9 @@ core value phi0 and the edge values are unknowns or fixed values directly). Thei
 and t-derivatives at the points of an M-point Gauss-Legendre rule, M = 3 N + 24 (much
 finer than the collocation, so that an odd-even pattern of the nodes is not invisible
 to the rule: model.md's pitfall), come from the Chebyshev coefficients (class Disc).
-The Gauss rule is refined to rounding in extended precision and the sums are exact
-(math.fsum): with numpy's leggauss and a plain dot product F wandered by 1e-13 with M.
+The Gauss rule is refined to rounding in extended precision and the sums are correctly
+rounded (math.fsum): with numpy's leggauss and a plain dot product F wandered by 1e-13
+with M.
 The discrete energy is a smooth function of the free nodal values; it is minimized by
 Newton's method with the exact Hessian (dense; a Levenberg shift while the Hessian is
 not positive definite, an Armijo line search far from the minimum). Clamped values are
