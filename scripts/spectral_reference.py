@@ -157,7 +157,8 @@ SCENES = {
     # model.md's reference table and docs/validation.md; all kB = sigma = 0.1, Delta = 0.01
     "fig2c": dict(k1=0.5, k2=0.1, k3=0.4, slope=None, psi="zero", edge_phase=None,
                   start="cone", what="conical aster, free slope, free edge phase"),
-    "fig3c": dict(k1=0.5, k2=1.0 / 3.0, k3=1.0 / 6.0, slope=0.0, psi="zero", edge_phase=0.0,
+    "fig3c": dict(k1=0.5, k2=0.3333333333333333, k3=0.1666666666666667,  # options/fig3c.opts
+                  slope=0.0, psi="zero", edge_phase=0.0,
                   start="pointy", what="pointy aster, slope clamped to 0, edge phase fixed 0"),
     "fig2d": dict(k1=0.65, k2=0.1, k3=0.25, slope=None, psi="field", edge_phase=None,
                   start="spiral", what="spiral cone with an aster core, free slope, free edge phase"),
