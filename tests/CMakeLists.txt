@@ -41,6 +41,9 @@ add_executable(test_discrete test_discrete.c)
 target_include_directories(test_discrete PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_discrete PRIVATE nemamorph)
 add_test(NAME discrete COMMAND test_discrete)
+# the same on 2 ranks: elements of order k > 1 cross the ranks' ownership boundaries
+add_test(NAME discrete_mpi COMMAND ${NM_MPIEXEC} -n 2 $<TARGET_FILE:test_discrete>)
+set_tests_properties(discrete_mpi PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # No odd-even director modes with Gauss quadrature; the midpoint rule has them.
 add_executable(test_oddeven test_oddeven.c)
@@ -48,7 +51,7 @@ target_include_directories(test_oddeven PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_oddeven PRIVATE nemamorph)
 add_test(NAME discrete_oddeven COMMAND test_oddeven)
 
-set_tests_properties(density analytic discrete discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
+set_tests_properties(density analytic discrete discrete_mpi discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).
 add_test(NAME layers COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})

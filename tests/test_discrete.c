@@ -1,5 +1,7 @@
 /* The discrete energy: Taylor tests of the assembled gradient and Hessian at random,
-   non-symmetric fields on both grids and with both quadratures, and flat-disc and
+   non-symmetric fields on both grids, with both quadratures for P1 and with Gauss for
+   the element orders 2, 3 and 4 (also on 2 ranks: the elements cross the ranks'
+   ownership boundaries, ghost width k), and flat-disc and
    exact-cone energies against the closed forms of model.md with errors that shrink
    like n^-2 with the midpoint rule and n^-4 with two-point Gauss (the fields are
    uniform, so the integrand is smooth in x and only the rule's error is left). */
@@ -8,7 +10,7 @@
 #include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA, radii and Hessian matrix */
 #include "nm_test.h"
 
-static PetscErrorCode make_problem(NMGridType grid, NMQuadratureType quad, PetscInt n, NMProblem *prob)
+static PetscErrorCode make_problem_order(NMGridType grid, NMQuadratureType quad, PetscInt order, PetscInt n, NMProblem *prob)
 {
   NMParams p;
 
@@ -19,6 +21,14 @@ static PetscErrorCode make_problem(NMGridType grid, NMQuadratureType quad, Petsc
   p.n      = n;
   PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
   PetscCall(NMProblemSetQuadrature(*prob, quad));
+  PetscCall(NMProblemSetFEOrder(*prob, order));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode make_problem(NMGridType grid, NMQuadratureType quad, PetscInt n, NMProblem *prob)
+{
+  PetscFunctionBeginUser;
+  PetscCall(make_problem_order(grid, quad, 1, n, prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -60,9 +70,10 @@ static PetscErrorCode taylor_tests(void)
   PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
   PetscCall(PetscRandomSetSeed(rnd, 20261212));
   PetscCall(PetscRandomSeed(rnd));
-  for (int cs = 0; cs < 4; cs++) {
-    const int              grid = cs % 2;
-    const NMQuadratureType quad = (NMQuadratureType)(cs / 2);
+  for (int cs = 0; cs < 10; cs++) { /* P1 with both rules, then orders 2..4 with Gauss; both grids */
+    const int              grid     = cs % 2;
+    const NMQuadratureType quad     = cs < 4 ? (NMQuadratureType)(cs / 2) : NM_QUADRATURE_GAUSS;
+    const PetscInt         fe_order = cs < 4 ? 1 : cs / 2;
     NMProblem              prob;
     Vec                    X, D;
     NMNode                *x;
@@ -70,7 +81,7 @@ static PetscErrorCode taylor_tests(void)
     PetscReal              order[2];
     char                   what[96];
 
-    PetscCall(make_problem((NMGridType)grid, quad, 60, &prob));
+    PetscCall(make_problem_order((NMGridType)grid, quad, fe_order, 60, &prob));
     PetscCall(DMCreateGlobalVector(prob->da, &X));
     PetscCall(VecDuplicate(X, &D));
     PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
@@ -86,9 +97,9 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(VecSetRandom(D, rnd));
     PetscCall(VecShift(D, -0.5));
     PetscCall(taylor_orders(prob, X, D, 1e-3, order));
-    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s: gradient Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s, fe_order %d: gradient Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad], (int)fe_order));
     nm_check_range(what, order[0], 1.9, 2.1);
-    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s: Hessian Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s, fe_order %d: Hessian Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad], (int)fe_order));
     nm_check_range(what, order[1], 2.9, 3.1);
     PetscCall(VecDestroy(&X));
     PetscCall(VecDestroy(&D));
@@ -162,10 +173,64 @@ static PetscErrorCode closed_form_tests(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* a polynomial of degree `degree` in the grid coordinate, for each field */
+static PetscReal poly(PetscInt degree, PetscReal x, PetscInt field)
+{
+  PetscReal p = 0.0;
+  for (PetscInt d = degree; d >= 0; d--) p = p * x + (field ? 0.3 : -0.2) * (PetscReal)(d + 1);
+  return p;
+}
+
+/* Grid sequencing's interpolation reproduces at every fine node a field that is a
+   polynomial of degree k in the coordinate on the coarse grid (order k elements hold it
+   exactly), on both grids and for k = 1..4. */
+static PetscErrorCode interpolation_tests(void)
+{
+  PetscFunctionBeginUser;
+  for (int cs = 0; cs < 8; cs++) {
+    const int      grid = cs % 2;
+    const PetscInt k    = 1 + cs / 2;
+    NMProblem      fine, coarse;
+    Vec            Xc, Xf;
+    NMNode        *x;
+    PetscInt       xs, xm;
+    PetscReal      err = 0.0, all;
+    char           what[96];
+
+    PetscCall(make_problem_order((NMGridType)grid, NM_QUADRATURE_GAUSS, k, 48, &fine));
+    PetscCall(NMProblemGetCoarse(fine, &coarse));
+    PetscCall(DMCreateGlobalVector(coarse->da, &Xc));
+    PetscCall(DMCreateGlobalVector(fine->da, &Xf));
+    PetscCall(DMDAGetCorners(coarse->da, &xs, NULL, NULL, &xm, NULL, NULL));
+    PetscCall(DMDAVecGetArray(coarse->da, Xc, &x));
+    for (PetscInt i = xs; i < xs + xm; i++) {
+      x[i].phi = poly(k, coarse->x[i], 0);
+      x[i].psi = poly(k, coarse->x[i], 1);
+    }
+    PetscCall(DMDAVecRestoreArray(coarse->da, Xc, &x));
+    PetscCall(NMProblemInterpolate(coarse, Xc, Xf));
+    PetscCall(DMDAGetCorners(fine->da, &xs, NULL, NULL, &xm, NULL, NULL));
+    PetscCall(DMDAVecGetArray(fine->da, Xf, &x));
+    for (PetscInt i = xs; i < xs + xm; i++) {
+      err = PetscMax(err, PetscAbsReal(x[i].phi - poly(k, fine->x[i], 0)));
+      err = PetscMax(err, PetscAbsReal(x[i].psi - poly(k, fine->x[i], 1)));
+    }
+    PetscCall(DMDAVecRestoreArray(fine->da, Xf, &x));
+    PetscCall(MPIU_Allreduce(&err, &all, 1, MPIU_REAL, MPIU_MAX, PETSC_COMM_WORLD));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, fe_order %d: interpolation error of a degree-%d field", NMGridTypes[grid], (int)k, (int)k));
+    nm_check_range(what, all, 0.0, 1e-12);
+    PetscCall(VecDestroy(&Xc));
+    PetscCall(VecDestroy(&Xf));
+    PetscCall(NMProblemDestroy(&fine));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(taylor_tests());
+  PetscCall(interpolation_tests());
   PetscCall(closed_form_tests());
   PetscCall(SlepcFinalize());
   return nm_test_finish();

@@ -67,13 +67,14 @@ PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
 typedef struct _n_NMProblem *NMProblem;
 
 /* The discretizations behind NMProblem (NMProblemRegister): today one, the Monge
-   gauge with P1 elements (src/problem/monge_p1.c). */
+   gauge with Lagrange elements of order -fe_order (src/problem/monge.c). */
 typedef const char *NMProblemType;
-#define NMPROBLEMMONGEP1 "monge_p1"
+#define NMPROBLEMMONGE "monge"
 
-/* The quadrature of the cell integrals (-quadrature): the one-point midpoint rule, or
-   two-point Gauss-Legendre (the default; exact for cubics, so for every product of
-   the P1 element's polynomials). docs/model.md. */
+/* The quadrature of the element integrals (-quadrature): the one-point midpoint rule
+   (P1 only), or (k + 1)-point Gauss-Legendre for elements of order k (the default;
+   exact for polynomials of degree 2k + 1, so for every product of the element's
+   polynomials). docs/model.md. */
 typedef enum { NM_QUADRATURE_MIDPOINT, NM_QUADRATURE_GAUSS } NMQuadratureType;
 PETSC_EXTERN const char *const NMQuadratureTypes[];
 
@@ -98,6 +99,10 @@ PETSC_EXTERN PetscErrorCode NMProblemEnergy(NMProblem, Vec, PetscReal *, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemHessian(NMProblem, Vec, Mat);
 PETSC_EXTERN PetscErrorCode NMProblemProject(NMProblem, Vec);
 PETSC_EXTERN NMMetric       NMProblemCellMetric(NMProblem, PetscInt, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMProblemSetFEOrder(NMProblem, PetscInt);
+PETSC_EXTERN PetscErrorCode NMProblemGetFEOrder(NMProblem, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMProblemGetConvergenceOrder(NMProblem, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMProblemLumpedMass(NMProblem, Vec);
 PETSC_EXTERN PetscErrorCode NMProblemSetTaoCallbacks(NMProblem, Tao);
 PETSC_EXTERN PetscErrorCode NMProblemTaoSpaceSetUp(NMProblem, PetscBool);
 PETSC_EXTERN PetscErrorCode NMProblemToTao(NMProblem, Vec, Vec);

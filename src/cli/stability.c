@@ -24,13 +24,7 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
   nm_json_string(&js, "state", state);
   nm_json_bool(&js, "converged", spec->converged && state_converged);
   nm_json_bool(&js, "state_converged", state_converged);
-  nm_json_int(&js, "n", (long)params->n);
-  nm_json_string(&js, "grid", NMGridTypes[params->grid]);
-  {
-    NMQuadratureType quadrature;
-    PetscCall(NMProblemGetQuadrature(prob, &quadrature));
-    nm_json_string(&js, "quadrature", NMQuadratureTypes[quadrature]);
-  }
+  PetscCall(NMDiscretizationJson(prob, &js));
   nm_json_real(&js, "core_radius", params->core_radius);
   PetscCall(NMSpectrumJson(spec, &js));
   PetscCall(NMParamsJson(params, &js));

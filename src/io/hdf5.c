@@ -146,12 +146,15 @@ static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const
 {
   const NMParams  *p;
   NMQuadratureType quadrature;
+  PetscInt         fe_order;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetQuadrature(prob, &quadrature));
+  PetscCall(NMProblemGetFEOrder(prob, &fe_order));
   PetscCall(NMParamsWriteHDF5(viewer, p));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "quadrature", PETSC_STRING, NMQuadratureTypes[quadrature]));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "fe_order", PETSC_INT, &fe_order));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "tao_type", PETSC_STRING, tao_type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

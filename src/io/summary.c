@@ -4,6 +4,24 @@
 
 const char *const NMSummaryFormats[] = {"human", "json", "NMSummaryFormat", "NM_SUMMARY_", NULL};
 
+/* NMDiscretizationJson - the keys of the discretization: grid, n, quadrature, fe_order. */
+PetscErrorCode NMDiscretizationJson(NMProblem prob, NMJson *js)
+{
+  const NMParams  *p;
+  NMQuadratureType quadrature;
+  PetscInt         fe_order;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMProblemGetQuadrature(prob, &quadrature));
+  PetscCall(NMProblemGetFEOrder(prob, &fe_order));
+  nm_json_int(js, "n", (long)p->n);
+  nm_json_string(js, "grid", NMGridTypes[p->grid]);
+  nm_json_string(js, "quadrature", NMQuadratureTypes[quadrature]);
+  nm_json_int(js, "fe_order", (long)fe_order);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMSolveResultAnswer - the lowest converged minimum, or when no start converged the
   lowest failed one (whose converged flag is false); NULL when there was no start.
@@ -79,13 +97,7 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_real(&js, "max_abs_phi", best ? best->max_abs_phi : NAN);
   nm_json_bool(&js, "gauge_limited", best && best->gauge_limited);
   nm_json_string(&js, "state", best ? best->state : "none");
-  nm_json_int(&js, "n", (long)p->n);
-  nm_json_string(&js, "grid", NMGridTypes[p->grid]);
-  {
-    NMQuadratureType quadrature;
-    PetscCall(NMProblemGetQuadrature(prob, &quadrature));
-    nm_json_string(&js, "quadrature", NMQuadratureTypes[quadrature]);
-  }
+  PetscCall(NMDiscretizationJson(prob, &js));
   nm_json_real(&js, "core_radius", p->core_radius);
   nm_json_string(&js, "tao_type", res->tao_type);
   nm_json_int(&js, "iterations", best ? (long)best->iterations : 0);

@@ -1,107 +1,128 @@
-/* The discrete energy of the P1 scheme, its gradient and its Hessian, all from the
-   pointwise density nm_density(). On cell i (nodes i, i+1) the density is evaluated at
-   each point of the type's quadrature rule (one: the midpoint; two: Gauss-Legendre),
-   with the interpolated nodal values there and their difference quotients, and summed
-   with the rule's weights; the core cap is added at node 0. */
+/* The discrete energy of the Monge-gauge Lagrange elements, its gradient and its
+   Hessian, all from the pointwise density nm_density(). On element e (nodes k e .. k e
+   + k) the density is evaluated at each point of the element's quadrature rule (the
+   midpoint for k = 1, or k + 1 Gauss-Legendre points), with the fields of the element's
+   polynomial there and their derivatives in the grid coordinate, and summed with the
+   rule's weights; the core cap is added at node 0. For k = 1 this is the P1 scheme,
+   to the last bit. */
 #include "nemamorph/private/problemimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
-/* Number of element unknowns: (phi_i, psi_i, phi_{i+1}, psi_{i+1}). */
-#define NM_ELEM 4
+/* The most element unknowns: (phi_j, psi_j) for the k + 1 nodes j. */
+#define NM_ELEM_MAX (2 * NM_ELEM_NODES_MAX)
 
 typedef struct {
-  PetscReal width;               /* cell width in the grid coordinate */
-  PetscInt  npoints;             /* quadrature points */
-  PetscReal xi[NM_QUAD_MAX];     /* their place in the cell, in [0, 1] */
-  PetscReal weight[NM_QUAD_MAX]; /* 2 pi width w_q */
-  NMMetric  metric[NM_QUAD_MAX]; /* radius and dr/dx there */
+  const NMElement *elem;
+  PetscInt         nodes;                /* k + 1 */
+  PetscReal        width;                /* element width in the grid coordinate */
+  PetscReal        weight[NM_QUAD_MAX];  /* 2 pi width w_q */
+  NMMetric         metric[NM_QUAD_MAX];  /* radius and dr/dx at the rule's points */
 } NMCell;
 
-static NMCell cell_geometry(NMProblem prob, PetscInt i)
+static NMCell element_geometry(NMProblem prob, PetscInt e)
 {
-  const NMQuadRule *rule = &((NMProblem_MongeP1 *)prob->data)->rule;
-  NMCell            cell;
+  const NMElement *elem = &((NMProblem_Monge *)prob->data)->elem;
+  const PetscInt   k    = elem->order;
+  NMCell           cell;
 
-  cell.width   = prob->x[i + 1] - prob->x[i];
-  cell.npoints = rule->npoints;
-  for (PetscInt q = 0; q < rule->npoints; q++) {
-    cell.xi[q]     = rule->xi[q];
-    cell.weight[q] = 2.0 * PETSC_PI * cell.width * rule->w[q];
-    cell.metric[q] = NMProblemPointMetric_MongeP1(prob, i, rule->xi[q]);
+  cell.elem  = elem;
+  cell.nodes = k + 1;
+  cell.width = prob->x[k * e + k] - prob->x[k * e];
+  for (PetscInt q = 0; q < elem->rule.npoints; q++) {
+    cell.weight[q] = 2.0 * PETSC_PI * cell.width * elem->rule.w[q];
+    cell.metric[q] = NMProblemElementMetric_Monge(prob, e, elem->rule.xi[q]);
   }
   return cell;
 }
 
-/* The linear map from the element unknowns to the density arguments at the point xi
-   of the cell: args = A elem, with rows (phi, dphi/dx, psi, dpsi/dx). */
-static void point_map(PetscReal xi, PetscReal width, PetscReal A[NM_NARG][NM_ELEM])
+/* The linear map from the element unknowns to the density arguments at the rule's point
+   with shape values L and derivatives dL (in xi): args = A elem, rows (phi, dphi/dx,
+   psi, dpsi/dx). */
+static void point_map(const PetscReal L[], const PetscReal dL[], PetscInt nodes, PetscReal width, PetscReal A[NM_NARG][NM_ELEM_MAX])
 {
   const PetscReal inv = 1.0 / width;
 
-  PetscMemzero(A, sizeof(PetscReal) * NM_NARG * NM_ELEM);
-  A[NM_ARG_PHI][0]  = 1.0 - xi;
-  A[NM_ARG_PHI][2]  = xi;
-  A[NM_ARG_DPHI][0] = -inv;
-  A[NM_ARG_DPHI][2] = inv;
-  A[NM_ARG_PSI][1]  = 1.0 - xi;
-  A[NM_ARG_PSI][3]  = xi;
-  A[NM_ARG_DPSI][1] = -inv;
-  A[NM_ARG_DPSI][3] = inv;
+  PetscMemzero(A, sizeof(PetscReal) * NM_NARG * NM_ELEM_MAX);
+  for (PetscInt j = 0; j < nodes; j++) {
+    A[NM_ARG_PHI][2 * j]      = L[j];
+    A[NM_ARG_DPHI][2 * j]     = dL[j] * inv;
+    A[NM_ARG_PSI][2 * j + 1]  = L[j];
+    A[NM_ARG_DPSI][2 * j + 1] = dL[j] * inv;
+  }
 }
 
 /*
-  NMCellArguments - the density's arguments at the point xi of a cell of the given
-  width from its two nodes: the interpolated fields and their difference quotients.
+  NMElementArguments - the density's arguments at a point of an element of the given
+  width from its k + 1 nodes: the fields of the element's polynomial (shape values L)
+  and their derivatives in the grid coordinate (dL/dxi / width).
 */
-void NMCellArguments(PetscReal xi, PetscReal width, const NMNode *left, const NMNode *right, PetscReal u[NM_NARG])
+void NMElementArguments(const NMElement *elem, const PetscReal L[NM_ELEM_NODES_MAX], const PetscReal dL[NM_ELEM_NODES_MAX], PetscReal width, const NMNode *node, PetscReal u[NM_NARG])
 {
-  u[NM_ARG_PHI]  = (1.0 - xi) * left->phi + xi * right->phi;
-  u[NM_ARG_DPHI] = (right->phi - left->phi) / width;
-  u[NM_ARG_PSI]  = (1.0 - xi) * left->psi + xi * right->psi;
-  u[NM_ARG_DPSI] = (right->psi - left->psi) / width;
+  PetscReal phi = 0.0, dphi = 0.0, psi = 0.0, dpsi = 0.0;
+
+  for (PetscInt j = 0; j <= elem->order; j++) {
+    phi += L[j] * node[j].phi;
+    dphi += dL[j] * node[j].phi;
+    psi += L[j] * node[j].psi;
+    dpsi += dL[j] * node[j].psi;
+  }
+  u[NM_ARG_PHI]  = phi;
+  u[NM_ARG_DPHI] = dphi / width;
+  u[NM_ARG_PSI]  = psi;
+  u[NM_ARG_DPSI] = dpsi / width;
 }
 
-/* Energy of one cell, sum_q 2 pi width w_q g(x_q); with order >= 1 its gradient and
-   with order >= 2 its Hessian in the element unknowns. */
-static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNode *left, const NMNode *right, int order, PetscReal elem_grad[NM_ELEM], PetscReal elem_hess[NM_ELEM * NM_ELEM])
+/* Energy of one element, sum_q 2 pi width w_q g(x_q); with order >= 1 its gradient and
+   with order >= 2 its Hessian in the element unknowns (node-major: phi_0, psi_0, ...).
+   *in_domain is false when the tangent angle reaches pi/2 at a point of the rule. */
+static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNode *node, int order, PetscReal elem_grad[NM_ELEM_MAX], PetscReal elem_hess[NM_ELEM_MAX * NM_ELEM_MAX], PetscBool *in_domain)
 {
-  PetscReal energy = 0.0;
+  const NMElement *elem   = cell->elem;
+  const PetscInt   nelem  = 2 * cell->nodes;
+  PetscReal        energy = 0.0;
 
+  if (in_domain) *in_domain = PETSC_TRUE;
   if (order >= 1)
-    for (int a = 0; a < NM_ELEM; a++) elem_grad[a] = 0.0;
+    for (int a = 0; a < nelem; a++) elem_grad[a] = 0.0;
   if (order >= 2)
-    for (int a = 0; a < NM_ELEM * NM_ELEM; a++) elem_hess[a] = 0.0;
-  for (PetscInt q = 0; q < cell->npoints; q++) {
+    for (int a = 0; a < nelem * nelem; a++) elem_hess[a] = 0.0;
+  for (PetscInt q = 0; q < elem->rule.npoints; q++) {
     const PetscReal weight = cell->weight[q];
-    PetscReal       A[NM_NARG][NM_ELEM], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
+    PetscReal       A[NM_NARG][NM_ELEM_MAX], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
 
-    NMCellArguments(cell->xi[q], cell->width, left, right, u);
+    NMElementArguments(elem, elem->shape[q], elem->dshape[q], cell->width, node, u);
+    if (in_domain && PetscAbsReal(u[NM_ARG_PHI]) >= PETSC_PI / 2) {
+      *in_domain = PETSC_FALSE;
+      return PETSC_INFINITY;
+    }
     energy += weight * nm_density(mod, cell->metric[q], u, order, grad, hess, NULL);
     if (order < 1) continue;
-    point_map(cell->xi[q], cell->width, A);
-    for (int a = 0; a < NM_ELEM; a++)
+    point_map(elem->shape[q], elem->dshape[q], cell->nodes, cell->width, A);
+    for (int a = 0; a < nelem; a++)
       for (int k = 0; k < NM_NARG; k++) elem_grad[a] += weight * A[k][a] * grad[k];
     if (order < 2) continue;
-    for (int a = 0; a < NM_ELEM; a++)
-      for (int b = 0; b < NM_ELEM; b++) {
+    for (int a = 0; a < nelem; a++)
+      for (int b = 0; b < nelem; b++) {
         PetscReal s = 0.0;
         for (int k = 0; k < NM_NARG; k++)
           for (int l = 0; l < NM_NARG; l++) s += A[k][a] * hess[k * NM_NARG + l] * A[l][b];
-        elem_hess[a * NM_ELEM + b] += weight * s;
+        elem_hess[a * nelem + b] += weight * s;
       }
   }
   return energy;
 }
 
-/* Cells this rank evaluates: those whose left node it owns. */
-static PetscErrorCode local_cells(NMProblem prob, PetscInt *first, PetscInt *end)
+/* Elements this rank evaluates: those whose first node it owns (the DMDA's stencil
+   width k brings the element's other nodes as ghosts). */
+static PetscErrorCode local_elements(NMProblem prob, PetscInt *first, PetscInt *end)
 {
-  PetscInt xs, xm;
+  const PetscInt k = prob->fe_order;
+  PetscInt       xs, xm;
 
   PetscFunctionBeginUser;
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  *first = xs;
-  *end   = PetscMin(xs + xm, prob->params.n);
+  *first = (xs + k - 1) / k;
+  *end   = PetscMin((xs + xm + k - 1) / k, prob->params.n / k);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -113,15 +134,31 @@ static PetscBool owns_core_node(NMProblem prob)
   return (PetscBool)(xs == 0);
 }
 
-/* The energy and its gradient (NMProblemEnergy); PETSC_INFINITY outside the Monge gauge. */
-PetscErrorCode NMProblemEnergy_MongeP1(NMProblem prob, Vec X, PetscReal *energy, Vec G)
+/* The nodes of element e (k + 1 of them, from the local array x). */
+static const NMNode *element_nodes(const NMNode *x, PetscInt k, PetscInt e)
+{
+  return &x[k * e];
+}
+
+/* Whether the element's nodes are inside the Monge gauge (|phi| < pi/2). */
+static PetscBool nodes_in_gauge(const NMNode *node, PetscInt nodes)
+{
+  for (PetscInt j = 0; j < nodes; j++)
+    if (PetscAbsReal(node[j].phi) >= PETSC_PI / 2) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
+/* The energy and its gradient (NMProblemEnergy); PETSC_INFINITY outside the Monge gauge
+   (at a node or at a point of the rule). */
+PetscErrorCode NMProblemEnergy_Monge(NMProblem prob, Vec X, PetscReal *energy, Vec G)
 {
   const NMModuli *mod   = &prob->params.moduli;
   const int       order = G ? 1 : 0;
+  const PetscInt  k     = prob->fe_order;
   const NMNode   *x;
   NMNode         *g     = NULL;
   PetscInt        first = 0, end = 0;
-  PetscReal       local = 0.0, elem_grad[NM_ELEM] = {0};
+  PetscReal       local = 0.0, elem_grad[NM_ELEM_MAX] = {0};
   PetscBool       in_domain = PETSC_TRUE;
 
   PetscFunctionBeginUser;
@@ -132,20 +169,21 @@ PetscErrorCode NMProblemEnergy_MongeP1(NMProblem prob, Vec X, PetscReal *energy,
     PetscCall(VecSet(prob->local_g, 0.0));
     PetscCall(DMDAVecGetArray(prob->da, prob->local_g, &g));
   }
-  PetscCall(local_cells(prob, &first, &end));
-  for (PetscInt i = first; i < end && in_domain; i++) {
-    const NMCell cell = cell_geometry(prob, i);
-    if (PetscAbsReal(x[i].phi) >= PETSC_PI / 2 || PetscAbsReal(x[i + 1].phi) >= PETSC_PI / 2) {
+  PetscCall(local_elements(prob, &first, &end));
+  for (PetscInt e = first; e < end && in_domain; e++) {
+    const NMCell  cell = element_geometry(prob, e);
+    const NMNode *node = element_nodes(x, k, e);
+
+    if (!nodes_in_gauge(node, cell.nodes)) {
       in_domain = PETSC_FALSE;
       break;
     }
-    local += cell_energy(mod, &cell, &x[i], &x[i + 1], order, elem_grad, NULL);
-    if (G) {
-      g[i].phi += elem_grad[0];
-      g[i].psi += elem_grad[1];
-      g[i + 1].phi += elem_grad[2];
-      g[i + 1].psi += elem_grad[3];
-    }
+    local += cell_energy(mod, &cell, node, order, elem_grad, NULL, &in_domain);
+    if (G && in_domain)
+      for (PetscInt j = 0; j < cell.nodes; j++) {
+        g[k * e + j].phi += elem_grad[2 * j];
+        g[k * e + j].psi += elem_grad[2 * j + 1];
+      }
   }
   if (in_domain && owns_core_node(prob)) {
     PetscReal d1;
@@ -166,29 +204,30 @@ PetscErrorCode NMProblemEnergy_MongeP1(NMProblem prob, Vec X, PetscReal *energy,
 
 /*
   NMProblemHessian - assemble the exact Hessian of the discrete energy at X into H
-  (block tridiagonal, 2x2 blocks, from DMCreateMatrix).
+  (block banded, 2x2 blocks, an element coupling its k + 1 nodes; from DMCreateMatrix
+  with the DMDA's stencil width k).
 */
-PetscErrorCode NMProblemHessian_MongeP1(NMProblem prob, Vec X, Mat H)
+PetscErrorCode NMProblemHessian_Monge(NMProblem prob, Vec X, Mat H)
 {
   const NMModuli *mod = &prob->params.moduli;
+  const PetscInt  k   = prob->fe_order;
   const NMNode   *x;
   PetscInt        first = 0, end = 0;
-  PetscReal       elem_grad[NM_ELEM], elem_hess[NM_ELEM * NM_ELEM];
+  PetscReal       elem_grad[NM_ELEM_MAX], elem_hess[NM_ELEM_MAX * NM_ELEM_MAX];
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(NM_EVENT_HESSIAN, X, H, 0, 0));
   PetscCall(MatZeroEntries(H));
   PetscCall(DMGlobalToLocal(prob->da, X, INSERT_VALUES, prob->local_x));
   PetscCall(DMDAVecGetArrayRead(prob->da, prob->local_x, &x));
-  PetscCall(local_cells(prob, &first, &end));
-  for (PetscInt i = first; i < end; i++) {
-    const NMCell cell = cell_geometry(prob, i);
-    MatStencil   nodes[2];
+  PetscCall(local_elements(prob, &first, &end));
+  for (PetscInt e = first; e < end; e++) {
+    const NMCell cell = element_geometry(prob, e);
+    MatStencil   nodes[NM_ELEM_NODES_MAX];
 
-    cell_energy(mod, &cell, &x[i], &x[i + 1], 2, elem_grad, elem_hess);
-    nodes[0].i = i;
-    nodes[1].i = i + 1;
-    PetscCall(MatSetValuesBlockedStencil(H, 2, nodes, 2, nodes, elem_hess, ADD_VALUES));
+    cell_energy(mod, &cell, element_nodes(x, k, e), 2, elem_grad, elem_hess, NULL);
+    for (PetscInt j = 0; j < cell.nodes; j++) nodes[j].i = k * e + j;
+    PetscCall(MatSetValuesBlockedStencil(H, cell.nodes, nodes, cell.nodes, nodes, elem_hess, ADD_VALUES));
   }
   if (owns_core_node(prob)) {
     PetscReal  d2;

@@ -23,7 +23,7 @@ static PetscErrorCode NMProblemRegisterAll(void)
   PetscFunctionBeginUser;
   if (NMProblemRegistered) PetscFunctionReturn(PETSC_SUCCESS);
   NMProblemRegistered = PETSC_TRUE;
-  PetscCall(NMProblemRegister(NMPROBLEMMONGEP1, NMProblemCreate_MongeP1));
+  PetscCall(NMProblemRegister(NMPROBLEMMONGE, NMProblemCreate_Monge));
   PetscCall(PetscRegisterFinalize(NMProblemFinalizeTypes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -55,7 +55,7 @@ static PetscErrorCode reset_type(NMProblem prob)
 }
 
 /*
-  NMProblemSetType - choose the discretization of the problem (NMPROBLEMMONGEP1, the
+  NMProblemSetType - choose the discretization of the problem (NMPROBLEMMONGE, the
   default, or a type added with NMProblemRegister()) and set up its grid and bounds.
 
   Collective.
@@ -107,8 +107,38 @@ PetscErrorCode NMProblemGetQuadrature(NMProblem prob, NMQuadratureType *quadratu
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* -quadrature (with -help: listed in "nemamorph discretization"). */
-static PetscErrorCode quadrature_from_options(MPI_Comm comm, NMQuadratureType *quadrature)
+/* NMProblemGetFEOrder - the element order k (elements of k cells). Not collective. */
+PetscErrorCode NMProblemGetFEOrder(NMProblem prob, PetscInt *order)
+{
+  PetscFunctionBeginUser;
+  *order = prob->fe_order;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemGetConvergenceOrder - the order p of the discrete energy's error, h^p, on a
+  smooth state: 2k for elements of order k (k = 1 with either rule). A state on a bound
+  over part of the membrane converges more slowly (docs/model.md). Not collective.
+*/
+PetscErrorCode NMProblemGetConvergenceOrder(NMProblem prob, PetscInt *order)
+{
+  PetscFunctionBeginUser;
+  *order = 2 * prob->fe_order;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* An element order the scene's n cells can be grouped by. */
+static PetscErrorCode check_fe_order(MPI_Comm comm, PetscInt n, PetscInt order)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(order >= 1 && order <= NM_ORDER_MAX, comm, PETSC_ERR_USER_INPUT, "Option -fe_order %" PetscInt_FMT ": the element order must be 1, 2, 3 or %d", order, NM_ORDER_MAX);
+  PetscCheck(n % order == 0, comm, PETSC_ERR_USER_INPUT, "Option -n %" PetscInt_FMT " is not a multiple of -fe_order %" PetscInt_FMT ": the n cells are grouped into elements of %" PetscInt_FMT " cells", n, order, order);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -quadrature and -fe_order (with -help: listed in "nemamorph discretization"), checked
+   against the scene's n (the rule against the order when the element is made, element.c). */
+static PetscErrorCode discretization_from_options(MPI_Comm comm, const NMParams *params, NMQuadratureType *quadrature, PetscInt *fe_order)
 {
   const char *text;
 
@@ -116,7 +146,11 @@ static PetscErrorCode quadrature_from_options(MPI_Comm comm, NMQuadratureType *q
   PetscOptionsBegin(comm, NULL, "nemamorph discretization", "");
   PetscCall(NMOptionHelp("-quadrature", &text));
   PetscCall(PetscOptionsEnum("-quadrature", text, "", NMQuadratureTypes, (PetscEnum)*quadrature, (PetscEnum *)quadrature, NULL));
+  PetscCall(NMOptionHelp("-fe_order", &text));
+  PetscCall(NMOptionsInt("-fe_order", text, "", *fe_order, fe_order, NULL));
   PetscOptionsEnd();
+  PetscCall(check_fe_order(comm, params->n, *fe_order));
+  PetscCall(NMElementCheckRule(comm, *fe_order, *quadrature));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -128,8 +162,32 @@ PetscErrorCode NMProblemGetType(NMProblem prob, NMProblemType *type)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2; taken over), of the given type and quadrature. */
-static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProblemType type, NMQuadratureType quadrature, DM da, NMProblem *prob)
+/* The DMDA `da` (taken over) and what is made from it: the Hessian matrix and the local work vectors. */
+static PetscErrorCode attach_da(NMProblem p, DM da)
+{
+  PetscFunctionBeginUser;
+  p->da = da;
+  PetscCall(DMDASetFieldName(p->da, 0, "phi"));
+  PetscCall(DMDASetFieldName(p->da, 1, "psi"));
+  PetscCall(DMCreateMatrix(p->da, &p->hessian));
+  PetscCall(DMCreateLocalVector(p->da, &p->local_x));
+  PetscCall(VecDuplicate(p->local_x, &p->local_g));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode detach_da(NMProblem p)
+{
+  PetscFunctionBeginUser;
+  PetscCall(VecDestroy(&p->local_x));
+  PetscCall(VecDestroy(&p->local_g));
+  PetscCall(MatDestroy(&p->hessian));
+  PetscCall(DMDestroy(&p->da));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The problem of a validated scene on the DMDA `da` (n + 1 nodes, dof 2, stencil width
+   fe_order; taken over), of the given type, quadrature and element order. */
+static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProblemType type, NMQuadratureType quadrature, PetscInt fe_order, DM da, NMProblem *prob)
 {
   NMProblem p;
   PetscInt  nodes;
@@ -141,20 +199,46 @@ static PetscErrorCode create_on_da(MPI_Comm comm, const NMParams *params, NMProb
   p->comm       = comm;
   p->params     = *params;
   p->quadrature = quadrature;
-  p->da         = da;
-  PetscCall(DMDASetFieldName(p->da, 0, "phi"));
-  PetscCall(DMDASetFieldName(p->da, 1, "psi"));
-  PetscCall(DMCreateMatrix(p->da, &p->hessian));
-  PetscCall(DMCreateLocalVector(p->da, &p->local_x));
-  PetscCall(VecDuplicate(p->local_x, &p->local_g));
+  p->fe_order   = fe_order;
+  PetscCall(attach_da(p, da));
   PetscCall(NMProblemSetType(p, type));
   *prob = p;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
+  NMProblemSetFEOrder - the element order k = 1..4 (elements of k cells; n must be a
+  multiple of k), for this problem and the coarser grids it makes later. NMProblemCreate
+  reads it from -fe_order. The DMDA (stencil width k), the Hessian matrix, the grid and
+  the bounds are made again: vectors of the old DMDA do not fit the new one.
+
+  Collective.
+*/
+PetscErrorCode NMProblemSetFEOrder(NMProblem prob, PetscInt order)
+{
+  char type[sizeof(prob->type_name)];
+  DM   da;
+
+  PetscFunctionBeginUser;
+  PetscCall(check_fe_order(prob->comm, prob->params.n, order));
+  if (order == prob->fe_order) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCheck(!prob->tao_space.setup && !prob->coarse, prob->comm, PETSC_ERR_ORDER, "NMProblemSetFEOrder: set the element order before the problem is solved or coarsened");
+  PetscCall(DMDACreate1d(prob->comm, DM_BOUNDARY_NONE, prob->params.n + 1, 2, order, NULL, &da));
+  PetscCall(DMSetUp(da));
+  PetscCall(detach_da(prob));
+  prob->fe_order = order;
+  PetscCall(attach_da(prob, da));
+  PetscCall(PetscStrncpy(type, prob->type_name, sizeof(type)));
+  PetscCall(reset_type(prob));
+  prob->type_name[0] = 0;
+  PetscCall(NMProblemSetType(prob, type));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMProblemCreate - build the discretized problem of a validated scene, with the
-  quadrature of -quadrature (default gauss; NMProblemSetQuadrature changes it).
+  quadrature of -quadrature (default gauss; NMProblemSetQuadrature changes it) and the
+  element order of -fe_order (default 1; n must be a multiple of it).
 
   Collective.
 
@@ -169,25 +253,25 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
 {
   DM               da;
   NMQuadratureType quadrature = NM_QUADRATURE_GAUSS;
+  PetscInt         fe_order   = 1;
 
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
   PetscCall(NMParamsValidate(comm, params));
   PetscCall(NMParamsCheckMemory(comm, params));
-  PetscCall(quadrature_from_options(comm, &quadrature));
-  PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, 1, NULL, &da));
+  PetscCall(discretization_from_options(comm, params, &quadrature, &fe_order));
+  PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, fe_order, NULL, &da));
   PetscCall(DMSetFromOptions(da));
   PetscCall(DMSetUp(da));
-  PetscCall(create_on_da(comm, params, NMPROBLEMMONGEP1, quadrature, da, prob));
+  PetscCall(create_on_da(comm, params, NMPROBLEMMONGE, quadrature, fe_order, da, prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
-  NMProblemGetCoarse - the same scene on a grid of n/2 cells (DMCoarsen of the DMDA),
-  with the interpolation from it to this grid (DMCreateInterpolation), created on
-  first use and kept with the problem. Both grids are uniform in their coordinate
-  (t = ln r or r), so the DMDA's interpolation, linear in the node index, is linear in
-  the coordinate: exact for the P1 fields.
+  NMProblemGetCoarse - the same scene on a grid of n/2 cells (DMCoarsen of the DMDA)
+  with the same element order, and the interpolation from it to this grid (the type's:
+  the coarse element's polynomial at every fine node, exact for the coarse fields),
+  created on first use and kept with the problem.
 */
 PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
 {
@@ -196,12 +280,14 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
 
   PetscFunctionBeginUser;
   if (!prob->coarse) {
-    PetscCheck(prob->params.n % 2 == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT,
-               "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be even at every level and at least 8 (-grid_sequence k needs n divisible by 2^k, n / 2^k >= 4)", prob->params.n);
+    const PetscInt k = prob->fe_order;
+    PetscCheck(prob->params.n % (2 * k) == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT,
+               "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be a multiple of 2 fe_order = %" PetscInt_FMT " at every level and at least 8 (-grid_sequence l needs n divisible by 2^l fe_order, n / 2^l >= 4)", prob->params.n,
+               2 * k);
     params.n = prob->params.n / 2;
     PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
-    PetscCall(create_on_da(prob->comm, &params, prob->type_name, prob->quadrature, cda, &prob->coarse));
-    PetscCall(DMCreateInterpolation(cda, prob->da, &prob->coarse->interpolation, NULL));
+    PetscCall(create_on_da(prob->comm, &params, prob->type_name, prob->quadrature, k, cda, &prob->coarse));
+    PetscCall((*prob->ops.interpolation)(prob->coarse, prob, &prob->coarse->interpolation));
   }
   *coarse = prob->coarse;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -311,6 +397,20 @@ PetscErrorCode NMProblemGetHessianAssemblies(NMProblem prob, PetscInt *count)
 }
 
 /*
+  NMProblemLumpedMass - the diagonal norm of the stability eigenproblem at every node
+  (the lumped mass of 2 pi dt for both fields, docs/stability.md), into m (a vector of
+  the DMDA).
+
+  Collective.
+*/
+PetscErrorCode NMProblemLumpedMass(NMProblem prob, Vec m)
+{
+  PetscFunctionBeginUser;
+  PetscCall((*prob->ops.lumped_mass)(prob, m));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMProblemInterpolate - interpolate a state Xc of a coarse problem (from
   NMProblemGetCoarse()) to the grid of the finer problem it came from, into Xf.
 
@@ -342,9 +442,6 @@ PetscErrorCode NMProblemDestroy(NMProblem *prob)
   PetscFunctionBeginUser;
   if (!*prob) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(reset_type(*prob));
-  PetscCall(VecDestroy(&(*prob)->local_x));
-  PetscCall(VecDestroy(&(*prob)->local_g));
-  PetscCall(MatDestroy(&(*prob)->hessian));
   PetscCall(ISDestroy(&(*prob)->tao_space.is));
   PetscCall(VecDestroy(&(*prob)->tao_space.x));
   PetscCall(VecDestroy(&(*prob)->tao_space.lower));
@@ -354,7 +451,7 @@ PetscErrorCode NMProblemDestroy(NMProblem *prob)
   PetscCall(MatDestroy(&(*prob)->tao_space.hessian));
   PetscCall(MatDestroy(&(*prob)->interpolation));
   PetscCall(NMProblemDestroy(&(*prob)->coarse));
-  PetscCall(DMDestroy(&(*prob)->da));
+  PetscCall(detach_da(*prob));
   PetscCall(PetscFree(*prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

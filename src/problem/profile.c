@@ -23,14 +23,43 @@ static PetscErrorCode gather_fields(NMProblem prob, Vec X, NMProfile *prof)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The profile of X (NMProfileCompute): the cell fields at the midpoints (with either
-   quadrature: they are the density's terms at one point of each cell, what a plot
-   shows), and the height by the problem's quadrature rule, as the energy. */
-PetscErrorCode NMProfileCompute_MongeP1(NMProblem prob, Vec X, NMProfile *prof)
+/* The derived fields of cell i (nodes i, i + 1; j = i - k e of element e): the density's
+   terms at the cell's midpoint and the height difference zeta(x_i+1) - zeta(x_i) =
+   integral of tan(phi) dr over the cell by the element's rule mapped onto the cell,
+   with the element's polynomial. For k = 1 the cell is the element. */
+static PetscReal cell_fields(NMProblem prob, const NMNode *node, PetscInt e, PetscInt j, NMDensityTerms *terms, PetscReal *r_mid)
 {
-  const PetscInt    n    = prob->params.n;
-  const NMModuli   *mod  = &prob->params.moduli;
-  const NMQuadRule *rule = &((NMProblem_MongeP1 *)prob->data)->rule;
+  const NMElement *elem  = &((NMProblem_Monge *)prob->data)->elem;
+  const NMModuli  *mod   = &prob->params.moduli;
+  const PetscInt   k     = elem->order;
+  const PetscReal  width = prob->x[k * e + k] - prob->x[k * e];
+  const PetscReal  a = elem->node[j], b = elem->node[j + 1];
+  PetscReal        L[NM_ELEM_NODES_MAX], dL[NM_ELEM_NODES_MAX], u[NM_NARG], dzeta = 0.0;
+  NMMetric         met;
+
+  NMElementShape(elem, 0.5 * a + 0.5 * b, L, dL);
+  NMElementArguments(elem, L, dL, width, node, u);
+  met = NMProblemElementMetric_Monge(prob, e, 0.5 * a + 0.5 * b);
+  (void)nm_density(mod, met, u, 0, NULL, NULL, terms);
+  *r_mid = met.r;
+  for (PetscInt q = 0; q < elem->rule.npoints; q++) {
+    const PetscReal xi = a + elem->rule.xi[q] * (b - a);
+    NMElementShape(elem, xi, L, dL);
+    NMElementArguments(elem, L, dL, width, node, u);
+    met = NMProblemElementMetric_Monge(prob, e, xi);
+    dzeta += elem->rule.w[q] * (b - a) * width * met.drdx * PetscTanReal(u[NM_ARG_PHI]);
+  }
+  return dzeta;
+}
+
+/* The profile of X (NMProfileCompute): the cell fields at the cell midpoints (with every
+   rule and order: they are the density's terms at one point of each cell, what a plot
+   shows), and the height by the problem's quadrature rule, as the energy. */
+PetscErrorCode NMProfileCompute_Monge(NMProblem prob, Vec X, NMProfile *prof)
+{
+  const PetscInt  n   = prob->params.n;
+  const PetscInt  k   = prob->fe_order;
+  const NMModuli *mod = &prob->params.moduli;
 
   PetscFunctionBeginUser;
   prof->n = n;
@@ -41,21 +70,12 @@ PetscErrorCode NMProfileCompute_MongeP1(NMProblem prob, Vec X, NMProfile *prof)
   prof->zeta[n]     = 0.0;
   prof->max_abs_phi = PetscAbsReal(prof->phi[n]);
   for (PetscInt i = n - 1; i >= 0; i--) {
-    const NMNode   left = {prof->phi[i], prof->psi[i]}, right = {prof->phi[i + 1], prof->psi[i + 1]};
-    PetscReal      width, dzeta                               = 0.0;
-    const NMMetric met = NMProblemCellMetric(prob, i, &width);
-    PetscReal      u[NM_NARG];
+    const PetscInt e = i / k;
+    NMNode         node[NM_ELEM_NODES_MAX];
 
-    NMCellArguments(0.5, width, &left, &right, u);
-    (void)nm_density(mod, met, u, 0, NULL, NULL, &prof->terms[i]);
-    prof->r_mid[i] = met.r;
+    for (PetscInt j = 0; j <= k; j++) node[j] = (NMNode){prof->phi[k * e + j], prof->psi[k * e + j]};
     /* zeta(r) = -integral_r^1 tan(phi) dr, by the rule in the grid coordinate */
-    for (PetscInt q = 0; q < rule->npoints; q++) {
-      const NMMetric mq = NMProblemPointMetric_MongeP1(prob, i, rule->xi[q]);
-      NMCellArguments(rule->xi[q], width, &left, &right, u);
-      dzeta += rule->w[q] * width * mq.drdx * PetscTanReal(u[NM_ARG_PHI]);
-    }
-    prof->zeta[i]     = prof->zeta[i + 1] - dzeta;
+    prof->zeta[i]     = prof->zeta[i + 1] - cell_fields(prob, node, e, i - k * e, &prof->terms[i], &prof->r_mid[i]);
     prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(prof->phi[i]));
   }
   prof->phi_core    = prof->phi[0];

@@ -81,13 +81,15 @@ PetscErrorCode NMSolverCheckGridSequence(NMSolver solver, NMProblem prob)
   const PetscInt  levels = solver->opt.levels;
   const NMParams *params;
   MPI_Comm        comm;
+  PetscInt        k;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetComm(prob, &comm));
   PetscCall(NMProblemGetParams(prob, &params));
+  PetscCall(NMProblemGetFEOrder(prob, &k));
   PetscCheck(levels >= 0, comm, PETSC_ERR_USER_INPUT, "Option -grid_sequence: the number of coarser levels must be >= 0 (got %" PetscInt_FMT ")", levels);
-  PetscCheck(levels < 30 && params->n % ((PetscInt)1 << levels) == 0 && params->n >> levels >= 4, comm, PETSC_ERR_USER_INPUT,
-             "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " with at least 4 cells on the coarsest grid", levels, params->n, levels);
+  PetscCheck(levels < 30 && params->n % (k << levels) == 0 && params->n >> levels >= 4, comm, PETSC_ERR_USER_INPUT,
+             "Option -grid_sequence %" PetscInt_FMT ": n = %" PetscInt_FMT " must be divisible by 2^%" PetscInt_FMT " fe_order = %" PetscInt_FMT " (whole elements) with at least 4 cells on the coarsest grid", levels, params->n, levels, k << levels);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

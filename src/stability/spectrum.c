@@ -97,40 +97,6 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Lumped mass of the measure 2 pi dr/r = 2 pi dt: half of each cell next to a node, for
-   both fields. The defect's energy is scale invariant (per unit t it is O(1) from the
-   core to the edge), so this is the measure in which the Hessian is a well-conditioned
-   Sturm-Liouville operator for any core radius; the area measure r dr would span
-   2 log10(1/Delta) decades (docs/stability.md). It is the norm of the eigenproblem,
-   not part of the energy, and does not depend on -quadrature: on the log grid
-   (dr/dx = r) it is the exact integral of each hat function, on the uniform grid the
-   midpoint value of int N_i dr/r (docs/model.md). */
-static PetscErrorCode mass_vector(NMProblem prob, Vec m)
-{
-  NMNode         *w;
-  PetscInt        xs, xm;
-  const NMParams *params;
-  DM              da;
-
-  PetscFunctionBeginUser;
-  PetscCall(NMProblemGetParams(prob, &params));
-  PetscCall(NMProblemGetDM(prob, &da));
-  PetscCall(DMDAGetCorners(da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(da, m, &w));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    PetscReal weight = 0.0;
-    for (PetscInt c = i - 1; c <= i; c++) {
-      if (c < 0 || c >= params->n) continue;
-      PetscReal      width;
-      const NMMetric met = NMProblemCellMetric(prob, c, &width);
-      weight += 0.5 * width * met.drdx / met.r;
-    }
-    w[i].phi = w[i].psi = 2.0 * PETSC_PI * weight;
-  }
-  PetscCall(DMDAVecRestoreArray(da, m, &w));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The restricted pencil (A, B) on the unknowns `is`: B diagonal with A's pattern. */
 static PetscErrorCode restricted_pencil(Mat H, Vec m, IS is, Mat *A, Mat *B)
 {
@@ -501,7 +467,7 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   PetscCall(NMProblemHessian(prob, X, hessian));
   PetscCall(PetscTime(&t1));
   PetscCall(DMCreateGlobalVector(da, &m));
-  PetscCall(mass_vector(prob, m));
+  PetscCall(NMProblemLumpedMass(prob, m));
   {
     Vec       G;
     PetscReal F;

@@ -22,7 +22,8 @@ static const NMOptionInfo options[] = {
     {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "Write the answer's surface as XDMF (+ .surface.h5) for ParaView"},
     {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
     /* discretization (src/problem/problem.c) */
-    {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the cell integrals: gauss (two-point Gauss-Legendre) or midpoint (one point)"},
+    {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the element integrals: gauss (k + 1 Gauss-Legendre points for -fe_order k) or midpoint (one point; -fe_order 1 only)"},
+    {"-fe_order", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Element order k = 1..4: Lagrange elements of k cells (k + 1 nodes at Gauss-Lobatto points); -n must be a multiple of k"},
     /* multi-start (src/solve) */
     {"-starts", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Start profiles of phi, comma separated: flat,cone,dome,pointy,inverted"},
     {"-start_phases", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Uniform phases of the starts, comma separated (default 0,0.8,1.5)"},

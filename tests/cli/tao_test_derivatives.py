@@ -1,5 +1,6 @@
 """cli_tao_test_derivatives: PETSc's own finite-difference checks of the hand-coded
-gradient and Hessian (-tao_test_gradient, -tao_test_hessian) pass.
+gradient and Hessian (-tao_test_gradient, -tao_test_hessian) pass, for every boundary
+condition, both grids and every element order (-fe_order 1..4).
 
 Usage: tao_test_derivatives.py NM_EXE
 
@@ -32,6 +33,15 @@ SCENES = [
     ("clamped slope, fixed edge phase", ["-bc_slope", "clamped", "-slope", "0.5", "-bc_phase", "fixed", "-phase_edge", "0.7"]),
     ("uniform grid", ["-grid", "uniform"]),
     ("prescribed phase, clamped negative slope", ["-phase_mode", "prescribed", "-phase", "0.6", "-bc_slope", "clamped", "-slope", "-0.3"]),
+    # Elements of order k >= 2: the bounds hold the nodal phi, not phi between the nodes. In
+    # two of these scenes the first Newton trial step from the cone of amplitude 1 reaches
+    # |phi| = pi/2 at a Gauss point, where the energy is +infinity (the line search backs off)
+    # and there is no derivative to check (PETSc then reports 1 or nan): those start from a
+    # flatter cone, the largest amplitude (of 0.8, 0.6) whose trial points all stay inside.
+    ("fe_order 2", ["-fe_order", "2"]),
+    ("fe_order 3, clamped slope, fixed edge phase", ["-fe_order", "3", "-n", "42", "-bc_slope", "clamped", "-slope", "0.5", "-bc_phase", "fixed", "-phase_edge", "0.7", "-start_amplitude", "0.6"]),
+    ("fe_order 4, uniform grid", ["-fe_order", "4", "-grid", "uniform", "-start_amplitude", "0.8"]),
+    ("fe_order 4, prescribed phase", ["-fe_order", "4", "-phase_mode", "prescribed", "-phase", "0.6"]),
 ]
 # the relative difference, "= <number>" up to the next comma or blank; an unparsable
 # number (nan, inf, garbage) counts as a failure

@@ -7,3 +7,6 @@ set_tests_properties(offset_boundary PROPERTIES LABELS "validation" TIMEOUT 120 
 
 add_test(NAME core_mode COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/core_mode.py ${NM_EXE})
 set_tests_properties(core_mode PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+add_test(NAME fe_order COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fe_order.py ${NM_EXE})
+set_tests_properties(fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -10,6 +10,7 @@
 #include "nemamorph/private/output.h"
 
 PETSC_EXTERN PetscErrorCode NMParamsJson(const NMParams *, NMJson *);
+PETSC_EXTERN PetscErrorCode NMDiscretizationJson(NMProblem, NMJson *);
 
 PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
 

@@ -14,27 +14,49 @@ typedef struct {
   PetscErrorCode (*profile)(NMProblem, Vec, NMProfile *);
   PetscErrorCode (*flat_state)(NMProblem, PetscReal, Vec);
   PetscErrorCode (*set_quadrature)(NMProblem, NMQuadratureType); /* the rule of the cell integrals; NULL: the type has one */
+  PetscErrorCode (*lumped_mass)(NMProblem, Vec);                 /* the diagonal norm of the stability eigenproblem */
+  PetscErrorCode (*interpolation)(NMProblem, NMProblem, Mat *);  /* from a coarse problem (first) to its finer one (second) */
   PetscErrorCode (*destroy)(NMProblem);                          /* the type's data; may be NULL */
 } NMProblemOps;
 
-/* A quadrature rule on the reference cell [0, 1]: points xi_q and weights w_q
-   (summing to 1); a cell integral of width h is h sum_q w_q f(x_i + xi_q h). */
-#define NM_QUAD_MAX 2
+/* The highest element order (-fe_order) and the most nodes of an element. */
+#define NM_ORDER_MAX 4
+#define NM_ELEM_NODES_MAX (NM_ORDER_MAX + 1)
+
+/* A quadrature rule on the reference element [0, 1]: points xi_q and weights w_q
+   (summing to 1); an element integral of width h is h sum_q w_q f(x_e + xi_q h). */
+#define NM_QUAD_MAX (NM_ORDER_MAX + 1)
 typedef struct {
   PetscInt  npoints;
   PetscReal xi[NM_QUAD_MAX], w[NM_QUAD_MAX];
 } NMQuadRule;
 
-/* The data of the type monge_p1: its quadrature rule. */
+/* The Lagrange element of order k on [0, 1] (src/problem/element.c): its k + 1 nodes at
+   the Gauss-Lobatto-Legendre points (the ends and k - 1 interior points), their GLL
+   weights (the lumped mass), the quadrature rule of the element integrals, and the
+   shape functions L_j and their derivatives dL_j/dxi at the rule's points. */
 typedef struct {
+  PetscInt   order;
+  PetscReal  node[NM_ELEM_NODES_MAX], node_weight[NM_ELEM_NODES_MAX];
   NMQuadRule rule;
-} NMProblem_MongeP1;
+  PetscReal  shape[NM_QUAD_MAX][NM_ELEM_NODES_MAX], dshape[NM_QUAD_MAX][NM_ELEM_NODES_MAX];
+} NMElement;
+
+PETSC_INTERN PetscErrorCode NMElementCheckRule(MPI_Comm, PetscInt, NMQuadratureType);
+PETSC_INTERN PetscErrorCode NMElementSetUp(MPI_Comm, PetscInt, NMQuadratureType, NMElement *);
+PETSC_INTERN void           NMElementShape(const NMElement *, PetscReal, PetscReal[NM_ELEM_NODES_MAX], PetscReal[NM_ELEM_NODES_MAX]);
+
+/* The data of the type monge: its element (order, nodes, quadrature). */
+typedef struct {
+  NMElement elem;
+} NMProblem_Monge;
 
 struct _n_NMProblem {
   NMProblemOps     ops;
   char             type_name[64];
   void            *data;       /* the type's own */
   NMQuadratureType quadrature; /* the rule the type was asked for (NMProblemSetQuadrature) */
+  PetscInt         fe_order;   /* the element order k: elements of k cells, k + 1 nodes (-fe_order) */
   MPI_Comm         comm;
   NMParams         params;
   DM               da;
@@ -59,12 +81,12 @@ struct _n_NMProblem {
   Mat                  interpolation;
 };
 
-/* The Monge-gauge P1 type (src/problem/monge_p1.c, energy.c, profile.c). */
-PETSC_INTERN PetscErrorCode NMProblemCreate_MongeP1(NMProblem);
-PETSC_INTERN PetscErrorCode NMProblemEnergy_MongeP1(NMProblem, Vec, PetscReal *, Vec);
-PETSC_INTERN PetscErrorCode NMProblemHessian_MongeP1(NMProblem, Vec, Mat);
-PETSC_INTERN PetscErrorCode NMProfileCompute_MongeP1(NMProblem, Vec, NMProfile *);
-PETSC_INTERN NMMetric       NMProblemPointMetric_MongeP1(NMProblem, PetscInt, PetscReal);
-PETSC_INTERN void           NMCellArguments(PetscReal, PetscReal, const NMNode *, const NMNode *, PetscReal[NM_NARG]);
+/* The Monge-gauge type (src/problem/monge.c, energy.c, profile.c). */
+PETSC_INTERN PetscErrorCode NMProblemCreate_Monge(NMProblem);
+PETSC_INTERN PetscErrorCode NMProblemEnergy_Monge(NMProblem, Vec, PetscReal *, Vec);
+PETSC_INTERN PetscErrorCode NMProblemHessian_Monge(NMProblem, Vec, Mat);
+PETSC_INTERN PetscErrorCode NMProfileCompute_Monge(NMProblem, Vec, NMProfile *);
+PETSC_INTERN NMMetric       NMProblemElementMetric_Monge(NMProblem, PetscInt, PetscReal);
+PETSC_INTERN void NMElementArguments(const NMElement *, const PetscReal[NM_ELEM_NODES_MAX], const PetscReal[NM_ELEM_NODES_MAX], PetscReal, const NMNode *, PetscReal[NM_NARG]);
 
 #endif

@@ -1,0 +1,107 @@
+#!/usr/bin/python3
+"""Convergence of the element orders (-fe_order k): energy errors of Fig. 2c and Fig. 3c
+against their continuum values, and the flat aster's lowest director eigenvalue against
+its closed form, for k = 1..4 and a range of n; observed orders between successive n.
+
+Usage: scripts/fe_order_study.py NM_EXE [--sizes "24 48 96 192 384 768"] [--markdown]
+
+The continuum energies REF are the independent spectral solver's (scripts/spectral_reference.py,
+docs/validation.md "An independent spectral reference": 14 digits, spread <= 2e-14);
+the eigenvalue's closed form is derived in tests/validation/fe_order.py. One start per
+solve (the state the scene's answer is: the conical aster of Fig. 2c from a cone, the
+pointy aster of Fig. 3c from the flat start), the default solver. tests/validation/fe_order.py
+uses the functions below.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OPTS = os.path.join(ROOT, "options")
+REF = {"fig2c": 7.7809987103021, "fig3c": 9.5144406224565}
+START = {"fig2c": ["-starts", "cone", "-start_phases", "0"], "fig3c": ["-starts", "flat", "-start_phases", "0"]}
+K1, K3 = 0.5, 0.4  # Fig. 2c's moduli, for the eigenvalue
+DIRECTOR_EXACT = 2 * (K3 - K1) - 2 * (K1 - K3) ** 2 / K3
+
+
+def summary(exe, args, ranks=1, timeout=120):
+    """The JSON summary of a nemamorph command; (returncode, dict or None, stderr)."""
+    cmd = [exe] + args + ["-summary_format", "json"]
+    if ranks > 1:
+        cmd = [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)] + cmd
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, (json.loads(p.stdout) if p.returncode == 0 else None), p.stderr
+
+
+def solve_args(scene, k, n, extra=()):
+    return ["solve", "-options_file", os.path.join(OPTS, scene + ".opts"), "-fe_order", str(k), "-n", str(n)] + START[scene] + list(extra)
+
+
+def stability_args(k, n):
+    return ["stability", "-options_file", os.path.join(OPTS, "fig2c.opts"), "-fe_order", str(k), "-n", str(n)]
+
+
+def order(e_coarse, e_fine):
+    return math.log2(e_coarse / e_fine) if e_coarse > 0 and e_fine > 0 else float("nan")
+
+
+def table(title, rows, sizes, markdown):
+    print("\n" + title)
+    head = ["k"] + ["n = %d" % n for n in sizes]
+    if markdown:
+        print("| " + " | ".join(head) + " |")
+        print("|" + "---|" * len(head))
+    else:
+        print("  ".join("%-18s" % h for h in head))
+    for k, cells in rows:
+        line = [str(k)] + cells
+        print(("| " + " | ".join(line) + " |") if markdown else "  ".join("%-18s" % c for c in line))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("exe")
+    ap.add_argument("--sizes", default="12 24 48 96 192 384 768")
+    ap.add_argument("--markdown", action="store_true")
+    a = ap.parse_args()
+    sizes = [int(s) for s in a.sizes.split()]
+    for scene in ("fig2c", "fig3c"):
+        rows = []
+        for k in (1, 2, 3, 4):
+            cells, prev = [], None
+            for n in sizes:
+                if n % k or n < 4:
+                    cells.append("-")
+                    continue
+                rc, d, se = summary(a.exe, solve_args(scene, k, n))
+                if rc != 0 or not d["converged"]:
+                    cells.append("failed")
+                    prev = None
+                    continue
+                err = abs(d["energy"] - REF[scene]) / REF[scene]
+                cells.append("%.2e" % err + (" (%.2f)" % order(prev, err) if prev else ""))
+                prev = err
+            rows.append((k, cells))
+        table("%s: relative error of F against %.12f (observed order from the previous n)" % (scene, REF[scene]), rows, sizes, a.markdown)
+    rows = []
+    for k in (1, 2, 3, 4):
+        cells, prev = [], None
+        for n in sizes:
+            if n % k or n < 4:
+                cells.append("-")
+                continue
+            rc, d, se = summary(a.exe, stability_args(k, n))
+            err = abs(d["lambda_min_director"] - DIRECTOR_EXACT) if rc == 0 else float("nan")
+            cells.append("%.2e" % err + (" (%.2f)" % order(prev, err) if prev else ""))
+            prev = err
+        rows.append((k, cells))
+    table("flat aster (Fig. 2c moduli): error of the lowest director eigenvalue against %.6f" % DIRECTOR_EXACT, rows, sizes, a.markdown)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
