@@ -43,12 +43,8 @@ static void gauss_rule(PetscInt p, NMQuadRule *rule)
   PetscInt  half = p / 2;
 
   switch (p) {
-  case 2:
-    s[0] = 1.0 / PetscSqrtReal(3.0), w[0] = 1.0;
-    break;
-  case 3:
-    s[0] = PetscSqrtReal(0.6), w[0] = 5.0 / 9.0, s[1] = 0.0, w[1] = 8.0 / 9.0;
-    break;
+  case 2: s[0] = 1.0 / PetscSqrtReal(3.0), w[0] = 1.0; break;
+  case 3: s[0] = PetscSqrtReal(0.6), w[0] = 5.0 / 9.0, s[1] = 0.0, w[1] = 8.0 / 9.0; break;
   case 4:
     s[0] = PetscSqrtReal(3.0 / 7.0 + 2.0 / 7.0 * PetscSqrtReal(1.2)), w[0] = (18.0 - PetscSqrtReal(30.0)) / 36.0;
     s[1] = PetscSqrtReal(3.0 / 7.0 - 2.0 / 7.0 * PetscSqrtReal(1.2)), w[1] = (18.0 + PetscSqrtReal(30.0)) / 36.0;

@@ -13,10 +13,10 @@
 
 typedef struct {
   const NMElement *elem;
-  PetscInt         nodes;                /* k + 1 */
-  PetscReal        width;                /* element width in the grid coordinate */
-  PetscReal        weight[NM_QUAD_MAX];  /* 2 pi width w_q */
-  NMMetric         metric[NM_QUAD_MAX];  /* radius and dr/dx at the rule's points */
+  PetscInt         nodes;               /* k + 1 */
+  PetscReal        width;               /* element width in the grid coordinate */
+  PetscReal        weight[NM_QUAD_MAX]; /* 2 pi width w_q */
+  NMMetric         metric[NM_QUAD_MAX]; /* radius and dr/dx at the rule's points */
 } NMCell;
 
 static NMCell element_geometry(NMProblem prob, PetscInt e)

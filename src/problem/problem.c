@@ -282,8 +282,7 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
   if (!prob->coarse) {
     const PetscInt k = prob->fe_order;
     PetscCheck(prob->params.n % (2 * k) == 0 && prob->params.n >= 8, prob->comm, PETSC_ERR_USER_INPUT,
-               "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be a multiple of 2 fe_order = %" PetscInt_FMT " at every level and at least 8 (-grid_sequence l needs n divisible by 2^l fe_order, n / 2^l >= 4)", prob->params.n,
-               2 * k);
+               "Grid sequencing halves the grid: n = %" PetscInt_FMT " must be a multiple of 2 fe_order = %" PetscInt_FMT " at every level and at least 8 (-grid_sequence l needs n divisible by 2^l fe_order, n / 2^l >= 4)", prob->params.n, 2 * k);
     params.n = prob->params.n / 2;
     PetscCall(DMCoarsen(prob->da, prob->comm, &cda));
     PetscCall(create_on_da(prob->comm, &params, prob->type_name, prob->quadrature, k, cda, &prob->coarse));

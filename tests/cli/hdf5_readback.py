@@ -34,7 +34,7 @@ CELL = ["r_mid", "H", "K", "bending", "tension", "splay", "twist", "bend", "ener
 STATE_ATTRS = ["energy", "apex_height", "psi_center", "psi_edge", "state", "converged", "core_energy",
                "phi_core", "max_abs_phi", "start", "tao_reason", "gauge_limited", "iterations"]
 PARAM_ATTRS = ["kB", "sigma", "k1", "k2", "k3", "core_radius", "n", "grid", "bc_slope", "slope", "bc_phase", "phase_edge",
-               "phase_mode", "phase", "gauge_margin", "quadrature", "tao_type", "options"]
+               "phase_mode", "phase", "gauge_margin", "quadrature", "fe_order", "tao_type", "options"]
 
 # Reference values of docs/model.md (continuum limit, spectral solver). A second-order
 # scheme at n = 100 on the log grid (h = ln(100)/100 = 0.046, h^2 = 2.1e-3) is off by

@@ -87,6 +87,6 @@ PETSC_INTERN PetscErrorCode NMProblemEnergy_Monge(NMProblem, Vec, PetscReal *, V
 PETSC_INTERN PetscErrorCode NMProblemHessian_Monge(NMProblem, Vec, Mat);
 PETSC_INTERN PetscErrorCode NMProfileCompute_Monge(NMProblem, Vec, NMProfile *);
 PETSC_INTERN NMMetric       NMProblemElementMetric_Monge(NMProblem, PetscInt, PetscReal);
-PETSC_INTERN void NMElementArguments(const NMElement *, const PetscReal[NM_ELEM_NODES_MAX], const PetscReal[NM_ELEM_NODES_MAX], PetscReal, const NMNode *, PetscReal[NM_NARG]);
+PETSC_INTERN void           NMElementArguments(const NMElement *, const PetscReal[NM_ELEM_NODES_MAX], const PetscReal[NM_ELEM_NODES_MAX], PetscReal, const NMNode *, PetscReal[NM_NARG]);
 
 #endif
