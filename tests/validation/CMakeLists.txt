@@ -12,3 +12,6 @@ set_tests_properties(core_mode PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRO
 # reference"): its selftest and its Fig. 2c / 2d values against model.md's table.
 add_test(NAME spectral_reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/spectral_reference.py ${PROJECT_SOURCE_DIR}/scripts/spectral_reference.py)
 set_tests_properties(spectral_reference PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+add_test(NAME fe_order COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fe_order.py ${NM_EXE})
+set_tests_properties(fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
