@@ -24,13 +24,41 @@ typedef struct {
   Vec                X;
 } NMMinimum;
 
+/* Richardson extrapolation in the grid of the answer (-solve_richardson,
+   NMSolverSolveRichardson, src/solve/richardson.c; docs/output.md). */
+typedef struct {
+  PetscBool computed;                      /* whether NMSolverSolveRichardson ran */
+  PetscInt  levels;                        /* grids: 2 (n, 2n) or 3 (and 4n: the observed order) */
+  PetscInt  order;                         /* p, the scheme's order (NMProblemGetConvergenceOrder) */
+  PetscInt  n, n_fine;                     /* n and 2n */
+  PetscReal energy, energy_fine;           /* E_n (the answer's) and E_2n */
+  PetscReal extrapolated, error_estimate;  /* E_2n + (E_2n - E_n)/(2^p - 1), and E_2n minus it */
+  PetscReal field_change;                  /* max nodal |X_2n - X_n interpolated| (radians) */
+  PetscBool same_state, on_bound, trusted; /* trusted = same_state and not on_bound */
+  char      remark[256];                   /* why not trusted ("" when trusted) */
+  NMMinimum fine;                          /* the minimization on 2n cells */
+  PetscReal energy_4n, observed_order;     /* levels 3: E_4n, log2((E_n - E_2n)/(E_2n - E_4n)) (NaN otherwise) */
+  PetscReal field_change_4n;               /* levels 3: max nodal |X_4n - X_2n interpolated| */
+  NMMinimum fine4;                         /* levels 3: the minimization on 4n cells (its X is freed) */
+} NMRichardson;
+
+/* The same state on 2n cells: converged, stable, the same label and every nodal value
+   within this (radians) of the interpolated answer. */
+#define NM_RICHARDSON_FIELD_ATOL 0.05
+/* A free nodal value this close to a bound (radians) lies on it. */
+#define NM_RICHARDSON_BOUND_ATOL 1e-6
+/* Levels 3: the observed order must lie within this of the scheme's order (the window
+   tests/test_reference.py holds the scheme to). */
+#define NM_RICHARDSON_ORDER_TOL 0.2
+
 /* What `solve` found: distinct converged minima sorted by energy, and failed starts. */
 typedef struct {
-  PetscInt   nstarts, nminima, nfailed, nsaddles;
-  NMMinimum *minima, *failed, *saddles; /* saddles: converged stationary states with a negative Hessian eigenvalue */
-  char       tao_type[64];
-  PetscBool  polish;
-  PetscReal  solve_time;
+  PetscInt     nstarts, nminima, nfailed, nsaddles;
+  NMMinimum   *minima, *failed, *saddles; /* saddles: converged stationary states with a negative Hessian eigenvalue */
+  char         tao_type[64];
+  PetscBool    polish;
+  PetscReal    solve_time;
+  NMRichardson richardson; /* computed only by NMSolverSolveRichardson */
 } NMSolveResult;
 
 /* The solver: the TAO objects of its two roles (primary, polish), the solve and
@@ -47,6 +75,9 @@ PETSC_EXTERN PetscErrorCode NMSolverView(NMSolver, PetscViewer);
 PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
+PETSC_EXTERN PetscErrorCode NMSolverSolveRichardson(NMSolver, NMProblem, PetscInt, NMSolveResult *);
+PETSC_EXTERN PetscErrorCode NMRichardsonExtrapolate(PetscReal, PetscReal, PetscInt, PetscReal *, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMRichardsonCheckParams(MPI_Comm, const NMParams *, PetscInt);
 
 /* The same-state rule (NMSameState): energies to this relative tolerance, nodal
    fields to this absolute one (radians, max norm). */

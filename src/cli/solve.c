@@ -9,6 +9,7 @@ typedef struct {
   char            output_xdmf[PETSC_MAX_PATH_LEN];
   PetscBool       write_xdmf;
   PetscBool       strict;
+  PetscBool       richardson, observed_order;
 } NMSolveOptions;
 
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
@@ -25,11 +26,16 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscCall(PetscOptionsString("-output", text, "", opt->output, opt->output, sizeof(opt->output), &opt->write_output));
   PetscCall(NMOptionCommandHelp("-strict", NM_CMD_SOLVE, &text));
   PetscCall(PetscOptionsBool("-strict", text, "", opt->strict, &opt->strict, NULL));
+  PetscCall(NMOptionCommandHelp("-solve_richardson", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsBool("-solve_richardson", text, "", opt->richardson, &opt->richardson, NULL));
+  PetscCall(NMOptionCommandHelp("-solve_richardson_observed_order", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsBool("-solve_richardson_observed_order", text, "", opt->observed_order, &opt->observed_order, NULL));
   PetscCall(NMOptionHelp("-output_xdmf", &text));
   PetscCall(PetscOptionsString("-output_xdmf", text, "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
   PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   PetscCheck(!opt->write_xdmf || opt->output_xdmf[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
+  PetscCheck(!opt->observed_order || opt->richardson, comm, PETSC_ERR_USER_INPUT, "Option -solve_richardson_observed_order needs -solve_richardson");
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -51,6 +57,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(comm, &params));
   PetscCall(solve_options(comm, &opt));
+  if (opt.richardson) PetscCall(NMRichardsonCheckParams(comm, &params, opt.observed_order ? 3 : 2));
   if (opt.write_output) PetscCall(NMOutputCheckWritable(comm, "-output", opt.output));
   if (opt.write_xdmf) {
     /* the XDMF file and its surface file (an HDF5 file), each an output of its own */
@@ -70,6 +77,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMSolverSetUp(solver, prob));
   if (!help) {
     PetscCall(NMSolverSolve(solver, prob, &res));
+    if (opt.richardson) PetscCall(NMSolverSolveRichardson(solver, prob, opt.observed_order ? 3 : 2, &res));
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
     if (opt.write_xdmf) PetscCall(NMSolveWriteXDMF(prob, &res, opt.output_xdmf, NULL));

@@ -230,6 +230,11 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(comm, &params));
+  {
+    PetscBool richardson = PETSC_FALSE;
+    PetscCall(PetscOptionsGetBool(NULL, NULL, "-solve_richardson", &richardson, NULL));
+    PetscCheck(!richardson, comm, PETSC_ERR_USER_INPUT, "Option -solve_richardson is not supported by sweep (it extrapolates one solve or one threshold search): use nemamorph solve or threshold");
+  }
   PetscCall(NMSweepSpecSetFromOptions(comm, &params, &spec));
   PetscCall(sweep_run_options(comm, &spec, &opt));
   PetscCall(PetscOptionsHasHelp(NULL, &help));

@@ -17,7 +17,7 @@ typedef struct {
   PetscReal       radii[NM_MAX_RADII];
   PetscInt        nradii;
   char            scan[256];
-  PetscBool       do_scan, strict;
+  PetscBool       do_scan, strict, richardson;
   NMSummaryFormat format;
 } NMThresholdOptions;
 
@@ -52,7 +52,11 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)opt->format, (PetscEnum *)&opt->format, NULL));
   PetscCall(NMOptionCommandHelp("-strict", NM_CMD_THRESHOLD, &text));
   PetscCall(PetscOptionsBool("-strict", text, "", opt->strict, &opt->strict, NULL));
+  PetscCall(NMOptionCommandHelp("-solve_richardson", NM_CMD_THRESHOLD, &text));
+  PetscCall(PetscOptionsBool("-solve_richardson", text, "", opt->richardson, &opt->richardson, NULL));
   PetscOptionsEnd();
+  PetscCheck(!opt->richardson || !opt->do_scan, comm, PETSC_ERR_USER_INPUT, "Option -solve_richardson extrapolates critical values; it does not apply to -threshold_scan");
+  if (opt->richardson) PetscCall(NMRichardsonCheckParams(comm, params, 2));
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
   PetscCheck(!PetscIsInfOrNanReal(opt->range[0]) && !PetscIsInfOrNanReal(opt->range[1]) && opt->range[0] < opt->range[1], comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs finite a < b (got %g,%g)", (double)opt->range[0],
              (double)opt->range[1]);
@@ -90,14 +94,45 @@ static const char *status_phrase(NMThresholdStatus status)
   }
 }
 
-static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
-{
-  PetscReal         critical[NM_MAX_RADII], extrapolated;
+/* -solve_richardson: each critical value on 2n cells too, and their extrapolation (NaN
+   unless both searches converged). */
+typedef struct {
+  PetscInt          order;
+  PetscReal         critical[NM_MAX_RADII], extrapolated[NM_MAX_RADII], estimate[NM_MAX_RADII];
   NMThresholdStatus status[NM_MAX_RADII];
-  const PetscReal   analytic = NMThresholdAnalytic(params, opt->param, opt->range);
-  PetscMPIInt       rank;
+} NMThresholdRichardson;
+
+static PetscErrorCode threshold_richardson(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, const PetscReal *critical, const NMThresholdStatus *status, NMThresholdRichardson *rich, PetscBool *converged)
+{
+  NMProblem prob;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemCreate(comm, params, &prob)); /* the order of its discretization */
+  PetscCall(NMProblemGetConvergenceOrder(prob, &rich->order));
+  PetscCall(NMProblemDestroy(&prob));
+  for (PetscInt k = 0; k < opt->nradii; k++) {
+    NMParams p    = *params;
+    p.core_radius = opt->radii[k];
+    p.n           = 2 * params->n;
+    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &rich->critical[k], &rich->status[k]));
+    rich->extrapolated[k] = rich->estimate[k] = NAN;
+    if (rich->status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
+    else if (status[k] == NM_THRESHOLD_CONVERGED) PetscCall(NMRichardsonExtrapolate(critical[k], rich->critical[k], rich->order, &rich->extrapolated[k], &rich->estimate[k]));
+    if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done on 2n = %" PetscInt_FMT " cells\n", k + 1, opt->nradii, (double)opt->radii[k], p.n));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
+{
+  PetscReal             critical[NM_MAX_RADII], extrapolated;
+  NMThresholdStatus     status[NM_MAX_RADII];
+  NMThresholdRichardson rich;
+  const PetscReal       analytic = NMThresholdAnalytic(params, opt->param, opt->range);
+  PetscMPIInt           rank;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(&rich, sizeof(rich)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   *converged = PETSC_TRUE;
   for (PetscInt k = 0; k < opt->nradii; k++) {
@@ -107,6 +142,7 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
     if (status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
     if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
   }
+  if (opt->richardson) PetscCall(threshold_richardson(comm, params, opt, critical, status, &rich, converged));
   extrapolated = *converged ? extrapolate(opt->radii, critical, opt->nradii) : NAN; /* from every radius or none */
   if (opt->format == NM_SUMMARY_JSON) {
     NMJson js;
@@ -118,6 +154,13 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
     nm_json_string(&js, "status", NMThresholdStatuses[status[0]]);
     nm_json_real(&js, "critical_value", critical[0]);
     nm_json_real(&js, "analytic_value", analytic);
+    if (opt->richardson) {
+      nm_json_int(&js, "richardson_order", (long)rich.order);
+      nm_json_string(&js, "status_2n", NMThresholdStatuses[rich.status[0]]);
+      nm_json_real(&js, "critical_2n", rich.critical[0]);
+      nm_json_real(&js, "critical_extrapolated", rich.extrapolated[0]);
+      nm_json_real(&js, "critical_error_estimate", rich.estimate[0]);
+    }
     nm_json_int(&js, "n", (long)params->n);
     nm_json_string(&js, "grid", NMGridTypes[params->grid]);
     nm_json_real(&js, "core_radius", opt->radii[0]);
@@ -133,6 +176,11 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
         nm_json_real(&js, "core_radius", opt->radii[k]);
         nm_json_real(&js, "critical_value", critical[k]);
         nm_json_string(&js, "status", NMThresholdStatuses[status[k]]);
+        if (opt->richardson) {
+          nm_json_real(&js, "critical_2n", rich.critical[k]);
+          nm_json_real(&js, "critical_extrapolated", rich.extrapolated[k]);
+          nm_json_real(&js, "critical_error_estimate", rich.estimate[k]);
+        }
         nm_json_close(&js, '}');
       }
       nm_json_close(&js, ']');
@@ -148,6 +196,14 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
   for (PetscInt k = 0; k < opt->nradii; k++) {
     if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %s\n", (double)opt->radii[k], status_phrase(status[k])));
     else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f\n", (double)opt->radii[k], (double)critical[k]));
+  }
+  if (opt->richardson) {
+    PetscCall(PetscPrintf(comm, "  Richardson in the grid (order %" PetscInt_FMT "): critical %s on 2n = %" PetscInt_FMT " cells, extrapolated, error estimate of the 2n value\n", rich.order, NMParamNames[opt->param], 2 * params->n));
+    for (PetscInt k = 0; k < opt->nradii; k++) {
+      if (rich.status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  2n: %s\n", (double)opt->radii[k], status_phrase(rich.status[k])));
+      else if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  not extrapolated: no critical value on n cells\n", (double)opt->radii[k], (double)rich.critical[k]));
+      else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  %.10f  %+.3e\n", (double)opt->radii[k], (double)rich.critical[k], (double)rich.extrapolated[k], (double)rich.estimate[k]));
+    }
   }
   if (opt->nradii > 1 && *converged) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
   else if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  not extrapolated to Delta -> 0: some core radius has no critical value\n"));

@@ -182,6 +182,22 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -solve_richardson: attributes of the answer's group /state (docs/output.md; rank 0). */
+static PetscErrorCode write_richardson(PetscViewer viewer, const NMRichardson *r)
+{
+  const PetscInt trusted = r->trusted, order = r->order, n_fine = r->n_fine;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/state", "energy_2n", r->energy_fine));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/state", "energy_extrapolated", r->trusted ? r->extrapolated : NAN));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/state", "error_estimate", r->trusted ? r->error_estimate : NAN));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_trusted", PETSC_INT, &trusted));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_order", PETSC_INT, &order));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_n_2n", PETSC_INT, &n_fine));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_remark", PETSC_STRING, r->remark));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The solve file's parameters and counts (rank 0). */
 static PetscErrorCode write_header(PetscViewer viewer, NMProblem prob, const NMSolveResult *res)
 {
@@ -220,6 +236,7 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
     NM_WRITE(&werr, &werrno, write_header(viewer, prob, res));
   }
   PetscCall(write_states(prob, res, viewer, rank, &werr, &werrno));
+  if (rank == 0 && res->richardson.computed && NMSolveResultAnswer(res)) NM_WRITE(&werr, &werrno, write_richardson(viewer, &res->richardson));
   PetscCall(finish_file(comm, &viewer, &af, "-output", werr, werrno));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -60,6 +60,45 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_close(js, '}');
 }
 
+/* -solve_richardson: energy_2n, energy_extrapolated and error_estimate beside energy
+   (null when not trusted), and the details in "richardson" (docs/output.md). */
+static PetscErrorCode richardson_json(NMJson *js, const NMRichardson *r)
+{
+  const PetscBool fine = (PetscBool)(r->fine.X != NULL);
+
+  PetscFunctionBeginUser;
+  nm_json_real(js, "energy_2n", r->energy_fine);
+  nm_json_real(js, "energy_extrapolated", r->trusted ? r->extrapolated : NAN);
+  nm_json_real(js, "error_estimate", r->trusted ? r->error_estimate : NAN);
+  nm_json_open(js, "richardson", '{');
+  nm_json_int(js, "order", (long)r->order);
+  nm_json_int(js, "n", (long)r->n);
+  nm_json_int(js, "n_2n", (long)r->n_fine);
+  nm_json_real(js, "energy", r->energy);
+  nm_json_real(js, "energy_2n", r->energy_fine);
+  nm_json_real(js, "extrapolated", r->extrapolated);
+  nm_json_real(js, "error_estimate", r->error_estimate);
+  nm_json_bool(js, "trusted", r->trusted);
+  nm_json_string(js, "remark", r->remark);
+  nm_json_bool(js, "same_state", r->same_state);
+  nm_json_bool(js, "on_bound", r->on_bound);
+  nm_json_real(js, "field_change", r->field_change);
+  nm_json_bool(js, "converged_2n", fine && r->fine.converged);
+  nm_json_string(js, "state_2n", fine ? r->fine.state : "none");
+  nm_json_real(js, "apex_height_2n", fine ? r->fine.apex_height : NAN);
+  nm_json_real(js, "lambda_min_2n", fine ? r->fine.lambda_min : NAN);
+  nm_json_int(js, "iterations_2n", fine ? (long)r->fine.iterations : 0);
+  nm_json_real(js, "solve_time_2n", fine ? r->fine.solve_time : NAN);
+  if (r->levels == 3) {
+    nm_json_real(js, "energy_4n", r->energy_4n);
+    nm_json_real(js, "observed_order", r->observed_order);
+    nm_json_real(js, "field_change_4n", r->field_change_4n);
+    nm_json_int(js, "iterations_4n", (long)r->fine4.iterations);
+  }
+  nm_json_close(js, '}');
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
 {
   const NMParams  *p;
@@ -79,6 +118,7 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_real(&js, "max_abs_phi", best ? best->max_abs_phi : NAN);
   nm_json_bool(&js, "gauge_limited", best && best->gauge_limited);
   nm_json_string(&js, "state", best ? best->state : "none");
+  if (res->richardson.computed) PetscCall(richardson_json(&js, &res->richardson));
   nm_json_int(&js, "n", (long)p->n);
   nm_json_string(&js, "grid", NMGridTypes[p->grid]);
   {
@@ -111,6 +151,21 @@ static PetscErrorCode minimum_row(MPI_Comm comm, PetscInt k, const NMMinimum *m)
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(comm, "  %2" PetscInt_FMT "  %16.10f  %11.6f  %10.6f  %10.6f  %-28s %-5s %5" PetscInt_FMT "  %s%s\n", k, (double)m->energy, (double)m->apex_height, (double)m->psi_center, (double)m->psi_edge, m->state,
                         m->converged ? "yes" : "NO", m->iterations, m->start, m->gauge_limited ? "  [gauge-limited]" : ""));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode richardson_human(MPI_Comm comm, const NMRichardson *r)
+{
+  PetscFunctionBeginUser;
+  if (!r->fine.X) {
+    PetscCall(PetscPrintf(comm, "richardson: not extrapolated: %s\n", r->remark));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(PetscPrintf(comm, "richardson (order %" PetscInt_FMT "): energy %.10f on n = %" PetscInt_FMT ", %.10f on 2n = %" PetscInt_FMT " (%s, apex height %.7f, %" PetscInt_FMT " iterations from the interpolated answer)\n", r->order,
+                        (double)r->energy, r->n, (double)r->energy_fine, r->n_fine, r->fine.state, (double)r->fine.apex_height, r->fine.iterations));
+  if (r->levels == 3 && !PetscIsNanReal(r->energy_4n)) PetscCall(PetscPrintf(comm, "  energy %.10f on 4n = %" PetscInt_FMT ", observed order %.4f\n", (double)r->energy_4n, 2 * r->n_fine, (double)r->observed_order));
+  if (r->trusted) PetscCall(PetscPrintf(comm, "  energy extrapolated %.10f, error estimate of the 2n energy %+.3e\n", (double)r->extrapolated, (double)r->error_estimate));
+  else PetscCall(PetscPrintf(comm, "  NOT EXTRAPOLATED: %s (the formula would give %.10f; do not use it)\n", r->remark, (double)r->extrapolated));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -153,6 +208,7 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   }
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
   if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
+  if (res->richardson.computed) PetscCall(richardson_human(comm, &res->richardson));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -208,6 +208,60 @@ PetscErrorCode NMProblemGetCoarse(NMProblem prob, NMProblem *coarse)
 }
 
 /*
+  NMProblemCreateRefined - the same scene, type and quadrature on a grid of 2n cells
+  (DMRefine of the DMDA), for Richardson extrapolation in the grid. Its coarse problem
+  is not prob (NMProblemGetCoarse makes its own); NMProblemInterpolateToRefined carries
+  a state of prob to it.
+
+  Collective. Free with NMProblemDestroy().
+*/
+PetscErrorCode NMProblemCreateRefined(NMProblem prob, NMProblem *fine)
+{
+  NMParams params = prob->params;
+  DM       fda;
+
+  PetscFunctionBeginUser;
+  params.n = 2 * prob->params.n;
+  PetscCall(NMParamsValidate(prob->comm, &params));
+  PetscCall(NMParamsCheckMemory(prob->comm, &params));
+  PetscCall(DMRefine(prob->da, prob->comm, &fda));
+  PetscCall(create_on_da(prob->comm, &params, prob->type_name, prob->quadrature, fda, fine));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemInterpolateToRefined - interpolate a state Xc of prob to the grid of fine
+  (from NMProblemCreateRefined()), into Xf (DMCreateInterpolation, exact for the P1
+  fields as in NMProblemGetCoarse).
+
+  Collective.
+*/
+PetscErrorCode NMProblemInterpolateToRefined(NMProblem prob, NMProblem fine, Vec Xc, Vec Xf)
+{
+  Mat interpolation;
+
+  PetscFunctionBeginUser;
+  PetscCheck(fine->params.n == 2 * prob->params.n, prob->comm, PETSC_ERR_ARG_WRONG, "NMProblemInterpolateToRefined needs a problem of 2n cells from NMProblemCreateRefined()");
+  PetscCall(DMCreateInterpolation(prob->da, fine->da, &interpolation, NULL));
+  PetscCall(MatInterpolate(interpolation, Xc, Xf));
+  PetscCall(MatDestroy(&interpolation));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMProblemGetConvergenceOrder - the order p of the discretization error of the energy
+  (E_n - E = O(n^-p)) on smooth states: 2 for the P1 elements with either quadrature
+  (docs/model.md). Richardson extrapolation uses it. Not collective.
+*/
+PetscErrorCode NMProblemGetConvergenceOrder(NMProblem prob, PetscInt *order)
+{
+  PetscFunctionBeginUser;
+  (void)prob;
+  *order = 2;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMProblemEnergy - the discrete energy F(X) and, when G is not NULL, its gradient.
 
   Collective. Returns PETSC_INFINITY when a tangent angle leaves the Monge gauge

@@ -280,6 +280,7 @@ PetscErrorCode NMSolveResultDestroy(NMSolveResult *res)
   for (PetscInt k = 0; k < res->nminima; k++) PetscCall(VecDestroy(&res->minima[k].X));
   for (PetscInt k = 0; k < res->nfailed; k++) PetscCall(VecDestroy(&res->failed[k].X));
   for (PetscInt k = 0; k < res->nsaddles; k++) PetscCall(VecDestroy(&res->saddles[k].X));
+  PetscCall(VecDestroy(&res->richardson.fine.X));
   PetscCall(PetscFree3(res->minima, res->failed, res->saddles));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
