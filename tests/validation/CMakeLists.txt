@@ -7,3 +7,7 @@ set_tests_properties(offset_boundary PROPERTIES LABELS "validation" TIMEOUT 120 
 
 add_test(NAME core_mode COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/core_mode.py ${NM_EXE})
 set_tests_properties(core_mode PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# Richardson extrapolation in the grid (-solve_richardson) against continuum values.
+add_test(NAME richardson COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/richardson.py ${NM_EXE})
+set_tests_properties(richardson PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
