@@ -115,14 +115,17 @@ static PetscBool same_state(const NMMinimum *coarse, const NMMinimum *m, PetscRe
   return (PetscBool)(m->converged && m->stable && change <= NM_RICHARDSON_FIELD_ATOL && !strcmp(coarse->state, m->state));
 }
 
-/* Why the extrapolation cannot be trusted, or "" (and the same_state, on_bound flags). */
-static PetscErrorCode assess(NMProblem prob, NMProblem fine, const NMMinimum *coarse, NMRichardson *r)
+/* Why the extrapolation cannot be trusted, or "" (and the same_state, on_bound flags);
+   f4: the contact flags of the 4n state (levels 3), merged with those of 2n. */
+static PetscErrorCode assess(NMProblem prob, NMProblem fine, const NMMinimum *coarse, const PetscBool f4[2], NMRichardson *r)
 {
   PetscBool c[2], f[2];
 
   PetscFunctionBeginUser;
   PetscCall(partial_contact(prob, coarse->X, c));
   PetscCall(partial_contact(fine, r->fine.X, f));
+  f[0]          = (PetscBool)(f[0] || f4[0] || (r->levels == 3 && r->fine4.gauge_limited));
+  f[1]          = (PetscBool)(f[1] || f4[1]);
   r->same_state = same_state(coarse, &r->fine, r->field_change);
   r->on_bound   = (PetscBool)(coarse->gauge_limited || r->fine.gauge_limited || c[0] || f[0] || c[1] || f[1]);
   r->trusted    = (PetscBool)(r->same_state && !r->on_bound);
@@ -164,19 +167,24 @@ PetscErrorCode NMSolverSolveRichardson(NMSolver solver, NMProblem prob, PetscInt
   const NMMinimum *answer = res->nminima > 0 ? &res->minima[0] : NULL;
   const NMParams  *params;
   NMProblem        fine;
+  PetscBool        f4[2] = {PETSC_FALSE, PETSC_FALSE};
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &params));
   PetscCall(PetscMemzero(r, sizeof(*r)));
   PetscCheck(levels == 2 || levels == 3, solver->comm, PETSC_ERR_ARG_OUTOFRANGE, "NMSolverSolveRichardson uses 2 or 3 grids (got %" PetscInt_FMT ")", levels);
-  r->computed  = PETSC_TRUE;
-  r->levels    = levels;
-  r->energy_4n = r->observed_order = r->field_change_4n = NAN;
-  r->n                                                  = params->n;
-  r->n_fine                                             = 2 * params->n;
-  r->energy                                             = answer ? answer->energy : NAN;
-  r->energy_fine                                        = NAN;
-  r->extrapolated = r->error_estimate = r->field_change = NAN;
+  r->computed        = PETSC_TRUE;
+  r->levels          = levels;
+  r->n               = params->n;
+  r->n_fine          = 2 * params->n;
+  r->energy          = answer ? answer->energy : NAN;
+  r->energy_fine     = NAN;
+  r->extrapolated    = NAN;
+  r->error_estimate  = NAN;
+  r->field_change    = NAN;
+  r->energy_4n       = NAN;
+  r->observed_order  = NAN;
+  r->field_change_4n = NAN;
   PetscCall(NMProblemGetConvergenceOrder(prob, &r->order));
   if (!answer) {
     PetscCall(PetscStrncpy(r->remark, "no converged minimum on n cells: nothing to extrapolate", sizeof(r->remark)));
@@ -190,11 +198,12 @@ PetscErrorCode NMSolverSolveRichardson(NMSolver solver, NMProblem prob, PetscInt
     PetscCall(refine_and_solve(solver, fine, r->fine.X, &fine4, &r->fine4, &r->field_change_4n));
     r->energy_4n = r->fine4.energy;
     if ((r->energy - r->energy_fine) / (r->energy_fine - r->energy_4n) > 0.0) r->observed_order = PetscLog2Real((r->energy - r->energy_fine) / (r->energy_fine - r->energy_4n));
+    PetscCall(partial_contact(fine4, r->fine4.X, f4));
     PetscCall(NMSolverResetTao(solver));
     PetscCall(VecDestroy(&r->fine4.X));
     PetscCall(NMProblemDestroy(&fine4));
   }
-  PetscCall(assess(prob, fine, answer, r));
+  PetscCall(assess(prob, fine, answer, f4, r));
   /* the TAO objects serve the fine problem: free them before it */
   PetscCall(NMSolverResetTao(solver));
   PetscCall(NMProblemDestroy(&fine));

@@ -28,8 +28,9 @@ References (none computed here by the program under test at the same n):
 
 Also: the formula (2^p - 1, not 2^p + 1), the one-start solve on 2n from the
 interpolated answer (fewer iterations than the answer took on n), the flags that say
-"not trusted" (a contact edge of psi, the gauge bound, another state on 2n), the text
-report, the HDF5 attributes, -solve_richardson_observed_order, and one-line errors.
+"not trusted" (a contact edge of psi, the gauge bound, another state on 2n, with
+-solve_richardson_observed_order an observed order off 2 on the uniform grid at n = 100),
+the text report, the HDF5 attributes, and one-line errors.
 """
 import json
 import math
@@ -165,6 +166,14 @@ def text_hdf5_order(tmp):
         e1, e2, e4 = r["energy"], r["energy_2n"], r.get("energy_4n", float("nan"))
         chk.check(abs(r["observed_order"] - math.log2((e1 - e2) / (e2 - e4))) <= 1e-9, "fig2c: observed_order = log2((E_n - E_2n)/(E_2n - E_4n))")
         chk.check(abs(e4 - REF["fig2c"]) < abs(e2 - REF["fig2c"]) / 3, "fig2c: E_4n is closer to the reference than E_2n")
+    # the uniform grid is not yet in its asymptotic range at n = 100 (docs/validation.md
+    # measures its order from n = 400): the observed order must say so
+    d = solve_json(["-options_file", os.path.join(OPTS, "fig2c.opts"), "-grid", "uniform", "-n", str(N), "-solve_richardson", "-solve_richardson_observed_order"], tmp)
+    if d:
+        r = d["richardson"]
+        chk.check(r.get("same_state") is True and r.get("on_bound") is False, "fig2c uniform n=%d: the same state on 2n and 4n, no bound" % N)
+        chk.check(r.get("trusted") is False and "observed order" in r.get("remark", "") and d.get("energy_extrapolated") is None,
+                  "fig2c uniform n=%d: observed order %r outside [1.8, 2.2]: not trusted, energy_extrapolated null (remark %r)" % (N, r.get("observed_order"), r.get("remark")))
 
 
 def bad_inputs(tmp):
