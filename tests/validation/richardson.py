@@ -152,7 +152,7 @@ def text_hdf5_order(tmp):
     d = solve_json(args, tmp)
     rc, out, err = run([EXE, "solve", *args, "-output", "r.h5"], cwd=tmp)
     chk.check(rc == 0, "solve -solve_richardson -output exits 0")
-    if d and rc == 0:
+    if d and rc == 0 and chk.check(isinstance(d.get("energy_extrapolated"), float), "fig2c: energy_extrapolated is a number (got %r)" % d.get("energy_extrapolated")):
         chk.check("energy extrapolated %.10f" % d["energy_extrapolated"] in out, "text report prints the extrapolated energy")
         with h5py.File(os.path.join(tmp, "r.h5"), "r") as f:
             a = f["state"].attrs
@@ -162,10 +162,11 @@ def text_hdf5_order(tmp):
     d = solve_json(args + ["-solve_richardson_observed_order"], tmp)
     if d:
         r = d["richardson"]
-        chk.check(1.8 <= r.get("observed_order", 0) <= 2.2 and r.get("trusted") is True, "fig2c: observed order %r from n, 2n, 4n in [1.8, 2.2], trusted" % r.get("observed_order"))
-        e1, e2, e4 = r["energy"], r["energy_2n"], r.get("energy_4n", float("nan"))
-        chk.check(abs(r["observed_order"] - math.log2((e1 - e2) / (e2 - e4))) <= 1e-9, "fig2c: observed_order = log2((E_n - E_2n)/(E_2n - E_4n))")
-        chk.check(abs(e4 - REF["fig2c"]) < abs(e2 - REF["fig2c"]) / 3, "fig2c: E_4n is closer to the reference than E_2n")
+        p, e1, e2, e4 = r.get("observed_order"), r["energy"], r["energy_2n"], r.get("energy_4n")
+        if chk.check(all(isinstance(v, float) for v in (p, e1, e2, e4)), "fig2c: observed_order, energy, energy_2n, energy_4n are numbers (got %r)" % r):
+            chk.check(1.8 <= p <= 2.2 and r.get("trusted") is True, "fig2c: observed order %r from n, 2n, 4n in [1.8, 2.2], trusted" % p)
+            chk.check((e1 - e2) / (e2 - e4) > 0 and abs(p - math.log2((e1 - e2) / (e2 - e4))) <= 1e-9, "fig2c: observed_order = log2((E_n - E_2n)/(E_2n - E_4n))")
+            chk.check(abs(e4 - REF["fig2c"]) < abs(e2 - REF["fig2c"]) / 3, "fig2c: E_4n is closer to the reference than E_2n")
     # the uniform grid is not yet in its asymptotic range at n = 100 (docs/validation.md
     # measures its order from n = 400): the observed order must say so
     d = solve_json(["-options_file", os.path.join(OPTS, "fig2c.opts"), "-grid", "uniform", "-n", str(N), "-solve_richardson", "-solve_richardson_observed_order"], tmp)
