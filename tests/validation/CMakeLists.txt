@@ -15,3 +15,7 @@ set_tests_properties(spectral_reference PROPERTIES LABELS "validation" TIMEOUT 1
 
 add_test(NAME fe_order COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fe_order.py ${NM_EXE})
 set_tests_properties(fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Richardson extrapolation in the grid (-solve_richardson) against continuum values.
+add_test(NAME richardson COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/richardson.py ${NM_EXE})
+set_tests_properties(richardson PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
