@@ -45,6 +45,7 @@ PETSC_EXTERN PetscErrorCode NMSolverSolve(NMSolver, NMProblem, NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolverSolveFromState(NMSolver, NMProblem, Vec, const char *, NMMinimum *);
 PETSC_EXTERN PetscErrorCode NMSolverView(NMSolver, PetscViewer);
 PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOptions *);
+PETSC_EXTERN PetscErrorCode NMSolverSetStabilityCheck(NMSolver, NMStabilityCheck);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 

@@ -51,5 +51,13 @@ PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);
+PETSC_EXTERN PetscErrorCode NMSpectrumCountBelow(NMProblem, Vec, const NMStabilityOptions *, PetscReal, PetscInt *);
+
+/* How the stability of a converged state is decided (-sweep_check): by its lowest
+   eigenvalue (NMSpectrumCompute, SLEPc), or by Sylvester's count of the eigenvalues
+   below -marginal_tol (NMSpectrumCountBelow), the spectrum then computed only for the
+   states the count finds unstable (docs/stability.md). */
+typedef enum { NM_CHECK_SPECTRUM, NM_CHECK_INERTIA } NMStabilityCheck;
+PETSC_EXTERN const char *const NMStabilityChecks[];
 
 #endif

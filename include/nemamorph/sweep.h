@@ -28,17 +28,18 @@ PETSC_EXTERN const char *const NMSweepSolveModes[];
 
 /* What a sweep covers and how each point is solved (-sweep_* options). */
 typedef struct {
-  NMSweepSolve  solve;
-  NMSweepSpace  space;
-  NMParamName   param, param2;
-  PetscReal     range[2], range2[2];
-  PetscInt      points, points2;
-  PetscReal     step, sum;
-  PetscInt      segment; /* split rows into segments of at most this many points (0: whole rows) */
-  PetscBool     reverse; /* run every row from its last point to its first */
-  NMSweepStarts starts;
-  PetscInt      branches; /* track: continue at most this many lowest minima of a neighbour (0: all) */
-  PetscBool     flat_stability;
+  NMSweepSolve     solve;
+  NMSweepSpace     space;
+  NMParamName      param, param2;
+  PetscReal        range[2], range2[2];
+  PetscInt         points, points2;
+  PetscReal        step, sum;
+  PetscInt         segment; /* split rows into segments of at most this many points (0: whole rows) */
+  PetscBool        reverse; /* run every row from its last point to its first */
+  NMSweepStarts    starts;
+  PetscInt         branches; /* track: continue at most this many lowest minima of a neighbour (0: all) */
+  PetscBool        flat_stability;
+  NMStabilityCheck check; /* -sweep_check: how every solved state's stability is decided */
 } NMSweepSpec;
 
 /* The values stored per point: the scene's stored parameters, value v being

@@ -2,7 +2,10 @@
    and the escapes from a saddle along its unstable mode. */
 #include "nemamorph/private/solveimpl.h"
 
-/* The lowest Hessian eigenvalue of a converged state and its mode (caller destroys it). */
+/* The lowest Hessian eigenvalue of a converged state and its mode (caller destroys it;
+   NULL when none). With the inertia check (NMSolverSetStabilityCheck) a state without
+   an eigenvalue below -marginal_tol is stable with lambda_min NaN and no mode; the
+   spectrum is computed for the others only, which the count has found unstable. */
 PetscErrorCode NMClassify(NMSolver solver, NMProblem prob, NMMinimum *m, Vec *mode)
 {
   NMStabilityOptions opt = solver->stability;
@@ -10,10 +13,20 @@ PetscErrorCode NMClassify(NMSolver solver, NMProblem prob, NMMinimum *m, Vec *mo
 
   PetscFunctionBeginUser;
   opt.nev = 1;
+  *mode   = NULL;
+  if (solver->check == NM_CHECK_INERTIA) {
+    PetscInt below;
+    PetscCall(NMSpectrumCountBelow(prob, m->X, &opt, -opt.marginal_tol, &below));
+    if (below == 0) {
+      m->lambda_min = NAN;
+      m->stable     = PETSC_TRUE;
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  }
   PetscCall(NMSpectrumCompute(prob, m->X, &opt, &spec));
   m->lambda_min = spec.lambda_min;
-  m->stable     = (PetscBool)(spec.verdict != NM_UNSTABLE);
-  *mode         = NULL;
+  /* with the inertia check the count has decided: unstable */
+  m->stable = (PetscBool)(solver->check != NM_CHECK_INERTIA && spec.verdict != NM_UNSTABLE);
   if (spec.nconv > 0) {
     PetscCall(VecDuplicate(spec.modes[0], mode));
     PetscCall(VecCopy(spec.modes[0], *mode));

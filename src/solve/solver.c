@@ -128,6 +128,23 @@ PetscErrorCode NMSolverView(NMSolver solver, PetscViewer viewer)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMSolverSetStabilityCheck - how the saddle check decides whether a converged state is
+  a minimum: NM_CHECK_SPECTRUM (the default), by its lowest eigenvalue, lambda_min
+  recorded for every state; NM_CHECK_INERTIA, by Sylvester's count of the eigenvalues
+  below -marginal_tol (NMSpectrumCountBelow), the spectrum computed only for the states
+  the count finds unstable (their lambda_min and unstable mode): a state it finds
+  stable has lambda_min NaN (not computed). The sweep sets it from -sweep_check.
+
+  Not collective.
+*/
+PetscErrorCode NMSolverSetStabilityCheck(NMSolver solver, NMStabilityCheck check)
+{
+  PetscFunctionBeginUser;
+  solver->check = check;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMSolverGetStabilityOptions - the -stability_* options the solver read. Not collective. */
 PetscErrorCode NMSolverGetStabilityOptions(NMSolver solver, NMStabilityOptions *opt)
 {

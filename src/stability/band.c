@@ -77,6 +77,57 @@ PetscErrorCode NMBandCreate(Mat A, Mat B, PetscReal shift, NMBand *band)
 }
 
 /*
+  NMBandCreateMasked - the lower band of the sequential matrix A restricted to the rows
+  and columns i with keep[i], minus shift d[i] on the diagonal (the pencil A - shift B,
+  d = shift diag(B)), and with `split` without the entries between an even and an odd
+  index (the shape-director coupling of the DMDA's interleaved fields): a block-diagonal
+  matrix whose LDL^T pivots are those of its two blocks factored apart (the eliminations
+  never mix them). The kept unknowns are renumbered in order, so the band is no wider
+  than A's. Not collective (A on PETSC_COMM_SELF).
+*/
+PetscErrorCode NMBandCreateMasked(Mat A, const PetscBool *keep, PetscBool split, const PetscReal *d, NMBand *band)
+{
+  PetscInt  N, M = 0, b = 0, *renumber;
+  NMBand    bd;
+  PetscBool seq;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscObjectTypeCompare((PetscObject)A, MATSEQAIJ, &seq));
+  PetscCheck(seq, PETSC_COMM_SELF, PETSC_ERR_SUP, "NMBandCreateMasked needs a MATSEQAIJ matrix");
+  PetscCall(MatGetSize(A, &N, NULL));
+  PetscCall(PetscMalloc1(N + 1, &renumber));
+  for (PetscInt i = 0; i < N; i++) renumber[i] = keep[i] ? M++ : -1;
+  for (PetscInt pass = 0; pass < 2; pass++) { /* the bandwidth, then the entries */
+    const PetscInt w = b + 1;
+    for (PetscInt i = 0; i < N; i++) {
+      PetscInt           ncols;
+      const PetscInt    *cols;
+      const PetscScalar *vals;
+      if (!keep[i]) continue;
+      PetscCall(MatGetRow(A, i, &ncols, &cols, &vals));
+      for (PetscInt k = 0; k < ncols; k++) {
+        const PetscInt j = cols[k];
+        if (j > i || !keep[j] || (split && (i - j) % 2)) continue;
+        const PetscInt off = renumber[i] - renumber[j];
+        if (pass == 0) b = PetscMax(b, off);
+        else bd->a[renumber[i] * w + off] = PetscRealPart(vals[k]) - (j == i ? d[i] : 0.0);
+      }
+      PetscCall(MatRestoreRow(A, i, &ncols, &cols, &vals));
+    }
+    if (pass == 0) {
+      PetscCall(PetscNew(&bd));
+      bd->comm = PETSC_COMM_SELF;
+      bd->N    = M;
+      bd->b    = b;
+      PetscCall(PetscCalloc2(M * (b + 1) + 1, &bd->a, M * (b + 1) + 1, &bd->v));
+    }
+  }
+  PetscCall(PetscFree(renumber));
+  *band = bd;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
   NMBandFactor - LDL^T of the band (row i, offset k: entry (i, i - k)) into band->v (D
   on the diagonal, L below), from the matrix band->a, which it keeps: it may be called
   again. By columns, so that a column's entries below the pivot are known when the

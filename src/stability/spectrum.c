@@ -7,8 +7,9 @@
 #include "nemamorph/private/stabilityimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
-const char *const NMBlocks[]   = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
-const char *const NMVerdicts[] = {"stable", "marginal", "unstable", "unknown", "NMVerdict", "NM_", NULL};
+const char *const NMBlocks[]          = {"shape", "director", "mixed", "NMBlock", "NM_BLOCK_", NULL};
+const char *const NMVerdicts[]        = {"stable", "marginal", "unstable", "unknown", "NMVerdict", "NM_", NULL};
+const char *const NMStabilityChecks[] = {"spectrum", "inertia", "NMStabilityCheck", "NM_CHECK_", NULL};
 
 /*
   NMStabilityOptionsSetDefaults - the settings of a spectrum when no -stability_* option
@@ -62,8 +63,16 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
    gradient (psi = 0 everywhere, by the symmetry psi -> -psi) stays free. */
 #define NM_ACTIVE_GRADIENT 1e-7
 
-/* The free unknowns of one field (0 phi, 1 psi) or of both (-1): not fixed (lower < upper)
-   and not on an active bound. */
+/* An unknown is free when it is not fixed (lower < upper) and not on an active bound. */
+static inline PetscBool unknown_free(PetscReal lo, PetscReal hi, PetscReal x, PetscReal g)
+{
+  if (lo >= hi) return PETSC_FALSE;
+  if (x <= lo && g > NM_ACTIVE_GRADIENT) return PETSC_FALSE;
+  if (x >= hi && g < -NM_ACTIVE_GRADIENT) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
+/* The free unknowns of one field (0 phi, 1 psi) or of both (-1). */
 static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field, IS *is)
 {
   const PetscScalar *lo, *hi, *x, *g;
@@ -81,13 +90,9 @@ static PetscErrorCode free_unknowns(NMProblem prob, Vec X, Vec G, PetscInt field
   PetscCall(VecGetArrayRead(G, &g));
   PetscCall(PetscMalloc1(end - start, &idx));
   for (PetscInt k = start; k < end; k++) {
-    const PetscInt  j  = k - start;
-    const PetscReal xj = PetscRealPart(x[j]), gj = PetscRealPart(g[j]);
+    const PetscInt j = k - start;
     if (field >= 0 && k % 2 != field) continue;
-    if (PetscRealPart(lo[j]) >= PetscRealPart(hi[j])) continue;
-    if (xj <= PetscRealPart(lo[j]) && gj > NM_ACTIVE_GRADIENT) continue;
-    if (xj >= PetscRealPart(hi[j]) && gj < -NM_ACTIVE_GRADIENT) continue;
-    idx[count++] = k;
+    if (unknown_free(PetscRealPart(lo[j]), PetscRealPart(hi[j]), PetscRealPart(x[j]), PetscRealPart(g[j]))) idx[count++] = k;
   }
   PetscCall(VecRestoreArrayRead(lower, &lo));
   PetscCall(VecRestoreArrayRead(upper, &hi));
@@ -465,6 +470,54 @@ static PetscErrorCode finish_spectrum(NMSpectrum *spec, PetscInt nev)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The restriction both the spectrum and the count work on: the Hessian assembled at X,
+   the mass, the free unknowns of both fields and of each, and whether the two blocks
+   are decoupled (their coupling below opt->decouple_tol of the whole Hessian). The
+   times: before and after the assembly. */
+typedef struct {
+  IS        isall, isphi, ispsi;
+  Vec       m;
+  PetscReal coupling;
+  PetscBool decoupled;
+} NMRestriction;
+
+static PetscErrorCode restriction_create(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMRestriction *r, PetscReal *t0, PetscReal *t1)
+{
+  PetscReal total;
+  DM        da;
+  Mat       hessian;
+  Vec       G;
+  PetscReal F;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(PetscTime(t0));
+  PetscCall(NMProblemHessian(prob, X, hessian));
+  PetscCall(PetscTime(t1));
+  PetscCall(DMCreateGlobalVector(da, &r->m));
+  PetscCall(mass_vector(prob, r->m));
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(free_unknowns(prob, X, G, -1, &r->isall));
+  PetscCall(free_unknowns(prob, X, G, 0, &r->isphi));
+  PetscCall(free_unknowns(prob, X, G, 1, &r->ispsi));
+  PetscCall(VecDestroy(&G));
+  PetscCall(coupling_norm(hessian, r->isphi, r->ispsi, &r->coupling, &total));
+  r->decoupled = (PetscBool)(r->coupling <= opt->decouple_tol * total);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode restriction_destroy(NMRestriction *r)
+{
+  PetscFunctionBeginUser;
+  PetscCall(ISDestroy(&r->isall));
+  PetscCall(ISDestroy(&r->isphi));
+  PetscCall(ISDestroy(&r->ispsi));
+  PetscCall(VecDestroy(&r->m));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMSpectrumCompute - the lowest eigenvalues of the Hessian at X on the free unknowns.
 
@@ -485,48 +538,151 @@ static PetscErrorCode finish_spectrum(NMSpectrum *spec, PetscInt nev)
 */
 PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMSpectrum *spec)
 {
-  IS        isall, isphi, ispsi;
-  Vec       m;
-  PetscReal total, t0, t1, t2;
-  DM        da;
-  Mat       hessian;
+  NMRestriction r;
+  PetscReal     t0, t1, t2;
 
   PetscFunctionBeginUser;
-  PetscCall(NMProblemGetDM(prob, &da));
-  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
   PetscCall(NMInitializePackage());
   PetscCall(PetscMemzero(spec, sizeof(*spec)));
   spec->marginal_tol = opt->marginal_tol;
-  PetscCall(PetscTime(&t0));
-  PetscCall(NMProblemHessian(prob, X, hessian));
-  PetscCall(PetscTime(&t1));
-  PetscCall(DMCreateGlobalVector(da, &m));
-  PetscCall(mass_vector(prob, m));
-  {
-    Vec       G;
-    PetscReal F;
-    PetscCall(VecDuplicate(X, &G));
-    PetscCall(NMProblemEnergy(prob, X, &F, G));
-    PetscCall(free_unknowns(prob, X, G, -1, &isall));
-    PetscCall(free_unknowns(prob, X, G, 0, &isphi));
-    PetscCall(free_unknowns(prob, X, G, 1, &ispsi));
-    PetscCall(VecDestroy(&G));
-  }
-  PetscCall(coupling_norm(hessian, isphi, ispsi, &spec->coupling_norm, &total));
-  spec->decoupled = (PetscBool)(spec->coupling_norm <= opt->decouple_tol * total);
+  PetscCall(restriction_create(prob, X, opt, &r, &t0, &t1));
+  spec->coupling_norm = r.coupling;
+  spec->decoupled     = r.decoupled;
   PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
   if (spec->decoupled) {
-    PetscCall(solve_block(prob, isphi, m, opt->nev, NM_BLOCK_SHAPE, spec));
-    if (!opt->shape_only) PetscCall(solve_block(prob, ispsi, m, opt->nev, NM_BLOCK_DIRECTOR, spec));
-  } else PetscCall(solve_block(prob, isall, m, opt->nev, -1, spec));
+    PetscCall(solve_block(prob, r.isphi, r.m, opt->nev, NM_BLOCK_SHAPE, spec));
+    if (!opt->shape_only) PetscCall(solve_block(prob, r.ispsi, r.m, opt->nev, NM_BLOCK_DIRECTOR, spec));
+  } else PetscCall(solve_block(prob, r.isall, r.m, opt->nev, -1, spec));
   PetscCall(PetscTime(&t2));
   spec->hessian_time = t1 - t0;
   spec->eigen_time   = t2 - t1;
   PetscCall(finish_spectrum(spec, opt->nev));
-  PetscCall(ISDestroy(&isall));
-  PetscCall(ISDestroy(&isphi));
-  PetscCall(ISDestroy(&ispsi));
+  PetscCall(restriction_destroy(&r));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The count of one block's pencil on the unknowns `is` (0 when empty). */
+static PetscErrorCode count_block(NMProblem prob, IS is, Vec m, PetscReal shift, PetscInt *count)
+{
+  PetscInt size;
+  Mat      A, B, hessian;
+
+  PetscFunctionBeginUser;
+  *count = 0;
+  PetscCall(ISGetSize(is, &size));
+  if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(restricted_pencil(hessian, m, is, &A, &B));
+  PetscCall(NMPencilCountBelow(A, B, shift, count));
+  PetscCall(MatDestroy(&A));
+  PetscCall(MatDestroy(&B));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMSpectrumCountBelow() on one process: the restriction of restriction_create() as a
+   mask, the coupling norms in one pass over the Hessian's rows, and one band of the
+   restricted pencil (NMBandCreateMasked: the two blocks apart when decoupled), without
+   the index sets and sub-matrices of the parallel path. */
+static PetscErrorCode count_below_seq(NMProblem prob, Vec X, const NMStabilityOptions *opt, PetscReal shift, PetscInt *count)
+{
+  const PetscScalar *lo, *hi, *x, *g, *w;
+  PetscReal          F, sums[2] = {0.0, 0.0}, *d; /* the squares of the whole Hessian and of its free shape-director block */
+  PetscBool         *keep, decoupled;
+  PetscInt           N;
+  Vec                G, m, lower, upper;
+  Mat                hessian;
+  DM                 da;
+  NMBand             band;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(NMProblemGetBounds(prob, &lower, &upper));
+  PetscCall(NMProblemHessian(prob, X, hessian));
+  PetscCall(DMCreateGlobalVector(da, &m));
+  PetscCall(mass_vector(prob, m));
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(VecGetSize(X, &N));
+  PetscCall(PetscMalloc2(N + 1, &keep, N + 1, &d));
+  PetscCall(VecGetArrayRead(lower, &lo));
+  PetscCall(VecGetArrayRead(upper, &hi));
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayRead(G, &g));
+  PetscCall(VecGetArrayRead(m, &w));
+  for (PetscInt k = 0; k < N; k++) {
+    keep[k] = unknown_free(PetscRealPart(lo[k]), PetscRealPart(hi[k]), PetscRealPart(x[k]), PetscRealPart(g[k]));
+    d[k]    = shift * PetscRealPart(w[k]);
+  }
+  PetscCall(VecRestoreArrayRead(lower, &lo));
+  PetscCall(VecRestoreArrayRead(upper, &hi));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(VecRestoreArrayRead(G, &g));
+  PetscCall(VecRestoreArrayRead(m, &w));
+  for (PetscInt i = 0; i < N; i++) { /* coupling_norm(): H(free phi, free psi) against H */
+    PetscInt           ncols;
+    const PetscInt    *cols;
+    const PetscScalar *vals;
+    PetscCall(MatGetRow(hessian, i, &ncols, &cols, &vals));
+    for (PetscInt k = 0; k < ncols; k++) {
+      const PetscReal v2 = PetscRealPart(vals[k] * PetscConj(vals[k]));
+      sums[0] += v2;
+      if (i % 2 == 0 && cols[k] % 2 == 1 && keep[i] && keep[cols[k]]) sums[1] += v2;
+    }
+    PetscCall(MatRestoreRow(hessian, i, &ncols, &cols, &vals));
+  }
+  decoupled = (PetscBool)(PetscSqrtReal(sums[1]) <= opt->decouple_tol * PetscSqrtReal(sums[0]));
+  if (decoupled && opt->shape_only)
+    for (PetscInt k = 1; k < N; k += 2) keep[k] = PETSC_FALSE;
+  PetscCall(NMBandCreateMasked(hessian, keep, decoupled, d, &band));
+  PetscCall(NMBandFactor(band, PETSC_FALSE, NULL, count, NULL));
+  PetscCall(NMBandDestroy(&band));
+  PetscCall(PetscFree2(keep, d));
+  PetscCall(VecDestroy(&G));
   PetscCall(VecDestroy(&m));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSpectrumCountBelow - the number of eigenvalues below `shift` of the pencils that
+  NMSpectrumCompute() solves at X (the same free unknowns, mass and split into
+  blocks, opt->shape_only included), by Sylvester's count (NMPencilCountBelow): no
+  eigen-solve. With shift = -opt->marginal_tol, the count is positive exactly when
+  the spectrum's verdict is "unstable" (its lambda_min < -marginal_tol), up to the
+  rounding of the two methods; unlike the spectrum it cannot fail to converge.
+
+  Collective.
+*/
+PetscErrorCode NMSpectrumCountBelow(NMProblem prob, Vec X, const NMStabilityOptions *opt, PetscReal shift, PetscInt *count)
+{
+  NMRestriction r;
+  PetscReal     t0, t1;
+  PetscInt      c;
+  PetscMPIInt   size;
+  MPI_Comm      comm;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage());
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  if (size == 1) {
+    PetscCall(count_below_seq(prob, X, opt, shift, count));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(restriction_create(prob, X, opt, &r, &t0, &t1));
+  *count = 0;
+  if (r.decoupled) {
+    PetscCall(count_block(prob, r.isphi, r.m, shift, &c));
+    *count += c;
+    if (!opt->shape_only) {
+      PetscCall(count_block(prob, r.ispsi, r.m, shift, &c));
+      *count += c;
+    }
+  } else {
+    PetscCall(count_block(prob, r.isall, r.m, shift, &c));
+    *count += c;
+  }
+  PetscCall(restriction_destroy(&r));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -86,6 +86,7 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   s->starts         = NM_SWEEP_STARTS_FULL;
   s->branches       = 0;
   s->flat_stability = PETSC_TRUE;
+  s->check          = NM_CHECK_INERTIA;
   s->solve          = NM_SWEEP_SOLVE_NUMERIC;
   PetscOptionsBegin(comm, NULL, "nemamorph sweep: parameter space", "");
   PetscCall(NMOptionHelp("-sweep_solve", &text));
@@ -118,6 +119,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(NMOptionsInt("-sweep_branches", text, "", s->branches, &s->branches, &set_branches));
   PetscCall(NMOptionHelp("-sweep_flat_stability", &text));
   PetscCall(PetscOptionsBool("-sweep_flat_stability", text, "", s->flat_stability, &s->flat_stability, NULL));
+  PetscCall(NMOptionHelp("-sweep_check", &text));
+  PetscCall(PetscOptionsEnum("-sweep_check", text, "", NMStabilityChecks, (PetscEnum)s->check, (PetscEnum *)&s->check, NULL));
   PetscOptionsEnd();
 
   const PetscBool line = (PetscBool)(s->space == NM_SWEEP_LINE), ratio = (PetscBool)(s->space == NM_SWEEP_RATIO);

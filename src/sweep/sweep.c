@@ -44,6 +44,7 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   /* the solve options, read once: every point's problem lives on PETSC_COMM_SELF */
   PetscCall(NMSolverCreate(PETSC_COMM_SELF, &run.solver));
   PetscCall(NMSolverSetFromOptions(run.solver));
+  PetscCall(NMSolverSetStabilityCheck(run.solver, spec->check));
   run.quiet        = ro->quiet;
   run.tty          = (PetscBool)isatty(2);
   run.journal_path = ro->journal;

@@ -69,6 +69,9 @@ static const NMOptionInfo options[] = {
      "Multi-start at every point (full), or at each row's first point only and where continuation finds no stable minimum, continuing the answer (first) or every minimum found (track)"},
     {"-sweep_branches", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "With -sweep_starts track: continue at most this many lowest minima of a neighbour (0: all)"},
     {"-sweep_flat_stability", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Record the flat state's lowest shape eigenvalue at every point"},
+    {"-sweep_check", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE,
+     "Stability check of every solved state: inertia (Sylvester's count of the eigenvalues below -stability_marginal_tol; lambda_min computed for unstable states only, NaN for minima) or spectrum (SLEPc's lowest eigenvalue of every state, "
+     "recorded)"},
     /* sweep: output, journal and progress (src/cli/sweep.c) */
     {"-sweep_output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "HDF5 file of the sweep (written atomically at the end)"},
     {"-sweep_journal", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Journal of finished points, one JSON line each (default: the output name + .journal)"},

@@ -68,6 +68,7 @@ struct _n_NMSolver {
   NMSolveOptions     opt;
   NMStartOptions     starts;
   NMStabilityOptions stability; /* of the saddle check (nev 1) */
+  NMStabilityCheck   check;     /* how the saddle check decides (NMSolverSetStabilityCheck) */
   PetscInt           bound_id;  /* the DM id of the problem the TAO solvers serve (-1: none) */
   PetscInt           ntao;
   NMTaoSolver       *tao[NM_MAX_TAO_SOLVERS]; /* of the bound problem and its coarse problems */

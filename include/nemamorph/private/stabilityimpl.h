@@ -19,6 +19,7 @@ typedef struct _n_NMBand {
 } * NMBand;
 
 PETSC_EXTERN PetscErrorCode NMBandCreate(Mat, Mat, PetscReal, NMBand *);
+PETSC_EXTERN PetscErrorCode NMBandCreateMasked(Mat, const PetscBool *, PetscBool, const PetscReal *, NMBand *);
 PETSC_EXTERN PetscErrorCode NMBandFactor(NMBand, PetscBool, const PetscBool *, PetscInt *, PetscInt *);
 PETSC_EXTERN PetscErrorCode NMBandFactorShifted(NMBand, PetscBool, const PetscBool *, PetscReal, PetscInt *, PetscInt *);
 PETSC_EXTERN PetscErrorCode NMBandRefactorDecoupled(NMBand, Vec, PetscReal, PetscBool *);
