@@ -69,6 +69,15 @@ target_link_libraries(test_stability PRIVATE nemamorph lapack)
 add_test(NAME stability COMMAND test_stability)
 set_tests_properties(stability PROPERTIES LABELS "unit" TIMEOUT 120)
 
+# the stability check by Sylvester's count against the spectrum, on 1 rank (the sweep's
+# sequential band) and on 2 (the gathered sub-matrices)
+add_executable(test_stability_check test_stability_check.c)
+target_include_directories(test_stability_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_stability_check PRIVATE nemamorph)
+add_test(NAME stability_check COMMAND test_stability_check)
+add_test(NAME stability_check_2ranks COMMAND ${NM_MPIEXEC} --oversubscribe -n 2 $<TARGET_FILE:test_stability_check>)
+set_tests_properties(stability_check stability_check_2ranks PROPERTIES LABELS "unit" TIMEOUT 120 ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 add_test(NAME threshold COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold.py ${NM_EXE})
 set_tests_properties(threshold PROPERTIES LABELS "stability" TIMEOUT 300)
 

@@ -20,7 +20,8 @@ add_test(NAME sweep_plot COMMAND ${NM_PYTHON} ${_sweep}/plot_headless.py ${NM_EX
 add_test(NAME sweep_bad_input COMMAND ${NM_PYTHON} ${_sweep}/bad_input.py ${NM_EXE})
 add_test(NAME sweep_analytic COMMAND ${NM_PYTHON} ${_sweep}/analytic_sweep.py ${NM_EXE} "${_sweep_mpiexec}")
 add_test(NAME sweep_journal_hardening COMMAND ${NM_PYTHON} ${_sweep}/journal_hardening.py ${NM_EXE})
-set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening)
+add_test(NAME sweep_check COMMAND ${NM_PYTHON} ${_sweep}/check_inertia.py ${NM_EXE})
+set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening sweep_check)
 
 if(NM_MPIEXEC)
   add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})
