@@ -1,11 +1,16 @@
 /* Checks of the raw command line and options files (before PetscInitialize reads
    them) and of option values PETSc would accept silently (docs/robustness.md). */
 #include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <petsctao.h>
+#include <slepceps.h>
 
 #include "commands.h"
 #include "nemamorph/private/paramsimpl.h"
@@ -315,5 +320,527 @@ PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
   for (PetscInt k = 0; k < n; k++)
     if (table[k].source == NM_OPTION_TAO_TYPE && table[k].kind == NM_OPTION_INT) PetscCall(NMOptionsCheckInt(comm, NULL, "polish_", table[k].name));
   for (PetscInt k = 0; k < n; k++) PetscCall(check_nonnegative(comm, &table[k]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* ---- Options set and never used (docs/options.md, "Unused options") ---- */
+
+/* The restricted Damerau-Levenshtein distance of a and b (a transposition of two
+   neighbours counts one): the number of edits that turn one name into the other. */
+static size_t option_distance(const char *a, const char *b)
+{
+  const size_t la = strlen(a), lb = strlen(b);
+  size_t      *d, dist;
+
+  if (la > NM_MAX_NAME_LEN || lb > NM_MAX_NAME_LEN) return (size_t)-1;
+  d = (size_t *)malloc((la + 1) * (lb + 1) * sizeof(*d));
+  if (!d) return (size_t)-1;
+#define D(i, j) d[(i) * (lb + 1) + (j)]
+  for (size_t i = 0; i <= la; i++) D(i, 0) = i;
+  for (size_t j = 0; j <= lb; j++) D(0, j) = j;
+  for (size_t i = 1; i <= la; i++)
+    for (size_t j = 1; j <= lb; j++) {
+      size_t best = D(i - 1, j - 1) + (a[i - 1] != b[j - 1]);
+      if (D(i - 1, j) + 1 < best) best = D(i - 1, j) + 1;
+      if (D(i, j - 1) + 1 < best) best = D(i, j - 1) + 1;
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && D(i - 2, j - 2) + 1 < best) best = D(i - 2, j - 2) + 1;
+      D(i, j) = best;
+    }
+  dist = D(la, lb);
+#undef D
+  free(d);
+  return dist;
+}
+
+/* The largest distance at which a known name is suggested for a name of len
+   characters (without the dash): one edit for names of up to 3 characters, two up to
+   8, three beyond. */
+static size_t suggestion_limit(size_t len)
+{
+  return len <= 3 ? 1 : len <= 8 ? 2 : 3;
+}
+
+/* The PETSc objects whose options nemamorph's solvers take (TAO with its KSP and PC,
+   SLEPc's EPS with its ST, BV, DS, RG): an option whose name has one of these as a
+   component (-tao_*, -polish_tao_*, -stability_eps_*) is PETSc's to use. */
+static const char *const petsc_objects[] = {"tao", "ksp", "pc", "mat", "vec", "dm", "da", "snes", "ts", "eps", "st", "bv", "ds", "rg", "fn", "svd", "pep", "nep", "mfn", "lme", "sf", "is"};
+/* PETSc's own options without an object (start-up, logging, debugging, finalize). */
+static const char *const petsc_globals[] = {"log",     "malloc", "options",  "info",  "help", "h",      "version", "viewer",   "on_error", "mpi",         "memory", "objects",  "citations", "fp_trap", "check",      "petsc",      "no_signal",
+                                            "history", "skip",   "debugger", "start", "stop", "saws",   "python",  "nox",      "display",  "draw",        "sleep",  "error",    "device",    "use",     "checkstack", "vecscatter", "matstash",
+                                            "blas",    "omp",    "hwloc",    "cuda",  "hip",  "kokkos", "sycl",    "viennacl", "slepc",    "num_threads", "timer",  "trmalloc", "compare",   "v",       "nompi"};
+
+/* Where the object component of name (without the dash) starts, or -1 when it has
+   none; its prefix is what comes before. */
+static long object_component(const char *name)
+{
+  for (const char *c = name; *c; c = strchr(c, '_') ? strchr(c, '_') + 1 : c + strlen(c)) {
+    for (size_t k = 0; k < sizeof(petsc_objects) / sizeof(petsc_objects[0]); k++) {
+      const size_t len = strlen(petsc_objects[k]);
+      if (!strncmp(c, petsc_objects[k], len) && (c[len] == '_' || c[len] == '\0')) return (long)(c - name);
+    }
+  }
+  return -1;
+}
+
+/* Whether an option (without the dash) may belong to PETSc, TAO or SLEPc: then only
+   the end of the run can tell whether it was used. */
+static int petsc_namespace(const char *name)
+{
+  if (object_component(name) >= 0) return 1;
+  for (size_t k = 0; k < sizeof(petsc_globals) / sizeof(petsc_globals[0]); k++) {
+    const size_t len = strlen(petsc_globals[k]);
+    if (!strncmp(name, petsc_globals[k], len) && (name[len] == '_' || name[len] == '\0')) return 1;
+  }
+  return 0;
+}
+
+/* The options PETSc and SLEPc read in PetscFinalize/SlepcFinalize, after the report. */
+static const char *const finalize_options[] = {"options_left", "options_view",          "log_view",     "log_view_memory", "log_view_gpu_time", "log_all",     "log_summary", "memory_view", "malloc_dump",
+                                               "malloc_view",  "malloc_view_threshold", "objects_dump", "citations",       "checkfunctionlist", "mpi_finalize"};
+
+static int read_at_finalize(const char *name)
+{
+  for (size_t k = 0; k < sizeof(finalize_options) / sizeof(finalize_options[0]); k++)
+    if (!strcmp(name, finalize_options[k])) return 1;
+  return 0;
+}
+
+/* The bit of a command in the tables' commands masks, 0 for an unknown command. */
+static unsigned command_bit(const char *command)
+{
+  for (unsigned k = 0; NMOptionCommandNames[k]; k++)
+    if (!strcmp(command, NMOptionCommandNames[k])) return 1u << k;
+  return 0;
+}
+
+/* The entry of the tables (the scene's, then the others) called -name, NULL when none. */
+static PetscErrorCode table_entry(const char *name, const NMOptionInfo **entry)
+{
+  const NMOptionInfo *table, *scene;
+  PetscInt            n;
+
+  PetscFunctionBeginUser;
+  *entry = NULL;
+  for (PetscInt k = 0;; k++) {
+    PetscCall(NMParamsOptionGet(k, &scene));
+    if (!scene) break;
+    if (!strcmp(scene->name + 1, name)) {
+      *entry = scene;
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  }
+  PetscCall(NMOptionsTableGet(&n, &table));
+  for (PetscInt k = 0; k < n; k++)
+    if (!strcmp(table[k].name + 1, name)) {
+      *entry = &table[k];
+      break;
+    }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* A list of option names (without the dash), the candidates of a suggestion. */
+typedef struct {
+  char **names;
+  size_t n, cap;
+} NMNameList;
+
+static void name_list_add(NMNameList *list, const char *name, size_t len)
+{
+  for (size_t k = 0; k < list->n; k++)
+    if (strlen(list->names[k]) == len && !strncmp(list->names[k], name, len)) return;
+  if (list->n == list->cap) {
+    size_t cap   = list->cap ? 2 * list->cap : 64;
+    char **names = (char **)realloc(list->names, cap * sizeof(*names));
+    if (!names) return;
+    list->names = names;
+    list->cap   = cap;
+  }
+  list->names[list->n] = strndup(name, len);
+  if (list->names[list->n]) list->n++;
+}
+
+static void name_list_free(NMNameList *list)
+{
+  for (size_t k = 0; k < list->n; k++) free(list->names[k]);
+  free(list->names);
+  list->names = NULL;
+  list->n = list->cap = 0;
+}
+
+/* nemamorph's options of one command (the scene's and the table's) into list. */
+static PetscErrorCode add_command_options(unsigned bit, NMNameList *list)
+{
+  const NMOptionInfo *table, *scene;
+  PetscInt            n;
+
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0;; k++) {
+    PetscCall(NMParamsOptionGet(k, &scene));
+    if (!scene) break;
+    if (scene->commands & bit) name_list_add(list, scene->name + 1, strlen(scene->name + 1));
+  }
+  PetscCall(NMOptionsTableGet(&n, &table));
+  for (PetscInt k = 0; k < n; k++)
+    if (table[k].commands & bit) name_list_add(list, table[k].name + 1, strlen(table[k].name + 1));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The closest name of list to name, NULL when none is within suggestion_limit(). */
+static const char *closest_name(const NMNameList *list, const char *name)
+{
+  const char *best  = NULL;
+  size_t      bestd = suggestion_limit(strlen(name)) + 1;
+
+  for (size_t k = 0; k < list->n; k++) {
+    const size_t d = option_distance(name, list->names[k]);
+    if (d < bestd && strcmp(name, list->names[k])) {
+      bestd = d;
+      best  = list->names[k];
+    }
+  }
+  return best;
+}
+
+/* The help text of PETSc's objects, captured instead of printed (harvest_petsc_names):
+   the name of every line that starts (after blanks) with -name. */
+static NMNameList *capture_list;
+
+/* Every line of text that starts (after blanks) with -name: name into capture_list. */
+static void parse_help_text(const char *text)
+{
+  static const char name_chars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_";
+
+  for (const char *c = text; c && *c;) {
+    const char *start = c + strspn(c, " \t");
+    if (start[0] == '-' && start[1] && start[1] != '_' && strchr(name_chars, start[1]) && capture_list) name_list_add(capture_list, start + 1, strspn(start + 1, name_chars));
+    c = strchr(start, '\n');
+    if (c) c++;
+  }
+}
+
+static PetscErrorCode capture_help(MPI_Comm comm, const char format[], ...)
+{
+  char    text[2048];
+  va_list ap;
+
+  (void)comm;
+  va_start(ap, format);
+  vsnprintf(text, sizeof(text), format, ap);
+  va_end(ap);
+  parse_help_text(text);
+  return PETSC_SUCCESS;
+}
+
+/* The prefix that the objects of the harvest put before the user's: PETSc lists an
+   object's options once per prefix and title in a run, and those of the run's own
+   objects count as listed; with it the harvest's objects read no option the user set. */
+#define NM_HARVEST_PREFIX "nm_harvest_"
+
+/* The value of an option (with its dash) as the run saw it: from the unused ones (names,
+   values), else from the database (used already, so reading it changes nothing). */
+static PetscErrorCode option_value(const char *option, PetscInt n, char **names, char **values, char *out, size_t size, PetscBool *set)
+{
+  PetscBool used;
+
+  PetscFunctionBeginUser;
+  *set   = PETSC_FALSE;
+  out[0] = '\0';
+  for (PetscInt k = 0; k < n; k++)
+    if (!strcmp(names[k], option + 1)) {
+      if (values[k]) PetscCall(PetscStrncpy(out, values[k], size));
+      *set = (PetscBool)(values[k] && values[k][0]);
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  PetscCall(PetscOptionsUsed(NULL, option, &used));
+  if (used) PetscCall(PetscOptionsGetString(NULL, NULL, option, out, size, set));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* One PETSc object of the kind of the component at name + at, of the type the run
+   gave it, with NM_HARVEST_PREFIX and the prefix before the component, set from the
+   options (with -help on it lists the options it reads). */
+static PetscErrorCode list_object_options(const char *name, long at, PetscInt n, char **names, char **values)
+{
+  char        prefix[NM_MAX_NAME_LEN + 1], mine[NM_MAX_NAME_LEN + 32], option[NM_MAX_NAME_LEN + 32], type[256];
+  const char *object = name + at;
+  PetscBool   set;
+
+  PetscFunctionBeginUser;
+  snprintf(prefix, sizeof(prefix), "%.*s", (int)at, name);
+  snprintf(mine, sizeof(mine), "%s%s", NM_HARVEST_PREFIX, prefix);
+  if (!strncmp(object, "tao_", 4) || !strcmp(object, "tao")) {
+    Tao tao;
+    snprintf(option, sizeof(option), "-%stao_type", prefix);
+    PetscCall(option_value(option, n, names, values, type, sizeof(type), &set));
+    PetscCall(TaoCreate(PETSC_COMM_SELF, &tao));
+    PetscCall(TaoSetOptionsPrefix(tao, mine));
+    /* else the types of nemamorph's two roles: blmvm, and bnls for the polish (src/solve/tao_setup.c) */
+    PetscCall(TaoSetType(tao, set ? type : strstr(prefix, "polish") ? TAOBNLS : TAOBLMVM));
+    PetscCall(TaoSetFromOptions(tao));
+    PetscCall(TaoDestroy(&tao));
+  } else if (!strncmp(object, "ksp_", 4) || !strncmp(object, "pc_", 3)) {
+    KSP ksp;
+    PC  pc;
+    PetscCall(KSPCreate(PETSC_COMM_SELF, &ksp));
+    PetscCall(KSPSetOptionsPrefix(ksp, mine));
+    snprintf(option, sizeof(option), "-%sksp_type", prefix);
+    PetscCall(option_value(option, n, names, values, type, sizeof(type), &set));
+    if (set) PetscCall(KSPSetType(ksp, type));
+    snprintf(option, sizeof(option), "-%spc_type", prefix);
+    PetscCall(option_value(option, n, names, values, type, sizeof(type), &set));
+    PetscCall(KSPGetPC(ksp, &pc));
+    if (set) PetscCall(PCSetType(pc, type));
+    PetscCall(KSPSetFromOptions(ksp));
+    PetscCall(KSPDestroy(&ksp));
+  } else if (!strncmp(object, "eps_", 4) || !strncmp(object, "st_", 3) || !strncmp(object, "bv_", 3) || !strncmp(object, "ds_", 3) || !strncmp(object, "rg_", 3)) {
+    EPS eps;
+    snprintf(option, sizeof(option), "-%seps_type", prefix);
+    PetscCall(option_value(option, n, names, values, type, sizeof(type), &set));
+    PetscCall(EPSCreate(PETSC_COMM_SELF, &eps));
+    PetscCall(EPSSetOptionsPrefix(eps, mine));
+    if (set) PetscCall(EPSSetType(eps, type));
+    PetscCall(EPSSetFromOptions(eps));
+    PetscCall(EPSDestroy(&eps));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The names PETSc's objects read for the unused names that belong to one (their
+   component and prefix), as -help lists them, into list: PetscHelpPrintf and stdout
+   (where PETSc prints the lists of types) captured, NM_HARVEST_PREFIX taken off. The
+   options the user set stay unused for PETSc's -options_left. A failure here only
+   leaves a suggestion out. Not collective (rank 0). */
+static PetscErrorCode harvest_petsc_names(PetscInt n, char **names, char **values, NMNameList *list)
+{
+  PetscErrorCode (*print)(MPI_Comm, const char[], ...) = PetscHelpPrintf;
+  NMNameList raw                                       = {NULL, 0, 0};
+  FILE      *out                                       = tmpfile();
+  int        saved;
+
+  PetscFunctionBeginUser;
+  if (!out) PetscFunctionReturn(PETSC_SUCCESS);
+  fflush(stdout);
+  saved = dup(STDOUT_FILENO);
+  if (saved < 0 || dup2(fileno(out), STDOUT_FILENO) < 0) {
+    if (saved >= 0) close(saved);
+    fclose(out);
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(PetscOptionsSetValue(NULL, "-help", NULL));
+  PetscHelpPrintf = capture_help;
+  capture_list    = &raw;
+  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+  for (PetscInt k = 0; k < n; k++) {
+    const long at = object_component(names[k]);
+    if (at >= 0) {
+      PetscErrorCode code = list_object_options(names[k], at, n, names, values);
+      (void)code;
+    }
+  }
+  PetscCall(PetscPopErrorHandler());
+  PetscHelpPrintf = print;
+  PetscCall(PetscOptionsClearValue(NULL, "-help"));
+  fflush(stdout);
+  dup2(saved, STDOUT_FILENO);
+  close(saved);
+  rewind(out);
+  {
+    char   *line = NULL;
+    size_t  cap  = 0;
+    ssize_t len;
+    while ((len = getline(&line, &cap, out)) > 0) parse_help_text(line);
+    free(line);
+  }
+  fclose(out);
+  capture_list = NULL;
+  for (size_t k = 0; k < raw.n; k++)
+    if (!strncmp(raw.names[k], NM_HARVEST_PREFIX, sizeof(NM_HARVEST_PREFIX) - 1)) name_list_add(list, raw.names[k] + sizeof(NM_HARVEST_PREFIX) - 1, strlen(raw.names[k] + sizeof(NM_HARVEST_PREFIX) - 1));
+  name_list_free(&raw);
+  /* set again (unused) what those objects read all the same */
+  for (PetscInt k = 0; k < n; k++) {
+    char      option[NM_MAX_NAME_LEN + 2];
+    PetscBool used;
+    snprintf(option, sizeof(option), "-%s", names[k]);
+    PetscCall(PetscOptionsUsed(NULL, option, &used));
+    if (!used) continue;
+    PetscCall(PetscOptionsClearValue(NULL, option));
+    PetscCall(PetscOptionsSetValue(NULL, option, values[k]));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The names reported before the command ran (not again at the end). */
+static NMNameList reported_before;
+
+/* A printable list of the names of list ("-a, -b"), cut to size. */
+static void join_names(const NMNameList *list, char *out, size_t size)
+{
+  out[0] = '\0';
+  for (size_t k = 0; k < list->n; k++) {
+    size_t used = strlen(out);
+    snprintf(out + used, size - used, "%s-%s", k ? ", " : "", list->names[k]);
+  }
+}
+
+/* The commands whose tables list an option (a mask), as "sweep" or "solve, stability". */
+static void command_list(unsigned mask, char *out, size_t size)
+{
+  out[0] = '\0';
+  for (unsigned k = 0; NMOptionCommandNames[k]; k++)
+    if (mask & (1u << k)) {
+      size_t used = strlen(out);
+      snprintf(out + used, size - used, "%s%s", used ? ", " : "", NMOptionCommandNames[k]);
+    }
+}
+
+/*
+  NMCheckUnusedOptionsBefore - before the command reads anything: every option given
+  that nemamorph's tables hold but not for this command, and every name that is no
+  option of the tables, not PETSc's (no object component such as tao_ or eps_, no
+  PETSc global), and within a few edits of one of the command's options, will not be
+  used: one line on stderr each, with the closest option of the command. With -strict
+  (for the commands that have it) that is an error, before any work. Collective.
+
+  Input:
++ comm    - the command's communicator
+- command - the command's name
+
+  Output:
+. strict - whether -strict was given (for a command that takes it)
+*/
+PetscErrorCode NMCheckUnusedOptionsBefore(MPI_Comm comm, const char *command, PetscBool *strict)
+{
+  const unsigned      bit = command_bit(command);
+  const NMOptionInfo *strict_entry;
+  NMNameList          mine = {NULL, 0, 0};
+  PetscInt            n;
+  char              **names, **values;
+
+  PetscFunctionBeginUser;
+  *strict = PETSC_FALSE;
+  if (!bit) PetscFunctionReturn(PETSC_SUCCESS); /* an unknown command: its own error follows */
+  PetscCall(add_command_options(bit, &mine));
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  for (PetscInt k = 0; k < n; k++) {
+    const NMOptionInfo *entry;
+    const char         *near;
+    PetscCall(table_entry(names[k], &entry));
+    if (entry && (entry->commands & bit)) continue;
+    near = closest_name(&mine, names[k]);
+    if (entry) {
+      char others[128];
+      command_list(entry->commands, others, sizeof(others));
+      PetscCall(PetscFPrintf(comm, PETSC_STDERR, "nemamorph: warning: option -%s is not an option of nemamorph %s (it is one of %s): not used%s%s%s\n", names[k], command, others, near ? "; did you mean -" : "", near ? near : "", near ? "?" : ""));
+    } else if (!petsc_namespace(names[k]) && near) {
+      PetscCall(PetscFPrintf(comm, PETSC_STDERR, "nemamorph: warning: option -%s is not an option of nemamorph %s: not used; did you mean -%s?\n", names[k], command, near));
+    } else continue;
+    name_list_add(&reported_before, names[k], strlen(names[k]));
+  }
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  name_list_free(&mine);
+  PetscCall(table_entry("strict", &strict_entry));
+  if (strict_entry && (strict_entry->commands & bit)) PetscCall(PetscOptionsGetBool(NULL, NULL, "-strict", strict, NULL));
+  if (*strict && reported_before.n) {
+    char list[512];
+    join_names(&reported_before, list, sizeof(list));
+    SETERRQ(comm, PETSC_ERR_USER_INPUT, "Option -strict: %s not an option of nemamorph %s (see above): nothing was run", list, command);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMCheckUnusedOptionsAfter - after the command: every option given and used on no
+  rank (PetscOptionsLeftGet), other than those PETSc reads when it finalizes and those
+  reported before, one line on stderr each with the closest name nemamorph or PETSc's
+  objects would have read ("did you mean -k1?"). With strict, an error. stdout is left
+  alone (a JSON summary stays valid) and PETSc's -options_left still lists them.
+  Collective.
+
+  Input:
++ comm    - the command's communicator
+. command - the command's name
+- strict  - whether an unused option is an error
+*/
+PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm comm, const char *command, PetscBool strict)
+{
+  PetscMPIInt rank;
+  PetscInt    n, m = 0;
+  char      **names, **values, *buffer = NULL;
+  int         size   = 0;
+  NMNameList  unused = {NULL, 0, 0};
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  /* rank 0's unused names, "\0"-separated, to every rank */
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  if (!rank) {
+    for (PetscInt k = 0; k < n; k++) size += (int)strlen(names[k]) + 1;
+  }
+  PetscCallMPI(MPI_Bcast(&size, 1, MPI_INT, 0, comm));
+  PetscCall(PetscMalloc1(size + 1, &buffer));
+  if (!rank) {
+    char *c = buffer;
+    for (PetscInt k = 0; k < n; k++) {
+      strcpy(c, names[k]);
+      c += strlen(names[k]) + 1;
+    }
+  }
+  PetscCallMPI(MPI_Bcast(buffer, size, MPI_CHAR, 0, comm));
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  for (char *c = buffer; c < buffer + size; c += strlen(c) + 1) m++;
+  {
+    int  *flags;
+    char *c = buffer;
+    PetscCall(PetscMalloc1(m + 1, &flags));
+    for (PetscInt k = 0; k < m; k++, c += strlen(c) + 1) {
+      char      option[NM_MAX_NAME_LEN + 2];
+      PetscBool used;
+      snprintf(option, sizeof(option), "-%s", c);
+      PetscCall(PetscOptionsUsed(NULL, option, &used));
+      flags[k] = used ? 1 : 0;
+    }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, flags, (PetscMPIInt)m, MPI_INT, MPI_MAX, comm));
+    c = buffer;
+    for (PetscInt k = 0; k < m; k++, c += strlen(c) + 1) {
+      int before = 0;
+      for (size_t j = 0; j < reported_before.n; j++) before |= !strcmp(reported_before.names[j], c);
+      if (flags[k] || before || read_at_finalize(c)) continue;
+      name_list_add(&unused, c, strlen(c));
+    }
+    PetscCall(PetscFree(flags));
+  }
+  PetscCall(PetscFree(buffer));
+  if (unused.n && !rank) {
+    NMNameList known = {NULL, 0, 0};
+    char     **vals;
+    PetscCall(add_command_options(command_bit(command), &known));
+    /* their values (PetscOptionsGetString would mark them used) */
+    PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+    PetscCall(PetscMalloc1(unused.n, &vals));
+    for (size_t k = 0; k < unused.n; k++) {
+      vals[k] = NULL;
+      for (PetscInt j = 0; j < n; j++)
+        if (!strcmp(names[j], unused.names[k]) && values[j]) vals[k] = strdup(values[j]);
+    }
+    PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+    PetscCall(harvest_petsc_names((PetscInt)unused.n, unused.names, vals, &known));
+    for (size_t k = 0; k < unused.n; k++) {
+      const char *near  = closest_name(&known, unused.names[k]);
+      int         exact = 0;
+      for (size_t j = 0; j < known.n; j++) exact |= !strcmp(known.names[j], unused.names[k]);
+      if (exact) PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used (nemamorph %s does not read it here)\n", unused.names[k], command));
+      else PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used%s%s%s\n", unused.names[k], near ? "; did you mean -" : "", near ? near : "", near ? "?" : ""));
+      free(vals[k]);
+    }
+    PetscCall(PetscFree(vals));
+    name_list_free(&known);
+  }
+  if (strict && unused.n) {
+    char list[512];
+    join_names(&unused, list, sizeof(list));
+    name_list_free(&unused);
+    SETERRQ(comm, PETSC_ERR_USER_INPUT, "Option -strict: %s set but never used (see above)", list);
+  }
+  name_list_free(&unused);
   PetscFunctionReturn(PETSC_SUCCESS);
 }

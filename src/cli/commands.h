@@ -13,5 +13,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm);
 int            NMCheckArguments(int, char **);
 int            NMVersionOption(int, char **);
 PetscErrorCode NMCheckOptionValues(MPI_Comm);
+PetscErrorCode NMCheckUnusedOptionsBefore(MPI_Comm, const char *, PetscBool *);
+PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm, const char *, PetscBool);
 
 #endif

@@ -103,11 +103,13 @@ static PetscErrorCode unknown_command(const char *name)
 static PetscErrorCode run(int argc, char **argv)
 {
   const char *name = command_name(argc, argv);
-  PetscBool   match, help;
+  PetscBool   match, help, strict = PETSC_FALSE;
 
   PetscFunctionBeginUser;
-  PetscCall(NMCheckOptionValues(PETSC_COMM_WORLD));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
+  /* options no table of this command holds: reported (with -strict an error) before any work */
+  if (!help) PetscCall(NMCheckUnusedOptionsBefore(PETSC_COMM_WORLD, name, &strict));
+  PetscCall(NMCheckOptionValues(PETSC_COMM_WORLD));
   if (help && !(argc > 1 && argv[1][0] != '-')) {
     /* "nemamorph -help": the options of every command (each lists them and returns) */
     for (size_t k = 0; k < sizeof(commands) / sizeof(commands[0]); k++) PetscCall(commands[k].run(PETSC_COMM_WORLD));
@@ -117,6 +119,8 @@ static PetscErrorCode run(int argc, char **argv)
     PetscCall(PetscStrcmp(name, commands[k].name, &match));
     if (match) {
       PetscCall(commands[k].run(PETSC_COMM_WORLD));
+      /* every option set and never used, with the closest known name (-strict: an error) */
+      if (!help) PetscCall(NMCheckUnusedOptionsAfter(PETSC_COMM_WORLD, name, strict));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
