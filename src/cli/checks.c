@@ -1,5 +1,6 @@
 /* Checks of the raw command line and options files (before PetscInitialize reads
    them) and of option values PETSc would accept silently (docs/robustness.md). */
+#include <ctype.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -340,10 +341,10 @@ static size_t option_distance(const char *a, const char *b)
   for (size_t j = 0; j <= lb; j++) D(0, j) = j;
   for (size_t i = 1; i <= la; i++)
     for (size_t j = 1; j <= lb; j++) {
-      size_t best = D(i - 1, j - 1) + (a[i - 1] != b[j - 1]);
+      size_t best = D(i - 1, j - 1) + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
       if (D(i - 1, j) + 1 < best) best = D(i - 1, j) + 1;
       if (D(i, j - 1) + 1 < best) best = D(i, j - 1) + 1;
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && D(i - 2, j - 2) + 1 < best) best = D(i - 2, j - 2) + 1;
+      if (i > 1 && j > 1 && tolower((unsigned char)a[i - 1]) == tolower((unsigned char)b[j - 2]) && tolower((unsigned char)a[i - 2]) == tolower((unsigned char)b[j - 1]) && D(i - 2, j - 2) + 1 < best) best = D(i - 2, j - 2) + 1;
       D(i, j) = best;
     }
   dist = D(la, lb);
@@ -376,7 +377,7 @@ static long object_component(const char *name)
   for (const char *c = name; *c; c = strchr(c, '_') ? strchr(c, '_') + 1 : c + strlen(c)) {
     for (size_t k = 0; k < sizeof(petsc_objects) / sizeof(petsc_objects[0]); k++) {
       const size_t len = strlen(petsc_objects[k]);
-      if (!strncmp(c, petsc_objects[k], len) && (c[len] == '_' || c[len] == '\0')) return (long)(c - name);
+      if (!strncasecmp(c, petsc_objects[k], len) && (c[len] == '_' || c[len] == '\0')) return (long)(c - name);
     }
   }
   return -1;
@@ -389,7 +390,7 @@ static int petsc_namespace(const char *name)
   if (object_component(name) >= 0) return 1;
   for (size_t k = 0; k < sizeof(petsc_globals) / sizeof(petsc_globals[0]); k++) {
     const size_t len = strlen(petsc_globals[k]);
-    if (!strncmp(name, petsc_globals[k], len) && (name[len] == '_' || name[len] == '\0')) return 1;
+    if (!strncasecmp(name, petsc_globals[k], len) && (name[len] == '_' || name[len] == '\0')) return 1;
   }
   return 0;
 }
@@ -401,7 +402,7 @@ static const char *const finalize_options[] = {"options_left", "options_view",  
 static int read_at_finalize(const char *name)
 {
   for (size_t k = 0; k < sizeof(finalize_options) / sizeof(finalize_options[0]); k++)
-    if (!strcmp(name, finalize_options[k])) return 1;
+    if (!strcasecmp(name, finalize_options[k])) return 1;
   return 0;
 }
 
@@ -424,14 +425,14 @@ static PetscErrorCode table_entry(const char *name, const NMOptionInfo **entry)
   for (PetscInt k = 0;; k++) {
     PetscCall(NMParamsOptionGet(k, &scene));
     if (!scene) break;
-    if (!strcmp(scene->name + 1, name)) {
+    if (!strcasecmp(scene->name + 1, name)) {
       *entry = scene;
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
   PetscCall(NMOptionsTableGet(&n, &table));
   for (PetscInt k = 0; k < n; k++)
-    if (!strcmp(table[k].name + 1, name)) {
+    if (!strcasecmp(table[k].name + 1, name)) {
       *entry = &table[k];
       break;
     }
@@ -493,7 +494,7 @@ static const char *closest_name(const NMNameList *list, const char *name)
 
   for (size_t k = 0; k < list->n; k++) {
     const size_t d = option_distance(name, list->names[k]);
-    if (d < bestd && strcmp(name, list->names[k])) {
+    if (d < bestd && strcasecmp(name, list->names[k])) {
       bestd = d;
       best  = list->names[k];
     }
@@ -546,7 +547,7 @@ static PetscErrorCode option_value(const char *option, PetscInt n, char **names,
   *set   = PETSC_FALSE;
   out[0] = '\0';
   for (PetscInt k = 0; k < n; k++)
-    if (!strcmp(names[k], option + 1)) {
+    if (!strcasecmp(names[k], option + 1)) {
       if (values[k]) PetscCall(PetscStrncpy(out, values[k], size));
       *set = (PetscBool)(values[k] && values[k][0]);
       PetscFunctionReturn(PETSC_SUCCESS);
@@ -827,7 +828,7 @@ PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm comm, const char *command, Pet
     for (size_t k = 0; k < unused.n; k++) {
       const char *near  = closest_name(&known, unused.names[k]);
       int         exact = 0;
-      for (size_t j = 0; j < known.n; j++) exact |= !strcmp(known.names[j], unused.names[k]);
+      for (size_t j = 0; j < known.n; j++) exact |= !strcasecmp(known.names[j], unused.names[k]);
       if (exact) PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used (nemamorph %s does not read it here)\n", unused.names[k], command));
       else PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used%s%s%s\n", unused.names[k], near ? "; did you mean -" : "", near ? near : "", near ? "?" : ""));
       free(vals[k]);

@@ -17,7 +17,8 @@ add_test(NAME cli_tao_test_derivatives COMMAND ${NM_PYTHON} ${_cli}/tao_test_der
 add_test(NAME cli_help COMMAND sh ${_cli}/help.sh ${NM_EXE})
 add_test(NAME cli_json COMMAND ${NM_PYTHON} ${_cli}/json_summary.py ${NM_EXE})
 add_test(NAME cli_blmvm_h0 COMMAND ${NM_PYTHON} ${_cli}/blmvm_h0.py ${NM_EXE} "${_cli_mpiexec}")
-set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0)
+add_test(NAME cli_unused_options COMMAND ${NM_PYTHON} ${_cli}/unused_options.py ${NM_EXE} "${_cli_mpiexec}")
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0 cli_unused_options)
 
 if(NM_MPIEXEC)
   add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})
