@@ -1,5 +1,6 @@
 /* nemamorph: command dispatch, one-line messages for user errors. */
 #include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,6 +9,8 @@
 #include <slepcsys.h>
 
 #include "commands.h"
+#include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/paramsimpl.h"
 
 static const char help[] = "nemamorph: equilibrium shapes of a nematic fluid membrane with a +1 defect\n"
                            "  (Pearce, Thibault, Chaboche, Blanch-Mercader, \"Passive defect driven morphogenesis in nematic membranes\").\n\n"
@@ -74,6 +77,117 @@ static PetscErrorCode error_handler(MPI_Comm comm, int line, const char *func, c
   return PetscTraceBackErrorHandler(comm, line, func, file, code, type, message, ctx);
 }
 
+/* -help as nemamorph prints it: PETSc's help printer, with two corrections on the
+   lines of nemamorph's own options (those of its tables; PETSc's are left as they are):
+   the empty manual-page field " ()" at the end is dropped, and an option whose default
+   PETSc cannot show (a list, of which it prints the first entry, or a default computed
+   later) shows the one NMOptionHelpDefault gives. PETSc prints a line in pieces, so
+   text is held until its newline. */
+static PetscErrorCode (*help_printf_petsc)(MPI_Comm, const char[], ...);
+static char  *help_line;
+static size_t help_len, help_cap;
+
+static PetscBool is_nemamorph_option(const char *name)
+{
+  const NMOptionInfo *table, *scene;
+  PetscInt            n;
+
+  for (PetscInt k = 0;; k++) {
+    if (NMParamsOptionGet(k, &scene) || !scene) break;
+    if (!strcmp(scene->name, name)) return PETSC_TRUE;
+  }
+  if (NMOptionsTableGet(&n, &table)) return PETSC_FALSE;
+  for (PetscInt k = 0; k < n; k++)
+    if (!strcmp(table[k].name, name)) return (PetscBool)(table[k].source != NM_OPTION_PETSC);
+  return PETSC_FALSE;
+}
+
+/* One whole line of help (with its newline), corrected, to PETSc's printer. */
+static PetscErrorCode help_emit_line(MPI_Comm comm, char *line)
+{
+  char        name[256];
+  size_t      lead = strspn(line, " "), len = strcspn(line + lead, ": <\n");
+  const char *shown;
+
+  PetscFunctionBeginUser;
+  if (line[lead] == '-' && len < sizeof(name)) {
+    memcpy(name, line + lead, len);
+    name[len] = '\0';
+    if (is_nemamorph_option(name)) {
+      size_t end = strlen(line);
+      if (end >= 4 && !strcmp(line + end - 4, " ()\n")) strcpy(line + end - 4, "\n");
+      PetscBool given = PETSC_FALSE;
+      shown           = NMOptionHelpDefault(name);
+      if (shown) PetscCall(PetscOptionsHasName(NULL, NULL, name, &given));
+      if (given) shown = NULL; /* PETSc shows the value given (its first entry, for a list) */
+      char *open = strchr(line + lead, '<'), *close = open ? strchr(open, '>') : NULL;
+      if (shown && close) {
+        char fixed[4096];
+        snprintf(fixed, sizeof(fixed), "%.*s<%s>%s", (int)(open - line), line, shown, close + 1);
+        PetscCall(help_printf_petsc(comm, "%s", fixed));
+        PetscFunctionReturn(PETSC_SUCCESS);
+      }
+    }
+  }
+  PetscCall(help_printf_petsc(comm, "%s", line));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode help_printf(MPI_Comm comm, const char format[], ...)
+{
+  va_list ap;
+  int     len;
+  char   *nl;
+
+  va_start(ap, format);
+  len = vsnprintf(NULL, 0, format, ap);
+  va_end(ap);
+  if (len < 0) return PETSC_SUCCESS;
+  if (help_len + (size_t)len + 1 > help_cap) {
+    size_t cap  = 2 * (help_len + (size_t)len + 1);
+    char  *grow = (char *)realloc(help_line, cap);
+    if (!grow) return PETSC_ERR_MEM;
+    help_line = grow;
+    help_cap  = cap;
+  }
+  va_start(ap, format);
+  vsnprintf(help_line + help_len, help_cap - help_len, format, ap);
+  va_end(ap);
+  help_len += (size_t)len;
+  while ((nl = strchr(help_line, '\n'))) {
+    const size_t   n    = (size_t)(nl - help_line) + 1;
+    const char     keep = help_line[n];
+    PetscErrorCode code;
+    help_line[n] = '\0';
+    code         = help_emit_line(comm, help_line);
+    help_line[n] = keep;
+    memmove(help_line, help_line + n, help_len - n + 1);
+    help_len -= n;
+    if (code) return code;
+  }
+  return PETSC_SUCCESS;
+}
+
+/* Start (begin true) or end the corrected -help; the end prints what is left. */
+static PetscErrorCode help_filter(PetscBool begin)
+{
+  PetscFunctionBeginUser;
+  if (begin) {
+    help_printf_petsc = PetscHelpPrintf;
+    PetscHelpPrintf   = help_printf;
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (!help_printf_petsc) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscHelpPrintf = help_printf_petsc;
+  if (help_len) PetscCall(help_printf_petsc(PETSC_COMM_WORLD, "%s", help_line));
+  free(help_line);
+  help_line         = NULL;
+  help_len          = 0;
+  help_cap          = 0;
+  help_printf_petsc = NULL;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The command is the first argument when it is not an option. */
 static const char *command_name(int argc, char **argv)
 {
@@ -107,6 +221,7 @@ static PetscErrorCode run(int argc, char **argv)
 
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) PetscCall(help_filter(PETSC_TRUE));
   /* options no table of this command holds: reported (with -strict an error) before any work */
   if (!help) PetscCall(NMCheckUnusedOptionsBefore(PETSC_COMM_WORLD, name, &strict));
   PetscCall(NMCheckOptionValues(PETSC_COMM_WORLD));
@@ -158,6 +273,7 @@ int main(int argc, char **argv)
   PetscCall(SlepcInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(error_handler, NULL));
   code = run(argc, argv);
+  PetscCall(help_filter(PETSC_FALSE));
   PetscCall(PetscPopErrorHandler());
   PetscCall(SlepcFinalize());
   return code ? 1 : 0;

@@ -116,6 +116,33 @@ static const struct {
     {"-strict", NM_CMD_THRESHOLD, "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)"},
 };
 
+/* The defaults -help shows for the options it cannot show itself: PETSc prints only
+   the first entry of a list ("-starts <flat>") and a default computed later as the
+   placeholder it holds ("-sweep_sum <nan.>"). Each is the value the code takes when the
+   option is not given (tests/cli/help_defaults.py runs both ways). */
+static const struct {
+  const char *name, *shown;
+} help_defaults[] = {
+    {"-starts", "flat,cone,dome,pointy,inverted"}, /* NMStartOptionsSetDefaults (src/solve/starts.c) */
+    {"-start_phases", "0,0.8,1.5"},
+    {"-threshold_range", "0,1"},               /* src/cli/threshold.c */
+    {"-threshold_core_radii", "-core_radius"}, /* the scene's core radius */
+    {"-sweep_range", "0,1"},                   /* src/sweep/grid.c */
+    {"-sweep_range2", "0,pi/2"},
+    {"-sweep_sum", "unset: see the text"}, /* the scene's k1+k3 for ratio, else 1 */
+};
+
+/*
+  NMOptionHelpDefault - the default -help shows for an option whose list or computed
+  default PETSc cannot print, NULL for every other option. Not collective.
+*/
+const char *NMOptionHelpDefault(const char *name)
+{
+  for (size_t k = 0; k < sizeof(help_defaults) / sizeof(help_defaults[0]); k++)
+    if (!strcmp(help_defaults[k].name, name)) return help_defaults[k].shown;
+  return NULL;
+}
+
 /*
   NMOptionsTableGet - the options of nemamorph outside the scene, and the PETSc
   options it checks. Not collective.

@@ -84,14 +84,18 @@ def run_case(chk, label, before, after, needles, output=None, prepare=None, laun
 
 
 def help_options(command):
-    """nemamorph's own options in `nemamorph COMMAND -help` (their manual-page field is
-    empty, "()"; PETSc's own options name a function there): (value options, enum options).
+    """nemamorph's own options in `nemamorph COMMAND -help` (those of its sections, each
+    headed "nemamorph ..." after a line of dashes): (value options, enum options).
     A flag prints as "-name: <FALSE ...>", a value option as "-name <...>"."""
     rc, so, se = run([EXE, command, "-help"])
     values, enums = set(), set()
+    ours, prev = False, ""
     for line in (so + se).splitlines():
-        m = re.match(r"\s+(-[A-Za-z_0-9]+)(:?) .*\(\)\s*$", line)
-        if not m or "tao_" in m.group(1) or m.group(1) == "-malloc_view":
+        if re.match(r"^-{10,}$", prev):
+            ours = line.startswith("nemamorph ")
+        prev = line
+        m = re.match(r"\s+(-[A-Za-z_0-9]+)(:?) <", line)
+        if not ours or not m or "tao_" in m.group(1) or m.group(1) == "-malloc_view":
             continue
         if not m.group(2):
             values.add(m.group(1))

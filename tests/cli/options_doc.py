@@ -69,8 +69,9 @@ def check_helps(table, helps):
 
 
 # An option's line in -help: name, value(s) in <>, its help, then " (choose one of) ..."
-# or " (choose from) ..." for a list of names, and its (empty) man page "()".
-HELP_TEXT = re.compile(r"^\s+(-[A-Za-z0-9_]+):? <[^>]*>:? (.*) \(\)$")
+# or " (choose from) ..." for a list of names (nemamorph drops PETSc's empty man page
+# field "()" from its own lines; PETSc's lines end with theirs).
+HELP_TEXT = re.compile(r"^\s+(-[A-Za-z0-9_]+):? <[^>]*>:? (.*?)(?: \(\))?$")
 CHOICES = re.compile(r" \(choose (one of|from)\) .*$")
 
 

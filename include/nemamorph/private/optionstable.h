@@ -41,6 +41,8 @@ PETSC_EXTERN PetscErrorCode NMOptionsTableGet(PetscInt *, const NMOptionInfo **)
    does not hold). Not collective. */
 PETSC_EXTERN PetscErrorCode NMOptionHelp(const char *, const char **);
 PETSC_EXTERN PetscErrorCode NMOptionCommandHelp(const char *, unsigned, const char **);
+/* The default -help shows for a list-valued or computed default (NULL: PETSc's own). */
+PETSC_EXTERN const char *NMOptionHelpDefault(const char *);
 /* Its numbers whose names start with a prefix must parse (PETSc's, or nemamorph's). Collective. */
 PETSC_EXTERN PetscErrorCode NMOptionsTableCheckNumbers(MPI_Comm, const char *, PetscBool);
 
