@@ -694,13 +694,18 @@ static void command_list(unsigned mask, char *out, size_t size)
     }
 }
 
+/* The lines of the options known unused before the command ran, printed with the
+   others at its end (a run that fails prints its one error line only). */
+static NMNameList lines_before;
+
 /*
   NMCheckUnusedOptionsBefore - before the command reads anything: every option given
   that nemamorph's tables hold but not for this command, and every name that is no
   option of the tables, not PETSc's (no object component such as tao_ or eps_, no
   PETSc global), and within a few edits of one of the command's options, will not be
-  used: one line on stderr each, with the closest option of the command. With -strict
-  (for the commands that have it) that is an error, before any work. Collective.
+  used. Each gets its line (with the closest option of the command), printed by
+  NMCheckUnusedOptionsAfter at the end of a run that succeeds; with -strict (for the
+  commands that have it) they are an error now, before any work, in one line. Collective.
 
   Input:
 + comm    - the command's communicator
@@ -715,7 +720,7 @@ PetscErrorCode NMCheckUnusedOptionsBefore(MPI_Comm comm, const char *command, Pe
   const NMOptionInfo *strict_entry;
   NMNameList          mine = {NULL, 0, 0};
   PetscInt            n;
-  char              **names, **values;
+  char              **names, **values, brief[1024] = "";
 
   PetscFunctionBeginUser;
   *strict = PETSC_FALSE;
@@ -725,34 +730,36 @@ PetscErrorCode NMCheckUnusedOptionsBefore(MPI_Comm comm, const char *command, Pe
   for (PetscInt k = 0; k < n; k++) {
     const NMOptionInfo *entry;
     const char         *near;
+    char                line[1024], what[512];
+    size_t              used = strlen(brief);
     PetscCall(table_entry(names[k], &entry));
     if (entry && (entry->commands & bit)) continue;
     near = closest_name(&mine, names[k]);
     if (entry) {
       char others[128];
       command_list(entry->commands, others, sizeof(others));
-      PetscCall(PetscFPrintf(comm, PETSC_STDERR, "nemamorph: warning: option -%s is not an option of nemamorph %s (it is one of %s): not used%s%s%s\n", names[k], command, others, near ? "; did you mean -" : "", near ? near : "", near ? "?" : ""));
+      snprintf(what, sizeof(what), "-%s is not an option of nemamorph %s (it is one of %s)", names[k], command, others);
     } else if (!petsc_namespace(names[k]) && near) {
-      PetscCall(PetscFPrintf(comm, PETSC_STDERR, "nemamorph: warning: option -%s is not an option of nemamorph %s: not used; did you mean -%s?\n", names[k], command, near));
+      snprintf(what, sizeof(what), "-%s is not an option of nemamorph %s", names[k], command);
     } else continue;
+    snprintf(line, sizeof(line), "nemamorph: warning: option %s: not used%s%s%s\n", what, near ? "; did you mean -" : "", near ? near : "", near ? "?" : "");
+    name_list_add(&lines_before, line, strlen(line));
     name_list_add(&reported_before, names[k], strlen(names[k]));
+    snprintf(brief + used, sizeof(brief) - used, "%s%s%s%s%s", used ? "; " : "", what, near ? " (did you mean -" : "", near ? near : "", near ? "?)" : "");
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   name_list_free(&mine);
   PetscCall(table_entry("strict", &strict_entry));
   if (strict_entry && (strict_entry->commands & bit)) PetscCall(PetscOptionsGetBool(NULL, NULL, "-strict", strict, NULL));
-  if (*strict && reported_before.n) {
-    char list[512];
-    join_names(&reported_before, list, sizeof(list));
-    SETERRQ(comm, PETSC_ERR_USER_INPUT, "Option -strict: %s not an option of nemamorph %s (see above): nothing was run", list, command);
-  }
+  PetscCheck(!*strict || !reported_before.n, comm, PETSC_ERR_USER_INPUT, "Option -strict: %s; nothing was run", brief);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
-  NMCheckUnusedOptionsAfter - after the command: every option given and used on no
-  rank (PetscOptionsLeftGet), other than those PETSc reads when it finalizes and those
-  reported before, one line on stderr each with the closest name nemamorph or PETSc's
+  NMCheckUnusedOptionsAfter - after the command: the lines of the options known unused
+  before it ran, then every option given and used on no rank (PetscOptionsLeftGet),
+  other than those PETSc reads when it finalizes and those known before, one line on
+  stderr each with the closest name nemamorph or PETSc's
   objects would have read ("did you mean -k1?"). With strict, an error. stdout is left
   alone (a JSON summary stays valid) and PETSc's -options_left still lists them.
   Collective.
@@ -772,6 +779,8 @@ PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm comm, const char *command, Pet
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  for (size_t k = 0; k < lines_before.n; k++) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "%s", lines_before.names[k]));
+  name_list_free(&lines_before);
   /* rank 0's unused names, "\0"-separated, to every rank */
   PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
   if (!rank) {

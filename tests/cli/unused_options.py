@@ -12,7 +12,8 @@ Each misspelling of issue 15 (-k_1 0.5, -tao_monitr, -tao_typo 3) must
    on stdout; the two -tao_* only PETSc's objects could have read, so the run ends
    first and its summary is printed.
 An option of another command (-sweep_points for solve) is reported naming the command
-it belongs to. A correct run of every command prints no such line; options PETSc reads
+it belongs to. The lines known before the work are printed at the end of a run that
+succeeds: a run that fails prints only its one error line. A correct run of every command prints no such line; options PETSc reads
 only when it finalizes (-options_left, -log_view) are not reported; PETSc's own
 -options_left still lists the unused ones (on stdout, PETSc's behaviour). With MPI the
 report is printed once.
@@ -76,6 +77,10 @@ with TempDir("nm_unused_") as tmp:
     c.check(rc == 0 and len(lines) == 1 and "-sweep_points" in lines[0] and "sweep" in lines[0].split("-sweep_points", 1)[1], "solve -sweep_points: one line naming the sweep command: %r" % lines)
     rc, out, err = run([EXE, "solve"] + SCENE + ["-strict", "-sweep_points", "3"], cwd=tmp)
     c.check(rc != 0 and out == "", "solve -strict -sweep_points fails before any work (rc %d, stdout %r)" % (rc, out[:200]))
+
+    # a run that fails prints its one error line, not the unused options
+    rc, out, err = run([EXE, "solve"] + SCENE + ["-k_1", "0.5", "-sweep_points", "3", "-kB", "-5"], cwd=tmp)
+    c.check(rc != 0 and len(err.strip().splitlines()) == 1 and err.startswith("nemamorph: error:") and "-kB" in err, "a bad -kB with unused options: exactly its one error line (rc %d): %r" % (rc, err))
 
     # correct runs of the other commands, and PETSc's finalize-time options: nothing reported
     for argv in (["stability", "-n", "40"], ["analytic", "-analytic_table"], ["threshold", "-n", "40", "-threshold_param", "k1", "-threshold_range", "0,1"],
