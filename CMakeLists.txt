@@ -68,6 +68,7 @@ target_compile_options(nemamorph_exe PRIVATE ${NM_WARNINGS})
 target_link_libraries(nemamorph_exe PRIVATE nemamorph)
 
 include(cmake/NemamorphInstall.cmake)
+include(cmake/NemamorphManPage.cmake)
 
 include(CTest)
 if(BUILD_TESTING)
