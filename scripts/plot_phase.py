@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draw the paper's phase-diagram panels from `nemamorph sweep` files (docs/figures.md).
 
-    plot_phase.py PANEL [PANEL ...] -o OUT.png [--quantity Q] [--analytic LINES.h5]
+    plot_phase.py PANEL [PANEL ...] -o OUT.png|.pdf|.svg [--quantity Q] [--analytic LINES.h5]
                   [--boundaries] [--states] [--size WxH] [--dpi D] [--vmin V] [--vmax V]
                   [--no-lines] [--no-stars] [--title T]
 
@@ -690,7 +690,7 @@ def render(panels, out, quantity=None, lines_path=None, boundaries=False, states
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    save_png(fig, out, dpi)
+    save_figure(fig, out, dpi)
     plt.close(fig)
     return info, report
 
@@ -715,6 +715,22 @@ def save_png(fig, out, dpi):
         f.write(packed.getvalue())
 
 
+VECTOR_FORMATS = (".pdf", ".svg", ".eps", ".ps")
+
+
+def save_figure(fig, out, dpi):
+    """The figure in the format of out's extension: .png through save_png (the size
+    limit of docs/figures/), .pdf, .svg, .eps, .ps by matplotlib's own writer (vector,
+    every colour kept); any other extension is an error."""
+    ext = os.path.splitext(out)[1].lower()
+    if ext == ".png":
+        save_png(fig, out, dpi)
+    elif ext in VECTOR_FORMATS:
+        fig.savefig(out, dpi=dpi, format=ext[1:])
+    else:
+        raise InputError("-o %s: the extension names no format (.png, %s)" % (out, ", ".join(VECTOR_FORMATS)))
+
+
 def parse_size(s):
     try:
         w, h = s.lower().split("x")
@@ -729,7 +745,7 @@ def parse_size(s):
 def main(argv=None):
     p = argparse.ArgumentParser(description="Phase-diagram panels of nemamorph sweep files (docs/figures.md).")
     p.add_argument("panels", nargs="+", metavar="PANEL", help="a sweep file, or files joined by commas drawn in one panel (line curves; --boundaries)")
-    p.add_argument("-o", "--output", required=True, help="PNG to write")
+    p.add_argument("-o", "--output", required=True, help="the picture to write: .png, .pdf, .svg, .eps or .ps (by its extension)")
     p.add_argument("--quantity", default=None, help="colour (or curve): " + ", ".join(NUMERIC_QUANTITIES) + " (numeric sweeps; default apex_height); "
                    + ", ".join(ANALYTIC_QUANTITIES) + " (every sweep; default of analytic sweeps cone_height)")
     p.add_argument("--analytic", default=None, metavar="LINES.h5", help="analytic sweep of the same space and scene (finer grid) for the lines of a numeric panel")
@@ -749,6 +765,8 @@ def main(argv=None):
         known = NUMERIC_QUANTITIES + ANALYTIC_QUANTITIES
         if args.quantity is not None and args.quantity not in known:
             raise InputError("--quantity %s: unknown (one of %s)" % (args.quantity, ", ".join(known)))
+        if os.path.splitext(args.output)[1].lower() not in (".png",) + VECTOR_FORMATS:
+            raise InputError("-o %s: the extension names no format (.png, %s)" % (args.output, ", ".join(VECTOR_FORMATS)))
         size = parse_size(args.size) if args.size else None
         panels = [[f for f in s.split(",") if f] for s in args.panels]
         info, report = render(panels, args.output, args.quantity, args.analytic, args.boundaries, args.states, size, args.dpi,

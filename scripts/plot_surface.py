@@ -31,6 +31,11 @@ import numpy as np
 CMAP = "coolwarm"
 PERCENTILE = 98.0  # of |K|, weighted by area: the colour limit
 LIMIT_FLOOR = 1e-3  # below this (1/R^2 units) a state is drawn as flat, not as noise
+# The accuracy of a solved state's heights (units of R): a minimizer locates a state to
+# about sqrt(machine epsilon) of its scale (the energy is flat to second order there:
+# dF ~ eps F gives dx ~ sqrt(eps)), so a title shows |zeta(0)| below this as 0, not as
+# rounding noise ("zeta(0) = 7.272e-11" of a flat state).
+HEIGHT_ACCURACY = math.sqrt(np.finfo(float).eps)
 NTHETA = 96  # angular faces of the render
 
 
@@ -277,6 +282,8 @@ def title_lines(s):
     if a.get("gauge_limited"):
         flags.append("gauge-limited")
     e, h = a.get("energy"), a.get("apex_height")
+    if h is not None and abs(h) < HEIGHT_ACCURACY:
+        h = 0.0  # within the solve's accuracy
     line1 = f"{a.get('state', '?')}   ({where}: F = {e:.6g}, ζ(0) = {h:.4g})" if e is not None and h is not None \
         else f"{a.get('state', '?')} ({where})"
     if flags:
@@ -375,23 +382,22 @@ def draw_director(ax, c, elev, azim):
 
 
 def draw_profile(ax, s):
-    """Fig. 1a: zeta(r) over the diameter in red, the director as black dashes (length
-    proportional to cos(psi), its projection on the meridian plane)."""
+    """Fig. 1a: zeta(r) over the diameter in red, the director as black dashes drawn on
+    the line, centred on it and along its tangent (length proportional to cos(psi), the
+    director's projection on the meridian plane)."""
     c = with_cap(s)
     r, z, phi, psi = c["r"], c["zeta"], c["phi"], c["psi"]
     ax.plot(np.concatenate([-r[::-1], r]), np.concatenate([z[::-1], z]), color="red", lw=2, zorder=2)
     arc = arc_length(r, z)
     spacing = max(arc[-1], 1.0) / 14.0
     L = 0.6 * spacing
-    off = 0.03 * max(arc[-1], 1.0)  # the dashes run beside the red line, above it
     for sk in np.arange(0.5 * spacing, arc[-1], spacing):
         rk, zk = np.interp(sk, arc, r), np.interp(sk, arc, z)
         fk, pk = np.interp(sk, arc, phi), np.interp(sk, arc, psi)
         h = 0.5 * L * max(abs(math.cos(pk)), 0.12)  # psi = pi/2: a dot
         for sign in (1.0, -1.0):
             tx, tz = math.cos(fk) * sign, math.sin(fk)  # meridian tangent (r, zeta)
-            nx, nz = -tz * sign, tx * sign  # its upward normal
-            x0, z0 = sign * rk + off * nx, zk + off * nz
+            x0, z0 = sign * rk, zk  # centred on the red line, along it
             ax.plot([x0 - h * tx, x0 + h * tx], [z0 - h * tz, z0 + h * tz], color="k", lw=2.0,
                     solid_capstyle="round", zorder=3)
     ax.set_aspect("equal", adjustable="datalim")
@@ -479,7 +485,7 @@ def parse_size(text):
 def main(argv=None):
     ap = _Parser(prog="plot_surface.py", description=__doc__.split("\n\n")[0])
     ap.add_argument("state", metavar="STATE.h5")
-    ap.add_argument("-o", "--output", required=True, metavar="STATE.png")
+    ap.add_argument("-o", "--output", required=True, metavar="STATE.png", help="the picture: .png, .pdf, .svg, .eps or .ps (by its extension)")
     ap.add_argument("--minimum", metavar="K", help="draw /minima/K instead of the answer /state")
     ap.add_argument("--saddle", metavar="K", help="draw the saddle /saddles/K (a stationary state that is not a minimum)")
     ap.add_argument("--profile", action="store_true", help="add the Fig. 1a-style profile panel")
@@ -492,6 +498,8 @@ def main(argv=None):
         size = parse_size(a.size)
         if not (a.dpi > 0):
             raise InputError(f"--dpi {a.dpi}: must be positive")
+        if os.path.splitext(a.output)[1].lower() not in (".png", ".pdf", ".svg", ".eps", ".ps"):
+            raise InputError(f"-o {a.output}: the extension names no format (.png, .pdf, .svg, .eps, .ps)")
         outdir = os.path.dirname(os.path.abspath(a.output))
         if not os.path.isdir(outdir):
             raise InputError(f"-o {a.output}: no directory {outdir}")

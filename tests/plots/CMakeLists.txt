@@ -10,7 +10,8 @@ set(_plots ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME plots_headless COMMAND ${NM_PYTHON} ${_plots}/plot_headless.py ${NM_EXE})
 add_test(NAME plots_colors COMMAND ${NM_PYTHON} ${_plots}/plot_colors.py)
 add_test(NAME plots_xdmf COMMAND ${NM_PYTHON} ${_plots}/plot_xdmf.py ${NM_EXE})
+add_test(NAME plots_formats COMMAND ${NM_PYTHON} ${_plots}/plot_formats.py ${NM_EXE})
 
-set_tests_properties(plots_headless plots_colors plots_xdmf PROPERTIES
+set_tests_properties(plots_headless plots_colors plots_xdmf plots_formats PROPERTIES
   LABELS "plots" TIMEOUT 120 ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 nm_sanitize_tests()
