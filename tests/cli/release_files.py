@@ -10,7 +10,8 @@ Usage: release_files.py NM_EXE SOURCE_DIR BUILD_DIR
   so) and exits 0: a missing piece never breaks the build;
 - CITATION.cff is YAML of CFF 1.2.0 with the version of CMakeLists.txt, and cites the
   paper -help names (its title) with four authors;
-- CHANGELOG.md has dated sections, newest first.
+- CHANGELOG.md has dated sections, newest first;
+- `nemamorph -version` prints the version of CMakeLists.txt.
 """
 import os
 import re
@@ -48,6 +49,9 @@ rc, help_out, err = run([EXE, "-help"])
 c.check(rc == 0, "-help exits 0 (got %d)" % rc)
 names = help_options(help_out)
 c.check(len(names) > 50, "-help lists nemamorph's options (%d)" % len(names))
+
+rc, out, err = run([EXE, "-version"])
+c.check(rc == 0 and out.startswith("nemamorph %s (PETSc " % version), "-version prints nemamorph %s and PETSc's version: %r" % (version, out[:120]))
 
 page_path = os.path.join(BUILD, "nemamorph.1")
 page = open(page_path, encoding="utf-8").read() if os.path.exists(page_path) else ""
