@@ -35,7 +35,7 @@ static const NMOptionInfo options[] = {
     {"-grid_sequence", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Solve each start on the grid 2^k times coarser first, then interpolate and solve on each finer grid (n must be divisible by 2^k, n/2^k >= 4)"},
     {"-solve_reuse_tao", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Keep each TAO object (and its vectors, factorization storage) for the next start; false: create a new one per start"},
     {"-solve_richardson", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
-    {"-solve_richardson_observed_order", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "With -solve_richardson: solve the 2n state again on 4n cells and report the observed order; not trusted unless it is 2 +- 0.2"},
+    {"-solve_richardson_observed_order", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "With -solve_richardson: solve the 2n state again on 4n cells and report the observed order; not trusted unless it is the order 2k +- 0.2"},
     {"-solve_lmvm_h0", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Initial Hessian of blmvm/lmvm: the exact Hessian at each start made positive definite, or PETSc's scalar scaling"},
     /* spectra (src/stability) */
     {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Number of lowest eigenvalues to compute"},
@@ -119,8 +119,8 @@ static const struct {
     {"-output", NM_CMD_SOLVE, "Write the fields and every minimum to this HDF5 file"},
     {"-strict", NM_CMD_STABILITY, "Exit with a non-zero status when the spectrum did not converge or the solved state is not converged (after printing and writing it)"},
     {"-strict", NM_CMD_SOLVE, "Exit with a non-zero status when the answer is not a converged minimum (after printing and writing it)"},
-    {"-solve_richardson", NM_CMD_SOLVE, "Solve the answer again on 2n cells from its interpolation and report energy_2n, energy_extrapolated (Richardson, order 2) and the error estimate of energy_2n"},
-    {"-solve_richardson", NM_CMD_THRESHOLD, "Find each critical value on 2n cells too and report critical_2n, critical_extrapolated (Richardson, order 2) and the error estimate of critical_2n"},
+    {"-solve_richardson", NM_CMD_SOLVE, "Solve the answer again on 2n cells from its interpolation and report energy_2n, energy_extrapolated (Richardson, order 2k for -fe_order k) and the error estimate of energy_2n"},
+    {"-solve_richardson", NM_CMD_THRESHOLD, "Find each critical value on 2n cells too and report critical_2n, critical_extrapolated (Richardson, order 2k for -fe_order k) and the error estimate of critical_2n"},
     {"-strict", NM_CMD_THRESHOLD, "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)"},
 };
 
