@@ -3,7 +3,8 @@ docs/validation.md) against continuum values that do not come from the run.
 
 Usage: richardson.py NM_EXE
 
-The bracket. For a value with the expansion Q_n = Q + C n^-p + o(n^-p), p = 2, the
+The bracket. For a value with the expansion Q_n = Q + C n^-p + o(n^-p), p = 2 (p = 2k for
+elements of order k: both scenes are also run with -fe_order 2, p = 4, below), the
 estimate of the error of Q_2n is est = (Q_n - Q_2n)/(2^p - 1). If the effective order
 between n and 2n is p' (Q_n - Q = 2^p' (Q_2n - Q)), the true error is
 (2^p - 1)/(2^p' - 1) est. tests/test_reference.py holds the scheme to p' in [1.8, 2.2]
@@ -43,6 +44,9 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from testlib import Checker, TempDir, run  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "scripts"))
+from fe_order_study import REF as SPECTRAL_REF  # noqa: E402  (14 digits, scripts/spectral_reference.py)
+
 EXE = sys.argv[1]
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 OPTS = os.path.join(ROOT, "options")
@@ -67,29 +71,32 @@ def check_bracket(what, q2, est, extrap, ref):
     print("%s: 2n error %.4g, estimate %.4g (ratio %.4f), extrapolated error %.3g" % (what, true, est, ratio, extrap - ref))
 
 
-def scene(name, tmp):
-    d = solve_json(["-options_file", os.path.join(OPTS, name + ".opts"), "-n", str(N), "-solve_richardson"], tmp)
+def scene(name, tmp, fe_order=1, n=N, ref=REF):
+    """Fig. 2c or 3c at n -> 2n with elements of order fe_order (p = 2 fe_order)."""
+    p = 2 * fe_order
+    d = solve_json(["-options_file", os.path.join(OPTS, name + ".opts"), "-n", str(n), "-fe_order", str(fe_order), "-solve_richardson"], tmp)
+    what = name if fe_order == 1 else "%s fe_order %d" % (name, fe_order)
     if not d:
         return
     r = d.get("richardson", {})
     for key in ("energy_2n", "energy_extrapolated", "error_estimate"):
-        chk.check(isinstance(d.get(key), float), "%s: JSON %s is a number beside energy (got %r)" % (name, key, d.get(key)))
+        chk.check(isinstance(d.get(key), float), "%s: JSON %s is a number beside energy (got %r)" % (what, key, d.get(key)))
     chk.check(r.get("trusted") is True and r.get("same_state") is True and r.get("on_bound") is False and r.get("remark") == "",
-              "%s: trusted, the same state, not on a bound (got %r)" % (name, r))
-    chk.check(r.get("order") == 2 and r.get("n") == N and r.get("n_2n") == 2 * N, "%s: order 2, n %d and 2n %d (got %r)" % (name, N, 2 * N, r))
-    chk.check(r.get("state_2n") == d["state"] and r.get("converged_2n") is True, "%s: 2n converged on the same label %s (got %r)" % (name, d["state"], r.get("state_2n")))
+              "%s: trusted, the same state, not on a bound (got %r)" % (what, r))
+    chk.check(r.get("order") == p and r.get("n") == n and r.get("n_2n") == 2 * n, "%s: order %d, n %d and 2n %d (got %r)" % (what, p, n, 2 * n, r))
+    chk.check(r.get("state_2n") == d["state"] and r.get("converged_2n") is True, "%s: 2n converged on the same label %s (got %r)" % (what, d["state"], r.get("state_2n")))
     if not all(isinstance(d.get(k), float) for k in ("energy_2n", "energy_extrapolated", "error_estimate")):
         return
     e1, e2 = d["energy"], d["energy_2n"]
-    chk.check(r.get("energy") == e1, "%s: richardson.energy is the answer's energy" % name)
-    want = e2 + (e2 - e1) / (2 ** 2 - 1)
-    chk.check(abs(d["energy_extrapolated"] - want) <= 1e-12 * abs(want), "%s: energy_extrapolated = E_2n + (E_2n - E_n)/3 = %.15g (got %.15g)" % (name, want, d["energy_extrapolated"]))
-    chk.check(abs(d["error_estimate"] - (e2 - d["energy_extrapolated"])) <= 1e-13 * abs(e2), "%s: error_estimate = energy_2n - energy_extrapolated" % name)
+    chk.check(r.get("energy") == e1, "%s: richardson.energy is the answer's energy" % what)
+    want = e2 + (e2 - e1) / (2**p - 1)
+    chk.check(abs(d["energy_extrapolated"] - want) <= 1e-12 * abs(want), "%s: energy_extrapolated = E_2n + (E_2n - E_n)/(2^%d - 1) = %.15g (got %.15g)" % (what, p, want, d["energy_extrapolated"]))
+    chk.check(abs(d["error_estimate"] - (e2 - d["energy_extrapolated"])) <= 1e-13 * abs(e2), "%s: error_estimate = energy_2n - energy_extrapolated" % what)
     # grid sequencing: one start from the interpolated answer, already near the minimum
     answer = d["minima"][0]
-    chk.check(r.get("iterations_2n", 10**9) < answer["iterations"], "%s: the 2n solve from the interpolated answer takes fewer iterations (%r) than the answer on n (%d)" % (name, r.get("iterations_2n"), answer["iterations"]))
-    chk.check(0 <= r.get("field_change", 1) <= 0.05, "%s: the fields moved by %r rad on 2n, want <= 0.05" % (name, r.get("field_change")))
-    check_bracket(name, e2, d["error_estimate"], d["energy_extrapolated"], REF[name])
+    chk.check(r.get("iterations_2n", 10**9) < answer["iterations"], "%s: the 2n solve from the interpolated answer takes fewer iterations (%r) than the answer on n (%d)" % (what, r.get("iterations_2n"), answer["iterations"]))
+    chk.check(0 <= r.get("field_change", 1) <= 0.05, "%s: the fields moved by %r rad on 2n, want <= 0.05" % (what, r.get("field_change")))
+    check_bracket(what, e2, d["error_estimate"], d["energy_extrapolated"], ref[name])
 
 
 def flat_aster_threshold(kB, delta):
@@ -199,6 +206,11 @@ def bad_inputs(tmp):
 with TempDir("nm_richardson_") as tmp:
     for name in ("fig2c", "fig3c"):
         scene(name, tmp)
+        # order 2 elements (p = 4) at n = 96 -> 192: the same bracket holds for an effective
+        # order within 0.2 of 4 ((2^4 - 1)/(2^p' - 1) in [0.86, 1.16]; docs/validation.md
+        # "Element orders" measures 3.99 and 4.00 for n = 96 -> 192); the errors (1e-8) need
+        # the spectral reference's digits
+        scene(name, tmp, fe_order=2, n=96, ref=SPECTRAL_REF)
     threshold(tmp)
     untrusted(tmp)
     text_hdf5_order(tmp)
