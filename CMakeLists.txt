@@ -41,7 +41,7 @@ set(NM_INCLUDE_DIRS $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUI
 # The pointwise physics and the closed forms: pure C, no PETSc. An object library: its
 # objects are part of libnemamorph (self-contained when installed) and of the tests
 # that link it directly.
-add_library(nemamorph_model OBJECT src/model/density.c src/analytic/analytic.c)
+add_library(nemamorph_model OBJECT src/model/density.c src/model/density2d.c src/analytic/analytic.c)
 target_include_directories(nemamorph_model PUBLIC ${NM_INCLUDE_DIRS})
 target_compile_options(nemamorph_model PRIVATE ${NM_WARNINGS} -Wpedantic)
 target_compile_definitions(nemamorph_model PRIVATE _DEFAULT_SOURCE)

@@ -48,6 +48,13 @@ target_include_directories(test_oddeven PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_oddeven PRIVATE nemamorph)
 add_test(NAME discrete_oddeven COMMAND test_oddeven)
 
+# The two-dimensional density and the mode Hessian of issue 13 (src/model/density2d.c).
+add_executable(test_modes_density test_modes_density.c)
+target_include_directories(test_modes_density PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_modes_density PRIVATE nemamorph_model)
+add_test(NAME modes_density COMMAND test_modes_density)
+set_tests_properties(modes_density PROPERTIES LABELS "unit" TIMEOUT 60)
+
 set_tests_properties(density analytic discrete discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).

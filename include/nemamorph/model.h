@@ -62,6 +62,39 @@ double nm_core_energy(const NMModuli *mod, double core_radius, double phi0, doub
 /* nm_cap_height - height of the core cap, Delta tan(phi0/2): zeta(0) = zeta(Delta) - nm_cap_height(). */
 double nm_cap_height(double core_radius, double phi0);
 
+/* The full two-dimensional density (src/model/density2d.c): a graph z = h(x, y) with a
+   tangent director, at an angle chi from the unit lift of e_r (psi on a surface of
+   revolution). docs/stability.md, "Non-axisymmetric modes". */
+
+/* nm_density2d_axisymmetric - the two-dimensional density on an axisymmetric field, in
+   nm_density()'s arguments and units (g, its gradient and Hessian; both may be NULL):
+   the same function, computed from the general formulas. */
+double nm_density2d_axisymmetric(const NMModuli *mod, NMMetric met, const double u[NM_NARG], double grad[NM_NARG], double hess[NM_NARG * NM_NARG]);
+
+/* The amplitudes of a mode-m perturbation at a point, h = r U(t, theta) over the state,
+   U = Uc(t) cos(m theta) + Us(t) sin(m theta), and chi = psi + Bc cos(m theta) + Bs sin(m theta):
+   (Uc, Uc_t, Uc_tt, Us, Us_t, Us_tt, Bc, Bc_t, Bs, Bs_t), t = ln r. */
+enum { NM_MODE_UC = 0, NM_MODE_US = 3, NM_MODE_BC = 6, NM_MODE_BS = 8, NM_MODE_NZ = 10 };
+
+/*
+  nm_mode_hessian - the Hessian in the amplitudes z of r^2 f sqrt(g) (the energy per unit
+  t and theta) integrated over theta in [0, 2 pi) by the equispaced rule of 2m + 2 points
+  (exact: the integrand is a trigonometric polynomial of degree 2m in theta).
+
+  Input: base = (phi, phi_t, psi, psi_t) of the axisymmetric state at radius r; m >= 0.
+  Output: K, row-major NM_MODE_NZ x NM_MODE_NZ.
+*/
+void nm_mode_hessian(const NMModuli *mod, double r, const double base[NM_NARG], int m, double K[NM_MODE_NZ * NM_MODE_NZ]);
+
+/*
+  nm_mode_core_hessian - the Hessian in (U, U_t) at r = Delta of the energy of the
+  projected core cap of mode m on a flat state: the linearized-bending minimizer over
+  r < Delta matched in height and slope at Delta, with its bending and tension. At m = 0
+  it is nm_core_energy()'s second derivative in phi0 = U + U_t at phi0 = 0.
+  Output: C, row-major 2 x 2.
+*/
+void nm_mode_core_hessian(const NMModuli *mod, double core_radius, int m, double C[4]);
+
 #ifdef __cplusplus
 }
 #endif
