@@ -47,6 +47,40 @@ PETSC_EXTERN const char *const NMThresholdStatuses[];
 PETSC_EXTERN PetscErrorCode NMThresholdFind(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status);
 PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, const PetscReal range[2]);
 
+/* The core r < Delta of the modes m >= 1 (-core_model, docs/stability.md): projected, a
+   disc of radius Delta in projection whose cap is the linearized-bending minimizer matched
+   in height and slope at Delta (at m = 0 the cap of model.md); intrinsic, a core of fixed
+   in-surface area (not implemented yet). */
+typedef enum { NM_CORE_PROJECTED, NM_CORE_INTRINSIC } NMCoreModel;
+PETSC_EXTERN const char *const NMCoreModels[];
+
+/* One block (shape or director) of one angular mode m of the flat state (modes.c):
+   its lowest eigenvalues, ascending, with the zero modes (rigid motions the boundary
+   conditions allow) removed and counted. For m >= 1 every eigenvalue has the cos and
+   the sin copy: multiplicity 2 (1 when the pairs could not be matched). */
+typedef struct {
+  PetscInt   m;
+  NMBlock    block;
+  PetscInt   nconv, multiplicity, zero_modes, below_count;
+  PetscReal *eigenvalues;
+  PetscBool  cos_sin_coupled; /* a spiral: the cos and sin parts were solved together */
+  PetscBool  converged;
+  NMVerdict  verdict;
+} NMModeBlock;
+
+typedef struct {
+  PetscInt     nblocks;
+  NMModeBlock *blocks;
+  NMCoreModel  core;
+  PetscBool    converged; /* every block converged */
+  NMVerdict    verdict;   /* stable only if every block of every requested m is */
+  PetscReal    time;      /* seconds: assembly and solves of every mode */
+} NMModeSpectrum;
+
+PETSC_EXTERN PetscErrorCode NMModesFromOptions(MPI_Comm, PetscBool *, PetscInt *, PetscInt **, NMCoreModel *);
+PETSC_EXTERN PetscErrorCode NMModeSpectrumCompute(NMProblem, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMModeSpectrum *);
+PETSC_EXTERN PetscErrorCode NMModeSpectrumDestroy(NMModeSpectrum *);
+
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);

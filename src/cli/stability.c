@@ -6,7 +6,48 @@
 typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
 static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
 
-static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state, PetscBool state_converged)
+/* The angular modes (-stability_modes): one JSON entry per m and block. */
+static void modes_json(const NMModeSpectrum *ms, NMJson *js)
+{
+  nm_json_string(js, "core_model", NMCoreModels[ms->core]);
+  nm_json_string(js, "modes_verdict", NMVerdicts[ms->verdict]);
+  nm_json_bool(js, "modes_converged", ms->converged);
+  nm_json_real(js, "modes_time", ms->time);
+  nm_json_open(js, "modes", '[');
+  for (PetscInt b = 0; b < ms->nblocks; b++) {
+    const NMModeBlock *blk = &ms->blocks[b];
+    nm_json_open(js, NULL, '{');
+    nm_json_int(js, "m", (long)blk->m);
+    nm_json_string(js, "block", NMBlocks[blk->block]);
+    nm_json_open(js, "eigenvalues", '[');
+    for (PetscInt k = 0; k < blk->nconv; k++) nm_json_real(js, NULL, blk->eigenvalues[k]);
+    nm_json_close(js, ']');
+    nm_json_int(js, "multiplicity", (long)blk->multiplicity);
+    nm_json_bool(js, "cos_sin_coupled", blk->cos_sin_coupled);
+    nm_json_int(js, "zero_modes", (long)blk->zero_modes);
+    nm_json_int(js, "missed_below", (long)blk->below_count);
+    nm_json_bool(js, "converged", blk->converged);
+    nm_json_string(js, "verdict", NMVerdicts[blk->verdict]);
+    nm_json_close(js, '}');
+  }
+  nm_json_close(js, ']');
+}
+
+static PetscErrorCode modes_view(MPI_Comm comm, const NMModeSpectrum *ms)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(comm, "  angular modes (core model %s): verdict %s over every requested m%s\n", NMCoreModels[ms->core], NMVerdicts[ms->verdict], ms->converged ? "" : " (NOT CONVERGED)"));
+  PetscCall(PetscPrintf(comm, "    %4s  %-8s  %-8s  %4s  %4s  %s\n", "m", "block", "verdict", "mult", "zero", "lowest eigenvalues"));
+  for (PetscInt b = 0; b < ms->nblocks; b++) {
+    const NMModeBlock *blk = &ms->blocks[b];
+    PetscCall(PetscPrintf(comm, "    %4" PetscInt_FMT "  %-8s  %-8s  %4" PetscInt_FMT "  %4" PetscInt_FMT " ", blk->m, NMBlocks[blk->block], NMVerdicts[blk->verdict], blk->multiplicity, blk->zero_modes));
+    for (PetscInt k = 0; k < blk->nconv; k++) PetscCall(PetscPrintf(comm, " %.9g", (double)blk->eigenvalues[k]));
+    PetscCall(PetscPrintf(comm, "%s\n", blk->converged ? "" : "  NOT CONVERGED"));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMStabilityState which, const char *state, PetscBool state_converged, const NMModeSpectrum *ms)
 {
   PetscMPIInt     rank;
   NMJson          js;
@@ -33,6 +74,7 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
   }
   nm_json_real(&js, "core_radius", params->core_radius);
   PetscCall(NMSpectrumJson(spec, &js));
+  if (ms) modes_json(ms, &js);
   PetscCall(NMParamsJson(params, &js));
   nm_json_end(&js);
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -55,6 +97,10 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   NMSolveResult      res;
   Vec                X;
   char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "";
+  NMModeSpectrum     ms;
+  NMCoreModel        core;
+  PetscInt           nmodes, *modes = NULL;
+  PetscBool          modes_set = PETSC_FALSE, modes_converged = PETSC_TRUE;
   PetscBool          help, solved = PETSC_FALSE, write_output, strict = PETSC_FALSE, state_converged = PETSC_TRUE, spectrum_converged;
   DM                 da;
 
@@ -62,6 +108,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(NMStabilityOptionsFromOptions(comm, &sopt));
+  PetscCall(NMModesFromOptions(comm, &modes_set, &nmodes, &modes, &core));
   PetscOptionsBegin(comm, NULL, "nemamorph stability: state and output", "");
   PetscCall(NMOptionHelp("-stability_state", &text));
   PetscCall(PetscOptionsEnum("-stability_state", text, "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
@@ -74,6 +121,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscOptionsEnd();
   PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
+  PetscCheck(!modes_set || which == NM_STABILITY_FLAT, comm, PETSC_ERR_SUP, "Option -stability_modes needs -stability_state flat (the modes of solved states are not implemented yet, issue 13)");
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help || which == NM_STABILITY_SOLVED) { /* every solver option read before any work */
@@ -82,6 +130,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCall(NMSolverSetUp(solver, prob));
   }
   if (help) {
+    PetscCall(PetscFree(modes));
     PetscCall(NMSolverDestroy(&solver));
     PetscCall(NMProblemDestroy(&prob));
     PetscFunctionReturn(PETSC_SUCCESS);
@@ -101,14 +150,21 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     solved          = PETSC_TRUE;
   }
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
-  if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged));
+  if (modes_set) PetscCall(NMModeSpectrumCompute(prob, &sopt, nmodes, modes, core, &ms));
+  if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged, modes_set ? &ms : NULL));
   else {
     PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma,
                           (double)params.moduli.k1, (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
     if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
     if (!state_converged) PetscCall(PetscPrintf(comm, "  NOT CONVERGED: no start of the solve converged; this is the spectrum of the lowest failed start, not of a stationary state\n"));
     PetscCall(NMSpectrumView(comm, &spec));
+    if (modes_set) PetscCall(modes_view(comm, &ms));
   }
+  if (modes_set) {
+    modes_converged = ms.converged;
+    PetscCall(NMModeSpectrumDestroy(&ms));
+  }
+  PetscCall(PetscFree(modes));
   if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, output));
   spectrum_converged = spec.converged;
   PetscCall(NMSpectrumDestroy(&spec));
@@ -118,5 +174,6 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMProblemDestroy(&prob));
   PetscCheck(!strict || state_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the solved state is not converged, so its spectrum is not that of a stationary state (see the report)");
   PetscCheck(!strict || spectrum_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the eigen-solve did not converge (see the report)");
+  PetscCheck(!strict || modes_converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: the eigen-solve of an angular mode did not converge (see the report)");
   PetscFunctionReturn(PETSC_SUCCESS);
 }

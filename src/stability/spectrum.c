@@ -545,3 +545,71 @@ PetscErrorCode NMSpectrumDestroy(NMSpectrum *spec)
   PetscCall(PetscFree4(spec->eigenvalues, spec->residuals, spec->blocks, spec->modes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+/*
+  NMSpectrumMass - the lumped mass of the spectrum (2 pi dt per node, both fields), for
+  the mode spectra of modes.c: their m = 0 uses today's mass.
+
+  Collective.
+*/
+PetscErrorCode NMSpectrumMass(NMProblem prob, Vec m)
+{
+  PetscFunctionBeginUser;
+  PetscCall(mass_vector(prob, m));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMSpectrumFreeUnknowns - the free unknowns at X of one field (0 phi, 1 psi) or both
+  (-1), as NMSpectrumCompute() takes them: not fixed, not on an active bound.
+
+  Collective.
+*/
+PetscErrorCode NMSpectrumFreeUnknowns(NMProblem prob, Vec X, PetscInt field, IS *is)
+{
+  Vec       G;
+  PetscReal F;
+
+  PetscFunctionBeginUser;
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(free_unknowns(prob, X, G, field, is));
+  PetscCall(VecDestroy(&G));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMPencilLowest - the lowest nev eigenpairs of (H, diag(m)) restricted to the unknowns
+  `is`, by the solve of NMSpectrumCompute() (shift-and-invert, Sylvester check and the
+  retargeting below it), for the mode spectra of modes.c.
+
+  Collective. The caller frees values with PetscFree() and each vector (in the
+  restricted space) with VecDestroy() and the array with PetscFree().
+
+  Output:
++ nconv   - eigenpairs found (0: SLEPc converged none)
+. values  - their eigenvalues
+. vectors - their eigenvectors
+- below   - eigenvalues missed below the lowest found (0 when none)
+*/
+PetscErrorCode NMPencilLowest(Mat H, Vec m, IS is, PetscInt nev, PetscInt *nconv, PetscReal **values, Vec **vectors, PetscInt *below)
+{
+  Mat     A, B;
+  NMPairs pairs;
+
+  PetscFunctionBeginUser;
+  PetscCall(restricted_pencil(H, m, is, &A, &B));
+  PetscCall(lowest_pairs(A, B, nev, &pairs, below));
+  *nconv = pairs.nconv;
+  PetscCall(PetscMalloc1(pairs.nconv, values));
+  PetscCall(PetscMalloc1(pairs.nconv, vectors));
+  for (PetscInt k = 0; k < pairs.nconv; k++) {
+    (*values)[k]  = pairs.values[k];
+    (*vectors)[k] = pairs.vectors[k];
+  }
+  pairs.nconv = 0; /* the vectors are the caller's now */
+  PetscCall(pairs_destroy(&pairs));
+  PetscCall(MatDestroy(&A));
+  PetscCall(MatDestroy(&B));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

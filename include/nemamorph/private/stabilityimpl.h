@@ -5,6 +5,10 @@
 #include "nemamorph/stability.h"
 
 PETSC_EXTERN PetscErrorCode NMPencilCountBelow(Mat, Mat, PetscReal, PetscInt *);
+/* spectrum.c's pieces for the mode spectra of modes.c */
+PETSC_EXTERN PetscErrorCode NMSpectrumMass(NMProblem, Vec);
+PETSC_EXTERN PetscErrorCode NMSpectrumFreeUnknowns(NMProblem, Vec, PetscInt, IS *);
+PETSC_EXTERN PetscErrorCode NMPencilLowest(Mat, Vec, IS, PetscInt, PetscInt *, PetscReal **, Vec **, PetscInt *);
 
 /* A banded LDL^T on rank 0 (band.c): Sylvester counts, and BLMVM's initial matrix. */
 typedef struct _n_NMBand {
