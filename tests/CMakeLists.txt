@@ -54,6 +54,14 @@ target_include_directories(test_modes_density PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(test_modes_density PRIVATE nemamorph_model)
 add_test(NAME modes_density COMMAND test_modes_density)
 set_tests_properties(modes_density PROPERTIES LABELS "unit" TIMEOUT 60)
+# The per-mode reduction against the full 2-D energy by finite differences (test-only tool).
+add_executable(modes_form modes_form.c)
+target_link_libraries(modes_form PRIVATE nemamorph_model)
+add_test(NAME modes_fd2d COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_fd2d.py $<TARGET_FILE:modes_form>)
+set_tests_properties(modes_fd2d PROPERTIES LABELS "unit" TIMEOUT 120)
+# stability -stability_modes: m = 0 = today, closed forms, zero modes, errors.
+add_test(NAME modes_spectrum COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_spectrum.py ${NM_EXE})
+set_tests_properties(modes_spectrum PROPERTIES LABELS "stability" TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 set_tests_properties(density analytic discrete discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 

@@ -334,11 +334,9 @@ static const PetscReal gauss4_w[4]  = {0.5 * 0.3478548451374538, 0.5 * 0.6521451
 static void cell_map_m(PetscReal xi, PetscReal h, PetscReal Bm[NM_MODE_NZ][NCELL])
 {
   /* Hermite cubics and their first two derivatives in xi */
-  const PetscReal Hb[3][4] = {
-    {1 - 3 * xi * xi + 2 * xi * xi * xi, xi - 2 * xi * xi + xi * xi * xi, 3 * xi * xi - 2 * xi * xi * xi, -xi * xi + xi * xi * xi},
-    {-6 * xi + 6 * xi * xi,              1 - 4 * xi + 3 * xi * xi,        6 * xi - 6 * xi * xi,           -2 * xi + 3 * xi * xi   },
-    {-6 + 12 * xi,                       -4 + 6 * xi,                     6 - 12 * xi,                    -2 + 6 * xi             }
-  };
+  const PetscReal Hb[3][4] = {{1 - 3 * xi * xi + 2 * xi * xi * xi, xi - 2 * xi * xi + xi * xi * xi, 3 * xi * xi - 2 * xi * xi * xi, -xi * xi + xi * xi * xi},
+                              {-6 * xi + 6 * xi * xi, 1 - 4 * xi + 3 * xi * xi, 6 * xi - 6 * xi * xi, -2 * xi + 3 * xi * xi},
+                              {-6 + 12 * xi, -4 + 6 * xi, 6 - 12 * xi, -2 + 6 * xi}};
   PetscMemzero(Bm, sizeof(PetscReal) * NM_MODE_NZ * NCELL);
   for (int part = 0; part < 2; part++) { /* cos, sin */
     const int zU = part ? NM_MODE_US : NM_MODE_UC, dU = part ? DOF_US : DOF_UC, dS = part ? DOF_SS : DOF_SC;
@@ -360,7 +358,7 @@ static void cell_map_m(PetscReal xi, PetscReal h, PetscReal Bm[NM_MODE_NZ][NCELL
 
 static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec mass)
 {
-  const NMParams *params = &prob->params;
+  const NMParams *params        = &prob->params;
   const PetscReal base[NM_NARG] = {0.0, 0.0, params->phase, 0.0};
   PetscInt        xs, xm;
   PetscScalar    *w;
@@ -369,7 +367,7 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec m
   PetscCall(MatZeroEntries(H));
   PetscCall(DMDAGetCorners(dm, &xs, NULL, NULL, &xm, NULL, NULL));
   for (PetscInt i = xs; i < PetscMin(xs + xm, params->n); i++) {
-    const PetscReal h = prob->x[i + 1] - prob->x[i];
+    const PetscReal h                = prob->x[i + 1] - prob->x[i];
     PetscReal       E[NCELL * NCELL] = {0};
     MatStencil      nodes[2];
     for (int q = 0; q < 4; q++) {
@@ -433,12 +431,12 @@ static PetscErrorCode free_unknowns_m(NMProblem prob, DM dm, const int dofs[], i
   PetscCall(PetscMalloc1(xm * ndofs, &idx));
   for (PetscInt i = xs; i < xs + xm; i++)
     for (int k = 0; k < ndofs; k++) {
-      const int  d      = dofs[k];
-      const int  is_B   = d == DOF_BC || d == DOF_BS;
-      const int  is_U   = d == DOF_UC || d == DOF_US;
-      const int  is_S   = d == DOF_SC || d == DOF_SS;
-      const int  edge   = i == params->n;
-      PetscBool  fixed  = PETSC_FALSE;
+      const int d     = dofs[k];
+      const int is_B  = d == DOF_BC || d == DOF_BS;
+      const int is_U  = d == DOF_UC || d == DOF_US;
+      const int is_S  = d == DOF_SC || d == DOF_SS;
+      const int edge  = i == params->n;
+      PetscBool fixed = PETSC_FALSE;
       if (is_B && params->phase_mode == NM_PHASE_PRESCRIBED) fixed = PETSC_TRUE;
       if (edge && is_U) fixed = PETSC_TRUE;
       if (edge && is_S && params->bc_slope == NM_SLOPE_CLAMPED) fixed = PETSC_TRUE;
@@ -548,9 +546,10 @@ PetscErrorCode NMModeSpectrumCompute(NMProblem prob, const NMStabilityOptions *o
   for (PetscInt k = 0; k < nmodes; k++) {
     if (modes[k] == 0) continue;
     PetscCheck(params->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_SUP, "Option -stability_modes: the modes m >= 1 need -grid log (got -grid %s)", NMGridTypes[params->grid]);
-    PetscCheck(params->bc_slope == NM_SLOPE_FREE || params->slope == 0.0, prob->comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 are those of the flat state, which needs -slope 0 with -bc_slope clamped (got %g)", (double)params->slope);
-    PetscCheck(params->bc_phase == NM_EDGE_PHASE_FREE || params->phase_edge == params->phase, prob->comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 are those of the flat state with uniform phase, which needs -phase_edge equal to -phase (got %g and %g)",
-               (double)params->phase_edge, (double)params->phase);
+    PetscCheck(params->bc_slope == NM_SLOPE_FREE || params->slope == 0.0, prob->comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 are those of the flat state, which needs -slope 0 with -bc_slope clamped (got %g)",
+               (double)params->slope);
+    PetscCheck(params->bc_phase == NM_EDGE_PHASE_FREE || params->phase_edge == params->phase, prob->comm, PETSC_ERR_USER_INPUT,
+               "Option -stability_modes: the modes m >= 1 are those of the flat state with uniform phase, which needs -phase_edge equal to -phase (got %g and %g)", (double)params->phase_edge, (double)params->phase);
   }
   ms->core = core;
   PetscCall(PetscTime(&t0));

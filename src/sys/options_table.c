@@ -38,7 +38,8 @@ static const NMOptionInfo options[] = {
     {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Number of lowest eigenvalues to compute"},
     {"-stability_marginal_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Eigenvalues with |lambda| below this are marginal"},
     {"-stability_modes", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE, "Angular modes m of the flat state to analyse as well, e.g. 0,1,2 or 0:8 (not given: only today's axisymmetric spectrum)"},
-    {"-core_model", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE, "Core r < Delta of the modes m >= 1: projected (linearized-bending cap matched in height and slope; at m = 0 the cap of model.md); intrinsic is not implemented yet"},
+    {"-core_model", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE,
+     "Core r < Delta of the modes m >= 1: projected (linearized-bending cap matched in height and slope; at m = 0 the cap of model.md); intrinsic is not implemented yet"},
     {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE, "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)"},
     /* threshold */
     {"-threshold_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius"},

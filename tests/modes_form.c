@@ -1,0 +1,69 @@
+/* Test tool of tests/test_modes_fd2d.py: the second variation of the energy over the
+   annulus Delta < r < 1 (no core cap) of the flat state phi = 0, psi = PSI along the
+   perturbation h = r U(t, theta), chi = psi + B(t, theta) of test_modes_fd2d.py, from
+   the mode Hessian nm_mode_hessian(): int z(t)^T K(t) z(t) dt by Gauss-Legendre on
+   many cells (exact to rounding for these smooth amplitudes).
+   Usage: modes_form m psi kB sigma k1 k2 k3 Delta; prints "shape director both". */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "nemamorph/model.h"
+
+/* the amplitudes of test_modes_fd2d.py and their t-derivatives (d = 0, 1, 2) */
+static double Uc(double t, int d)
+{
+  const double e = exp(0.7 * t), p = 1.0 + 0.3 * t, dp = 0.3;
+  if (d == 0) return p * e;
+  if (d == 1) return (dp + 0.7 * p) * e;
+  return (2 * 0.7 * dp + 0.49 * p) * e;
+}
+static double Us(double t, int d)
+{
+  const double c = cos(t), s = sin(t);
+  return 0.4 * (d == 0 ? s : (d == 1 ? c : -s));
+}
+static double Bc(double t, int d)
+{
+  return d == 0 ? 0.5 + 0.2 * sin(2 * t) : 0.4 * cos(2 * t);
+}
+static double Bs(double t, int d)
+{
+  return d == 0 ? 0.3 * cos(t) : -0.3 * sin(t);
+}
+
+int main(int argc, char **argv)
+{
+  if (argc != 9) {
+    fprintf(stderr, "usage: modes_form m psi kB sigma k1 k2 k3 Delta\n");
+    return 2;
+  }
+  const int      m       = atoi(argv[1]);
+  const double   psi     = atof(argv[2]);
+  const NMModuli mod     = {atof(argv[3]), atof(argv[4]), atof(argv[5]), atof(argv[6]), atof(argv[7])};
+  const double   t0      = log(atof(argv[8]));
+  const double   base[4] = {0, 0, psi, 0};
+  const int      ncell   = 400;
+  const double   gx[3] = {-sqrt(0.6), 0.0, sqrt(0.6)}, gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  double         Q[3] = {0, 0, 0};
+
+  for (int i = 0; i < ncell; i++)
+    for (int q = 0; q < 3; q++) {
+      const double h = -t0 / ncell, t = t0 + (i + 0.5 + 0.5 * gx[q]) * h, w = 0.5 * h * gw[q];
+      double       K[NM_MODE_NZ * NM_MODE_NZ], z[3][NM_MODE_NZ] = {{0}};
+      nm_mode_hessian(&mod, exp(t), base, m, K);
+      for (int d = 0; d < 3; d++) {
+        z[0][NM_MODE_UC + d] = z[2][NM_MODE_UC + d] = Uc(t, d);
+        z[0][NM_MODE_US + d] = z[2][NM_MODE_US + d] = m ? Us(t, d) : 0.0;
+      }
+      for (int d = 0; d < 2; d++) {
+        z[1][NM_MODE_BC + d] = z[2][NM_MODE_BC + d] = Bc(t, d);
+        z[1][NM_MODE_BS + d] = z[2][NM_MODE_BS + d] = m ? Bs(t, d) : 0.0;
+      }
+      for (int k = 0; k < 3; k++)
+        for (int a = 0; a < NM_MODE_NZ; a++)
+          for (int b = 0; b < NM_MODE_NZ; b++) Q[k] += w * z[k][a] * K[a * NM_MODE_NZ + b] * z[k][b];
+    }
+  printf("%.15e %.15e %.15e\n", Q[0], Q[1], Q[2]);
+  return 0;
+}

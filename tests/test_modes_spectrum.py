@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""nemamorph stability -stability_modes (issue 13, docs/stability.md "Non-axisymmetric
+modes"), from the command line:
+1. m = 0 reproduces today's axisymmetric spectrum to rounding (the same unknowns and
+   mass, the Hessian from the 2-D density instead of density.c) on every kind of flat
+   scene: aster, vortex, spiral (field and prescribed), clamped slope and fixed phase,
+   the uniform grid, the midpoint rule, a clamped slope 1;
+2. the closed form of the planar director modes of the flat state with k1 = k3 = k:
+   per unit t the director energy is k (b_t^2 + m^2 b^2), so with natural ends
+   lambda_j = 2 k (m^2 + (j pi / T)^2) (free edge phase) and
+   2 k (m^2 + ((j + 1/2) pi / T)^2) (fixed), T = ln(1/Delta); the computed ones converge
+   to it at the scheme's order 2;
+3. zero modes per boundary condition: the uniform rotation of the director is one at
+   m = 0 exactly when k1 = k3 and every phase is free; it is removed and counted;
+   nothing else (the pinned edge height rules out tilts and translations);
+4. one-line errors for bad lists and unsupported combinations;
+5. the projected core leaves no free harmonic height at m >= 1.
+Usage: test_modes_spectrum.py NEMAMORPH_EXE
+"""
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import testlib  # noqa: E402
+
+FIG2C = ["-kB", "0.1", "-sigma", "0.1", "-k1", "0.5", "-k2", "0.1", "-k3", "0.4"]
+
+
+def stability(exe, tmp, args, modes):
+    rc, out, err = testlib.run([exe, "stability", "-summary_format", "json", "-stability_modes", modes] + args, cwd=tmp)
+    if rc != 0:
+        print(err)
+        return None
+    return json.loads(out)
+
+
+def blocks(js, m):
+    return {b["block"]: b for b in js["modes"] if b["m"] == m}
+
+
+def main():
+    exe = sys.argv[1]
+    chk = testlib.Checker("modes_spectrum")
+    with testlib.TempDir("nm_modes_") as tmp:
+        # 1. m = 0 against today's spectrum
+        scenes = {
+            "aster": FIG2C + ["-n", "200"],
+            "vortex": FIG2C + ["-n", "200", "-phase", "1.5707963267948966"],
+            "spiral field": FIG2C + ["-n", "150", "-phase", "0.6"],
+            "spiral prescribed": FIG2C + ["-n", "150", "-phase_mode", "prescribed", "-phase", "0.6"],
+            "clamped, fixed phase": FIG2C + ["-n", "100", "-bc_slope", "clamped", "-slope", "0", "-bc_phase", "fixed", "-phase_edge", "0"],
+            "uniform grid": FIG2C + ["-n", "300", "-grid", "uniform", "-phase", "1.5707963267948966"],
+            "midpoint": FIG2C + ["-n", "100", "-quadrature", "midpoint"],
+            "clamped slope 1": FIG2C + ["-n", "100", "-bc_slope", "clamped", "-slope", "1"],
+        }
+        for name, args in scenes.items():
+            js = stability(exe, tmp, args, "0")
+            if not chk.check(js is not None, "%s: stability -stability_modes 0 runs" % name):
+                continue
+            mine = blocks(js, 0)
+            for block in ("shape", "director"):
+                today = sorted(p["lambda"] for p in js["eigenpairs"] if p["block"] == block)
+                if not today:
+                    chk.check(block not in mine, "%s: no %s block today, none in the modes" % (name, block))
+                    continue
+                got = mine[block]["eigenvalues"][: len(today)]
+                worst = max(abs(a - b) / max(abs(b), 1e-3) for a, b in zip(got, today))
+                chk.check(len(got) == len(today) and worst < 1e-9, "%s %s: m = 0 = today's spectrum (max rel. difference %.1e; %s vs %s)" % (name, block, worst, got, today))
+            chk.check(js["modes_verdict"] == js["verdict"], "%s: with m = 0 alone the verdict is today's (%s, %s)" % (name, js["modes_verdict"], js["verdict"]))
+
+        # 2. closed form of the planar director modes, k1 = k3 = k
+        k, delta = 0.3, 0.01
+        T = math.log(1 / delta)
+        planar = ["-kB", "0.1", "-sigma", "0.1", "-k1", str(k), "-k2", "0.2", "-k3", str(k), "-phase", "0.7", "-core_radius", str(delta), "-stability_nev", "3"]
+        for bc, shift, extra in (("free", 0.0, []), ("fixed", 0.5, ["-bc_phase", "fixed", "-phase_edge", "0.7"])):
+            errs = {}
+            for n in (50, 100, 200):
+                js = stability(exe, tmp, planar + extra + ["-n", str(n)], "0,1,2,4")
+                if not chk.check(js is not None, "planar %s n = %d runs" % (bc, n)):
+                    return chk.finish()
+                for m in (0, 1, 2, 4):
+                    first = 1 if (m == 0 and bc == "free") else 0  # j = 0 at m = 0 is the zero mode
+                    exact = [2 * k * (m * m + ((j + shift) * math.pi / T) ** 2) for j in range(first, first + 3)]
+                    got = blocks(js, m)["director"]["eigenvalues"][:3]
+                    errs.setdefault(m, []).append(max(abs(a - b) / b for a, b in zip(got, exact)))
+            for m, e in errs.items():
+                orders = [math.log2(e[i] / e[i + 1]) for i in range(2)]
+                chk.check(all(1.9 <= o <= 2.1 for o in orders) and e[-1] < 1e-3,
+                          "planar director, %s edge phase, m = %d: error %s against 2k(m^2 + ((j + %g) pi/T)^2), observed order %s (want 2)" % (bc, m, ["%.2e" % x for x in e], shift, ["%.3f" % o for o in orders]))
+
+        # 3. zero modes per boundary condition
+        cases = [
+            ("k1 = k3, free phase", planar + ["-n", "100"], {0: 1}),
+            ("k1 = k3, fixed edge phase", planar + ["-n", "100", "-bc_phase", "fixed", "-phase_edge", "0.7"], {}),
+            ("k1 = k3, clamped slope", planar + ["-n", "100", "-bc_slope", "clamped", "-slope", "0"], {0: 1}),
+            ("k1 != k3 (aster)", FIG2C + ["-n", "100"], {}),
+            ("k1 = k3, prescribed phase", planar + ["-n", "100", "-phase_mode", "prescribed"], {}),
+        ]
+        for name, args, want in cases:
+            js = stability(exe, tmp, args, "0:3")
+            if not chk.check(js is not None, "%s runs" % name):
+                continue
+            for b in js["modes"]:
+                z = want.get(b["m"], 0) if b["block"] == "director" else 0
+                chk.check(b["zero_modes"] == z, "%s: m = %d %s has %d zero modes (want %d)" % (name, b["m"], b["block"], b["zero_modes"], z))
+                chk.check(b["converged"] and min(b["eigenvalues"]) > 1e-6 or b["verdict"] == "unstable" or b["block"] == "shape",
+                          "%s: m = %d %s: no zero eigenvalue left after deflation (%s)" % (name, b["m"], b["block"], b["eigenvalues"][:2]))
+            if name.endswith("prescribed phase"):
+                chk.check(all(b["block"] == "shape" for b in js["modes"]), "%s: no director block" % name)
+
+        # 5. the projected core: with bending alone (k1 = k2 = k3 = sigma = 0) a height
+        # costs nothing only if it is harmonic on the whole disc r < 1, and the pinned
+        # edge leaves none but h = 0; without a cap h = (r^m - r^-m) cos(m theta) would be
+        # free (lambda -> 0, docs/stability.md). So every m >= 1 is clearly positive.
+        js = stability(exe, tmp, ["-kB", "0.1", "-sigma", "0", "-k1", "0", "-k2", "0", "-k3", "0", "-n", "200", "-phase_mode", "prescribed"], "1:4")
+        if chk.check(js is not None, "pure bending runs"):
+            for b in js["modes"]:
+                chk.check(b["converged"] and b["eigenvalues"][0] > 1e-3, "pure bending, projected core: m = %d lowest shape eigenvalue %.3g > 1e-3 (no free harmonic height)" % (b["m"], b["eigenvalues"][0]))
+
+        # 4. errors: one line naming the option
+        bad = [
+            (["-stability_modes", "0:x"], "-stability_modes"),
+            (["-stability_modes", "3:1"], "-stability_modes"),
+            (["-stability_modes", "1,1"], "-stability_modes"),
+            (["-stability_modes", "-1"], "-stability_modes"),
+            (["-stability_modes", "1001"], "-stability_modes"),
+            (["-stability_modes", "1", "-grid", "uniform"], "-grid log"),
+            (["-stability_modes", "1", "-bc_slope", "clamped", "-slope", "1"], "-slope 0"),
+            (["-stability_modes", "1", "-stability_state", "solved"], "-stability_state flat"),
+            (["-stability_modes", "1", "-core_model", "intrinsic"], "-core_model"),
+        ]
+        for args, word in bad:
+            rc, out, err = testlib.run([exe, "stability", "-n", "50"] + args, cwd=tmp)
+            chk.check(rc != 0 and word in err, "bad input %s: exit %d, message names %s (%s)" % (" ".join(args), rc, word, err.strip().splitlines()[:1]))
+    chk.finish()
+
+
+if __name__ == "__main__":
+    main()
