@@ -362,8 +362,16 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec m
   const PetscReal base[NM_NARG] = {0.0, 0.0, params->phase, 0.0};
   PetscInt        xs, xm;
   PetscScalar    *w;
+  NMModuli        bare = params->moduli, tension = {0, 1.0, 0, 0, 0};
+  PetscReal       K0[NM_MODE_NZ * NM_MODE_NZ], Ks[NM_MODE_NZ * NM_MODE_NZ];
 
   PetscFunctionBeginUser;
+  /* On the flat state the local fields (h_r, h_theta/r and their r d/dr, d/dtheta; chi
+     and its) do not depend on r, and the density's only r is the tension's sigma r^2:
+     the mode Hessian at r is K0 + sigma r^2 Ks, two evaluations per m. */
+  bare.sigma = 0.0;
+  nm_mode_hessian(&bare, 1.0, base, (int)m, K0);
+  nm_mode_hessian(&tension, 1.0, base, (int)m, Ks);
   PetscCall(MatZeroEntries(H));
   PetscCall(DMDAGetCorners(dm, &xs, NULL, NULL, &xm, NULL, NULL));
   for (PetscInt i = xs; i < PetscMin(xs + xm, params->n); i++) {
@@ -371,8 +379,9 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec m
     PetscReal       E[NCELL * NCELL] = {0};
     MatStencil      nodes[2];
     for (int q = 0; q < 4; q++) {
-      PetscReal K[NM_MODE_NZ * NM_MODE_NZ], Bm[NM_MODE_NZ][NCELL], KB[NM_MODE_NZ][NCELL];
-      nm_mode_hessian(&params->moduli, PetscExpReal(prob->x[i] + gauss4_xi[q] * h), base, (int)m, K);
+      const PetscReal r = PetscExpReal(prob->x[i] + gauss4_xi[q] * h);
+      PetscReal       K[NM_MODE_NZ * NM_MODE_NZ], Bm[NM_MODE_NZ][NCELL], KB[NM_MODE_NZ][NCELL];
+      for (int k = 0; k < NM_MODE_NZ * NM_MODE_NZ; k++) K[k] = K0[k] + params->moduli.sigma * r * r * Ks[k];
       cell_map_m(gauss4_xi[q], h, Bm);
       for (int k = 0; k < NM_MODE_NZ; k++)
         for (int b = 0; b < NCELL; b++) {
