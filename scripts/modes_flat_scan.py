@@ -4,14 +4,18 @@ shape eigenvalue of every m in 0..M along lines of the two phase diagrams, from
 `nemamorph stability -stability_modes 0:M` (projected core), and per m the first value
 of the line where it is negative. Prints markdown tables (docs/stability.md).
 
-Usage: /usr/bin/python3 scripts/modes_flat_scan.py [BUILD_DIR] (default build)
+With --convergence: instead, the lowest shape and director eigenvalues of m = 1, 2, 4
+of the flat aster and vortex of Fig. 2c's moduli against n, with observed orders.
+
+Usage: /usr/bin/python3 scripts/modes_flat_scan.py [BUILD_DIR] [--convergence]
 """
 import json
 import os
 import subprocess
 import sys
 
-EXE = os.path.join(sys.argv[1] if len(sys.argv) > 1 else "build", "nemamorph")
+ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
+EXE = os.path.join(ARGS[0] if ARGS else "build", "nemamorph")
 M = 4
 N = 200
 
@@ -39,7 +43,28 @@ def table(title, name, values, make_args):
     print("| first negative | " + " | ".join(first) + " |")
 
 
+def convergence():
+    import math
+    fig2c = ["-kB", "0.1", "-sigma", "0.1", "-k1", "0.5", "-k2", "0.1", "-k3", "0.4"]
+    ns = [100, 200, 400, 800]
+    for psi, label in (("0", "aster"), ("1.5707963267948966", "vortex")):
+        print("\nFlat %s, Fig. 2c moduli: lowest eigenvalue per m and block against n\n" % label)
+        print("| m | block | " + " | ".join("n = %d" % n for n in ns) + " | observed orders |")
+        print("|---:|---|" + "---:|" * len(ns) + "---|")
+        vals = {}
+        for n in ns:
+            out = subprocess.run([EXE, "stability", "-n", str(n), "-phase", psi, "-summary_format", "json", "-stability_modes", "1,2,4", "-stability_nev", "1"] + fig2c, check=True, capture_output=True, text=True).stdout
+            for b in json.loads(out)["modes"]:
+                vals.setdefault((b["m"], b["block"]), []).append(b["eigenvalues"][0])
+        for (m, block), v in sorted(vals.items()):
+            orders = [math.log2(abs(v[i] - v[i + 1]) / abs(v[i + 1] - v[i + 2])) for i in range(len(v) - 2)]
+            print("| %d | %s | " % (m, block) + " | ".join("%.9f" % x for x in v) + " | " + ", ".join("%.2f" % o for o in orders) + " |")
+
+
 def main():
+    if "--convergence" in sys.argv:
+        convergence()
+        return
     ks = [0.3, 0.4, 0.5, 0.55, 0.6, 0.65, 0.7, 0.8]
     for sigma in (0.0, 0.1):
         table("Fig. 1b, aster (free phase), k1 = k2 = k3 = k/3, kB = 1 - k - sigma, sigma = %g: lowest shape eigenvalue" % sigma, "k", ks,
