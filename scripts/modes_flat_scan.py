@@ -7,7 +7,9 @@ of the line where it is negative. Prints markdown tables (docs/stability.md).
 With --convergence: instead, the lowest shape and director eigenvalues of m = 1, 2, 4
 of the flat aster and vortex of Fig. 2c's moduli against n, with observed orders.
 
-Usage: /usr/bin/python3 scripts/modes_flat_scan.py [BUILD_DIR] [--convergence]
+With --intrinsic: the tables with -core_model intrinsic.
+
+Usage: /usr/bin/python3 scripts/modes_flat_scan.py [BUILD_DIR] [--convergence] [--intrinsic]
 """
 import json
 import os
@@ -21,7 +23,8 @@ N = 200
 
 
 def lowest_shape(args):
-    out = subprocess.run([EXE, "stability", "-n", str(N), "-summary_format", "json", "-stability_modes", "0:%d" % M] + args, check=True, capture_output=True, text=True).stdout
+    core = ["-core_model", "intrinsic" if "--intrinsic" in sys.argv else "projected"]
+    out = subprocess.run([EXE, "stability", "-n", str(N), "-summary_format", "json", "-stability_modes", "0:%d" % M] + core + args, check=True, capture_output=True, text=True).stdout
     js = json.loads(out)
     # None: the eigen-solve of that block did not converge (printed n/c)
     return {b["m"]: (b["eigenvalues"][0] if b["converged"] and b["eigenvalues"] else None) for b in js["modes"] if b["block"] == "shape"}

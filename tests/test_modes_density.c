@@ -126,11 +126,52 @@ static void core_tests(void)
   nm_check_rel("projected cap at m = 1: the tilt U = 1 costs sigma pi Delta^2 (|grad h|^2 = 1 on the disc)", C[0], mod.sigma * M_PI * 0.03 * 0.03, 1e-13);
 }
 
+/* The intrinsic core: a core of fixed in-surface radius Delta. Two cases by geometry,
+   without the general formula: a tilt h = a x (m = 1, U = a) lifts the projected disc
+   r < Delta to an ellipse of semi-axes Delta sqrt(1 + a^2), Delta in the surface, so the
+   projected core excises more of the surface than the intrinsic one, and the intrinsic
+   annulus keeps K int ln sqrt(1 + a^2 cos^2 theta) dtheta = K pi a^2 / 2 more at second
+   order: Hessian pi K. The spherical cap of slope phi0 at Delta (m = 0, U_t = phi0) has
+   in-surface radius int_0^Delta sqrt(1 + (r phi0 / Delta)^2) dr = Delta (1 + phi0^2 / 6):
+   the annulus gains 2 pi K phi0^2 / 6, Hessian 2 pi K / 3. For m = 1..3 the ring
+   -rho / Delta = int_0^Delta h_r^2 dr / (2 Delta) by Simpson's rule on the cap of the
+   projected core (its A, B solved from the height and slope at Delta). */
+static void intrinsic_core_tests(void)
+{
+  const double K = 0.37;
+  double       C[4];
+  nm_mode_core_intrinsic_hessian(0.01, 1, K, C);
+  nm_check_rel("intrinsic core, m = 1: the tilt U = 1 gains pi K", C[0], M_PI * K, 1e-14);
+  nm_mode_core_intrinsic_hessian(0.01, 0, K, C);
+  nm_check_rel("intrinsic core, m = 0: the cap of slope phi0 gains 2 pi K phi0^2 / 6 (U_t entry)", C[3], 2 * M_PI * K / 3, 1e-14);
+  nm_check(fabs(C[0] - C[3]) < 1e-14 && fabs(C[1] - C[3]) < 1e-14, "intrinsic core, m = 0: depends on phi0 = U + U_t only", C[0], C[3]);
+  for (int m = 1; m <= 3; m++) {
+    const double D = 0.02, U = 0.3, Ut = -0.7;
+    /* w = A r^m + B r^(m+2): w(D) = D U, w_r(D) = U + U_t */
+    const double a11 = pow(D, m), a12 = pow(D, m + 2), a21 = m * pow(D, m - 1), a22 = (m + 2) * pow(D, m + 1);
+    const double det = a11 * a22 - a12 * a21, A = (D * U * a22 - a12 * (U + Ut)) / det, B = (a11 * (U + Ut) - a21 * D * U) / det;
+    const int    ns = 2000;
+    double       I  = 0.0;
+    char         what[128];
+    for (int k = 0; k <= ns; k++) {
+      const double r = D * k / ns, hr = m * A * pow(r, m - 1) + (m + 2) * B * pow(r, m + 1);
+      I += (k == 0 || k == ns ? 1 : (k % 2 ? 4 : 2)) * hr * hr;
+    }
+    I *= D / ns / 3.0;
+    const double E = K * M_PI * I / (2.0 * D); /* K c_m int (-rho/Delta) dtheta-average, c_m = pi */
+    nm_mode_core_intrinsic_hessian(D, m, K, C);
+    const double quad = 0.5 * (C[0] * U * U + 2 * C[1] * U * Ut + C[3] * Ut * Ut);
+    snprintf(what, sizeof(what), "intrinsic core, m = %d: the ring's energy = K pi int_0^Delta h_r^2 dr / (2 Delta) (Simpson)", m);
+    nm_check_rel(what, quad, E, 1e-10);
+  }
+}
+
 int main(void)
 {
   axisymmetric_tests();
   closed_form_tests();
   block_tests();
   core_tests();
+  intrinsic_core_tests();
   return nm_test_finish();
 }

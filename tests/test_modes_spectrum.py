@@ -14,7 +14,9 @@ modes"), from the command line:
    m = 0 exactly when k1 = k3 and every phase is free; it is removed and counted;
    nothing else (the pinned edge height rules out tilts and translations);
 4. one-line errors for bad lists and unsupported combinations;
-5. the projected core leaves no free harmonic height at m >= 1.
+5. the projected core leaves no free harmonic height at m >= 1;
+6. the intrinsic core only raises the shape eigenvalues (a positive term) and lifts the
+   m = 1 tilt.
 Usage: test_modes_spectrum.py NEMAMORPH_EXE
 """
 import json
@@ -119,6 +121,22 @@ def main():
             for b in js["modes"]:
                 chk.check(b["converged"] and b["eigenvalues"][0] > 1e-3, "pure bending, projected core: m = %d lowest shape eigenvalue %.3g > 1e-3 (no free harmonic height)" % (b["m"], b["eigenvalues"][0]))
 
+        # 6. the intrinsic core adds the ring's energy, K c_m int h_r^2 / (2 Delta) >= 0, to
+        # the shape block only: by min-max no shape eigenvalue goes down, the director
+        # blocks do not move, and the m = 1 tilt is lifted
+        base = FIG2C + ["-n", "100", "-stability_nev", "3"]
+        proj = stability(exe, tmp, base, "0:3")
+        intr = stability(exe, tmp, base + ["-core_model", "intrinsic"], "0:3")
+        if chk.check(proj is not None and intr is not None, "projected and intrinsic runs"):
+            for bp, bi in zip(proj["modes"], intr["modes"]):
+                ep, ei = bp["eigenvalues"], bi["eigenvalues"]
+                if bp["block"] == "director":
+                    chk.check(max(abs(a - b) for a, b in zip(ep, ei)) < 1e-12 * max(1, abs(ep[0])), "m = %d director: the core model does not change it (%s, %s)" % (bp["m"], ep, ei))
+                else:
+                    chk.check(all(b >= a - 1e-10 for a, b in zip(ep, ei)), "m = %d shape: intrinsic >= projected (%s, %s)" % (bp["m"], ep, ei))
+                    if bp["m"] == 1:
+                        chk.check(ei[0] > ep[0] + 0.1, "m = 1 shape: the intrinsic core lifts the tilt (%.4f -> %.4f)" % (ep[0], ei[0]))
+
         # 4. errors: one line naming the option
         bad = [
             (["-stability_modes", "0:x"], "-stability_modes"),
@@ -129,7 +147,7 @@ def main():
             (["-stability_modes", "1", "-grid", "uniform"], "-grid log"),
             (["-stability_modes", "1", "-bc_slope", "clamped", "-slope", "1"], "-slope 0"),
             (["-stability_modes", "1", "-stability_state", "solved"], "-stability_state flat"),
-            (["-stability_modes", "1", "-core_model", "intrinsic"], "-core_model"),
+            (["-stability_modes", "1", "-core_model", "spherical"], "-core_model"),
         ]
         for args, word in bad:
             rc, out, err = testlib.run([exe, "stability", "-n", "50"] + args, cwd=tmp)

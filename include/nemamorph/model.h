@@ -95,6 +95,16 @@ void nm_mode_hessian(const NMModuli *mod, double r, const double base[NM_NARG], 
 */
 void nm_mode_core_hessian(const NMModuli *mod, double core_radius, int m, double C[4]);
 
+/*
+  nm_mode_core_intrinsic_hessian - what a core of fixed in-surface radius Delta adds to
+  nm_mode_core_hessian() (the core model `intrinsic`): the ring the annulus gains when the
+  surface near the core tilts, in (U, U_t) at r = Delta, for a flat state whose nematic
+  energy per unit t and theta at the core is K (k1 cos^2 psi + k3 sin^2 psi). It does not
+  depend on Delta (scale invariance). A tilt U = 1 at m = 1 gets pi K.
+  Output: C, row-major 2 x 2.
+*/
+void nm_mode_core_intrinsic_hessian(double core_radius, int m, double K, double C[4]);
+
 #ifdef __cplusplus
 }
 #endif

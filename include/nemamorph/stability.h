@@ -50,7 +50,7 @@ PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, c
 /* The core r < Delta of the modes m >= 1 (-core_model, docs/stability.md): projected, a
    disc of radius Delta in projection whose cap is the linearized-bending minimizer matched
    in height and slope at Delta (at m = 0 the cap of model.md); intrinsic, a core of fixed
-   in-surface area (not implemented yet). */
+   in-surface radius (nm_mode_core_intrinsic_hessian adds the ring the annulus gains). */
 typedef enum { NM_CORE_PROJECTED, NM_CORE_INTRINSIC } NMCoreModel;
 PETSC_EXTERN const char *const NMCoreModels[];
 

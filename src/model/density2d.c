@@ -284,3 +284,32 @@ void nm_mode_core_hessian(const NMModuli *mod, double core_radius, int m, double
   C[1] = C[2] = E.h[nm_jet_hidx(0, 1)];
   C[3]        = E.h[nm_jet_hidx(1, 1)];
 }
+
+void nm_mode_core_intrinsic_hessian(double core_radius, int m, double K, double C[4])
+{
+  /* A core of fixed in-surface radius Delta: along a ray the in-surface distance is
+     int_0^r sqrt(1 + h_r^2) dr', so the core's boundary is at r = Delta + rho(theta),
+     rho = -(1/2) int_0^Delta h_r^2 dr to second order, and the annulus gains the ring
+     between, K int (-rho / Delta) dtheta, K the flat state's r^2 f without tension at the
+     core (the tension of the ring and of the cap cancel). With the cap of
+     nm_mode_core_hessian, h_r = m A r^(m-1) + (m+2) B r^(m+1):
+       int_0^Delta h_r^2 dr = (m^2 alpha^2/(2m-1) + 2m(m+2) alpha beta/(2m+1) + (m+2)^2 beta^2/(2m+3)) / Delta
+     (the first two absent at m = 0). */
+  const double dm = (double)m, D = core_radius;
+  const double cm = m == 0 ? 2.0 * M_PI : M_PI;
+  const NMJet  U = nm_jet_var(0.0, 0), Ut = nm_jet_var(0.0, 1);
+  const NMJet  g     = j_add(Ut, j_scale(1.0 - dm, U));
+  const NMJet  beta  = j_scale(0.5, g); /* beta / Delta */
+  const NMJet  alpha = j_sub(U, beta);  /* alpha / Delta */
+  NMJet        I     = j_scale((dm + 2.0) * (dm + 2.0) / (2.0 * dm + 3.0), j_sqr(beta));
+  if (m > 0) {
+    I = j_add(I, j_scale(dm * dm / (2.0 * dm - 1.0), j_sqr(alpha)));
+    I = j_add(I, j_scale(2.0 * dm * (dm + 2.0) / (2.0 * dm + 1.0), j_mul(alpha, beta)));
+  }
+  /* K c_m / (2 Delta^2) * Delta^2 I */
+  const NMJet E = j_scale(0.5 * K * cm, I);
+  (void)D;
+  C[0] = E.h[nm_jet_hidx(0, 0)];
+  C[1] = C[2] = E.h[nm_jet_hidx(0, 1)];
+  C[3]        = E.h[nm_jet_hidx(1, 1)];
+}

@@ -94,7 +94,6 @@ PetscErrorCode NMModesFromOptions(MPI_Comm comm, PetscBool *set, PetscInt *nmode
   PetscCall(NMOptionHelp("-core_model", &help));
   PetscCall(PetscOptionsEnum("-core_model", help, "", NMCoreModels, (PetscEnum)*core, (PetscEnum *)core, NULL));
   PetscOptionsEnd();
-  PetscCheck(*core == NM_CORE_PROJECTED, comm, PETSC_ERR_SUP, "Option -core_model intrinsic is not implemented yet (issue 13): use -core_model projected");
   PetscCall(parse_modes(comm, text, nmodes, modes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -228,7 +227,26 @@ static PetscErrorCode block_norm(Mat H, IS a, IS b, PetscReal *norm)
 
 /* The Hessian at the axisymmetric state X from the 2-D density, in the problem's layout
    and quadrature, with the projected cap at m = 0 (today's cap) at node 0. */
-static PetscErrorCode assemble_m0(NMProblem prob, Vec X, Mat H)
+/* The flat state's nematic energy per unit t and theta at the core, for the intrinsic core. */
+static PetscReal core_nematic(const NMParams *params)
+{
+  const PetscReal c = PetscCosReal(params->phase), s = PetscSinReal(params->phase);
+  return params->moduli.k1 * c * c + params->moduli.k3 * s * s;
+}
+
+/* The core's Hessian of mode m in (U, U_t): the projected cap, and with the intrinsic
+   core the ring the annulus gains. */
+static void core_hessian(const NMParams *params, NMCoreModel core, PetscInt m, PetscReal C[4])
+{
+  nm_mode_core_hessian(&params->moduli, params->core_radius, (int)m, C);
+  if (core == NM_CORE_INTRINSIC) {
+    PetscReal Ci[4];
+    nm_mode_core_intrinsic_hessian(params->core_radius, (int)m, core_nematic(params), Ci);
+    for (int k = 0; k < 4; k++) C[k] += Ci[k];
+  }
+}
+
+static PetscErrorCode assemble_m0(NMProblem prob, Vec X, NMCoreModel core_model, Mat H)
 {
   const NMQuadRule *rule = &((NMProblem_MongeP1 *)prob->data)->rule;
   const NMModuli   *mod  = &prob->params.moduli;
@@ -268,7 +286,7 @@ static PetscErrorCode assemble_m0(NMProblem prob, Vec X, Mat H)
     PetscReal  C[4];
     MatStencil core = {0};
     /* phi0 = U + U_t: the cap's Hessian along (U, U_t) = (0, 1) */
-    nm_mode_core_hessian(mod, prob->params.core_radius, 0, C);
+    core_hessian(&prob->params, core_model, 0, C);
     PetscCall(MatSetValuesStencil(H, 1, &core, 1, &core, &C[3], ADD_VALUES));
   }
   PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
@@ -277,7 +295,7 @@ static PetscErrorCode assemble_m0(NMProblem prob, Vec X, Mat H)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMModeBlock blk[2], PetscInt *nblk)
+static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
 {
   const NMParams *params = &prob->params;
   Mat             H;
@@ -287,7 +305,7 @@ static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions 
 
   PetscFunctionBeginUser;
   PetscCall(MatDuplicate(prob->hessian, MAT_DO_NOT_COPY_VALUES, &H));
-  PetscCall(assemble_m0(prob, X, H));
+  PetscCall(assemble_m0(prob, X, core, H));
   PetscCall(DMCreateGlobalVector(prob->da, &mass));
   PetscCall(NMSpectrumMass(prob, mass));
   PetscCall(NMSpectrumFreeUnknowns(prob, X, 0, &isphi));
@@ -356,7 +374,7 @@ static void cell_map_m(PetscReal xi, PetscReal h, PetscReal Bm[NM_MODE_NZ][NCELL
   }
 }
 
-static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec mass)
+static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, NMCoreModel core, DM dm, Mat H, Vec mass)
 {
   const NMParams *params        = &prob->params;
   const PetscReal base[NM_NARG] = {0.0, 0.0, params->phase, 0.0};
@@ -398,7 +416,7 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, DM dm, Mat H, Vec m
   }
   if (xs == 0) { /* the core cap, in (U, U_t) = (U, S - U) of each part */
     PetscReal C[4], Cs[4];
-    nm_mode_core_hessian(&params->moduli, params->core_radius, (int)m, C);
+    core_hessian(params, core, m, C);
     /* T = [[1, 0], [-1, 1]] maps (U, S) to (U, U_t); Cs = T^T C T */
     Cs[0] = C[0] - C[1] - C[2] + C[3];
     Cs[1] = C[1] - C[3];
@@ -456,7 +474,7 @@ static PetscErrorCode free_unknowns_m(NMProblem prob, DM dm, const int dofs[], i
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOptions *opt, NMModeBlock blk[2], PetscInt *nblk)
+static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
 {
   const int shape_c[] = {DOF_UC, DOF_SC}, shape_s[] = {DOF_US, DOF_SS}, shape[] = {DOF_UC, DOF_SC, DOF_US, DOF_SS};
   const int dir_c[] = {DOF_BC}, dir_s[] = {DOF_BS}, dir[] = {DOF_BC, DOF_BS};
@@ -472,7 +490,7 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
   PetscCall(DMSetUp(dm));
   PetscCall(DMCreateMatrix(dm, &H));
   PetscCall(DMCreateGlobalVector(dm, &mass));
-  PetscCall(assemble_m(prob, m, dm, H, mass));
+  PetscCall(assemble_m(prob, m, core, dm, H, mass));
   PetscCall(free_unknowns_m(prob, dm, shape_c, 2, &is_sc));
   PetscCall(free_unknowns_m(prob, dm, shape_s, 2, &is_ss));
   PetscCall(free_unknowns_m(prob, dm, shape, 4, &is_s));
@@ -536,7 +554,7 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
 . opt    - nev, marginal tolerance, decoupling tolerance
 . nmodes - number of modes
 . modes  - the modes m >= 0
-- core   - the core model (projected)
+- core   - the core model (projected, intrinsic)
 
   Output:
 . ms - the blocks in the order of the modes, the verdict (stable only if every block is)
@@ -551,7 +569,6 @@ PetscErrorCode NMModeSpectrumCompute(NMProblem prob, const NMStabilityOptions *o
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
   PetscCall(PetscMemzero(ms, sizeof(*ms)));
-  PetscCheck(core == NM_CORE_PROJECTED, prob->comm, PETSC_ERR_SUP, "Option -core_model intrinsic is not implemented yet (issue 13): use -core_model projected");
   for (PetscInt k = 0; k < nmodes; k++) {
     if (modes[k] == 0) continue;
     PetscCheck(params->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_SUP, "Option -stability_modes: the modes m >= 1 need -grid log (got -grid %s)", NMGridTypes[params->grid]);
@@ -567,8 +584,8 @@ PetscErrorCode NMModeSpectrumCompute(NMProblem prob, const NMStabilityOptions *o
   PetscCall(NMFlatState(prob, params->phase, X));
   for (PetscInt k = 0; k < nmodes; k++) {
     PetscInt nblk = 0;
-    if (modes[k] == 0) PetscCall(mode_zero(prob, X, opt, &ms->blocks[ms->nblocks], &nblk));
-    else PetscCall(mode_m(prob, modes[k], opt, &ms->blocks[ms->nblocks], &nblk));
+    if (modes[k] == 0) PetscCall(mode_zero(prob, X, opt, core, &ms->blocks[ms->nblocks], &nblk));
+    else PetscCall(mode_m(prob, modes[k], opt, core, &ms->blocks[ms->nblocks], &nblk));
     ms->nblocks += nblk;
   }
   PetscCall(VecDestroy(&X));
