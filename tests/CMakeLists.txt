@@ -51,6 +51,21 @@ target_include_directories(test_oddeven PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_oddeven PRIVATE nemamorph)
 add_test(NAME discrete_oddeven COMMAND test_oddeven)
 
+# The two-dimensional density and the mode Hessian of issue 13 (src/model/density2d.c).
+add_executable(test_modes_density test_modes_density.c)
+target_include_directories(test_modes_density PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_modes_density PRIVATE nemamorph_model)
+add_test(NAME modes_density COMMAND test_modes_density)
+set_tests_properties(modes_density PROPERTIES LABELS "unit" TIMEOUT 60)
+# The per-mode reduction against the full 2-D energy by finite differences (test-only tool).
+add_executable(modes_form modes_form.c)
+target_link_libraries(modes_form PRIVATE nemamorph_model)
+add_test(NAME modes_fd2d COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_fd2d.py $<TARGET_FILE:modes_form>)
+set_tests_properties(modes_fd2d PROPERTIES LABELS "unit" TIMEOUT 120)
+# stability -stability_modes: m = 0 = today, closed forms, zero modes, errors.
+add_test(NAME modes_spectrum COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_spectrum.py ${NM_EXE})
+set_tests_properties(modes_spectrum PROPERTIES LABELS "stability" TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
 set_tests_properties(density analytic discrete discrete_mpi discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # The layer order of docs/architecture.md: no #include of a higher layer (tests/layers.py).
