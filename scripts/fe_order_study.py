@@ -62,6 +62,27 @@ def table(title, rows, sizes, markdown):
         print(("| " + " | ".join(line) + " |") if markdown else "  ".join("%-18s" % c for c in line))
 
 
+def rows(sizes, measure):
+    """One row per order k: measure(k, n) (an error, or None for a failed run) at each n, with
+    the observed order from the previous n."""
+    out = []
+    for k in (1, 2, 3, 4):
+        cells, prev = [], None
+        for n in sizes:
+            if n % k or n < 4:
+                cells.append("-")
+                continue
+            err = measure(k, n)
+            if err is None:
+                cells.append("failed")
+                prev = None
+                continue
+            cells.append("%.2e" % err + (" (%.2f)" % order(prev, err) if prev else ""))
+            prev = err
+        out.append((k, cells))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("exe")
@@ -69,37 +90,20 @@ def main():
     ap.add_argument("--markdown", action="store_true")
     a = ap.parse_args()
     sizes = [int(s) for s in a.sizes.split()]
+
+    def energy_error(scene):
+        def measure(k, n):
+            rc, d, se = summary(a.exe, solve_args(scene, k, n))
+            return abs(d["energy"] - REF[scene]) / REF[scene] if rc == 0 and d["converged"] else None
+        return measure
+
+    def eigen_error(k, n):
+        rc, d, se = summary(a.exe, stability_args(k, n))
+        return abs(d["lambda_min_director"] - DIRECTOR_EXACT) if rc == 0 else None
+
     for scene in ("fig2c", "fig3c"):
-        rows = []
-        for k in (1, 2, 3, 4):
-            cells, prev = [], None
-            for n in sizes:
-                if n % k or n < 4:
-                    cells.append("-")
-                    continue
-                rc, d, se = summary(a.exe, solve_args(scene, k, n))
-                if rc != 0 or not d["converged"]:
-                    cells.append("failed")
-                    prev = None
-                    continue
-                err = abs(d["energy"] - REF[scene]) / REF[scene]
-                cells.append("%.2e" % err + (" (%.2f)" % order(prev, err) if prev else ""))
-                prev = err
-            rows.append((k, cells))
-        table("%s: relative error of F against %.12f (observed order from the previous n)" % (scene, REF[scene]), rows, sizes, a.markdown)
-    rows = []
-    for k in (1, 2, 3, 4):
-        cells, prev = [], None
-        for n in sizes:
-            if n % k or n < 4:
-                cells.append("-")
-                continue
-            rc, d, se = summary(a.exe, stability_args(k, n))
-            err = abs(d["lambda_min_director"] - DIRECTOR_EXACT) if rc == 0 else float("nan")
-            cells.append("%.2e" % err + (" (%.2f)" % order(prev, err) if prev else ""))
-            prev = err
-        rows.append((k, cells))
-    table("flat aster (Fig. 2c moduli): error of the lowest director eigenvalue against %.6f" % DIRECTOR_EXACT, rows, sizes, a.markdown)
+        table("%s: relative error of F against %.13g (observed order from the previous n)" % (scene, REF[scene]), rows(sizes, energy_error(scene)), sizes, a.markdown)
+    table("flat aster (Fig. 2c moduli): error of the lowest director eigenvalue against %.6f" % DIRECTOR_EXACT, rows(sizes, eigen_error), sizes, a.markdown)
     return 0
 
 
