@@ -16,7 +16,7 @@ median of R interleaved repetitions (each round runs every configuration once, s
 In round 1 the sizes of each (scene, method, order) run in increasing n; after the first
 n whose error is below FLOOR (default 3e-14, the rounding floor) the larger n are skipped.
 
-Usage: bench/work_precision_orders.py [-r R] [--floor FLOOR] [--nmax1 3072] [--nmax 768]
+Usage: bench/work_precision_orders.py [-r R] [--floor FLOOR] [--nmax1 3072] [--nmax 768] [--half-steps]
          [--scenes fig2c,fig3c] [--methods blmvm,bnls] [--orders "P1 midpoint,P1 gauss,P2,P3,P4"] [--tag T]
        (--scenes fig3c-pointy: Fig. 3c from -starts pointy instead of flat)
        bench/work_precision_orders.py --analyse RUNS.json
@@ -54,11 +54,15 @@ LEVELS = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12]
 RESULTS = os.path.join(ROOT, "bench", "results")
 
 
-def sizes_for(k, nmax1, nmax):
+def sizes_for(k, nmax1, nmax, half_steps=False):
+    """n = 12 2^j up to the order's top; with half_steps also 18 2^j rounded to the
+    multiples of 12 in between (36, 72, 144, ...: every n stays a multiple of 1..4)."""
     top = nmax1 if k == 1 else nmax
     out, n = [], 12
     while n <= top:
         out.append(n)
+        if half_steps and 3 * n // 2 % 12 == 0 and 3 * n // 2 <= top:
+            out.append(3 * n // 2)
         n *= 2
     return out
 
@@ -113,7 +117,7 @@ def measure(a):
             print("round %d/%d, load %s" % (rep, a.r, load()), file=sys.stderr)
             for c in configs:
                 k = next(o[1] for o in ORDERS if o[0] == c[2])
-                for n in sizes_for(k, a.nmax1, a.nmax):
+                for n in sizes_for(k, a.nmax1, a.nmax, a.half_steps):
                     if n > stop.get(c, 1 << 30):
                         break
                     r = run_one(exe, c[0], c[1], c[2], n, tmp)
@@ -288,6 +292,7 @@ def main():
     ap.add_argument("--floor", type=float, default=3e-14)
     ap.add_argument("--nmax1", type=int, default=3072)
     ap.add_argument("--nmax", type=int, default=768)
+    ap.add_argument("--half-steps", action="store_true", help="also n = 36, 72, 144, ... (1.5 times each power-of-two size)")
     ap.add_argument("--analyse")
     ap.add_argument("--scenes", default="fig2c,fig3c", help="comma list of %s" % ",".join(SCENES))
     ap.add_argument("--methods", default="blmvm,bnls")

@@ -19,7 +19,7 @@ typedef struct {
   NMJet p, cos_phi, sin_phi;
 } NMScaledTerms;
 
-static NMScaledTerms scaled_terms(NMMetric met, const double u[NM_NARG], int order)
+static inline __attribute__((always_inline)) NMScaledTerms scaled_terms(NMMetric met, const double u[NM_NARG], int order)
 {
   const double  r_per_drdx = met.r / met.drdx;
   const NMJet   phi        = nm_jet_var(u[NM_ARG_PHI], NM_ARG_PHI);
@@ -56,7 +56,11 @@ static void fill_terms(const NMModuli *mod, NMMetric met, const NMScaledTerms *t
   terms->gaussian_curvature = t->cos_phi.v * t->p.v * t->sin_phi.v / r2;
 }
 
-double nm_density(const NMModuli *mod, NMMetric met, const double u[NM_NARG], int order, double grad[NM_NARG], double hess[NM_NARG * NM_NARG], NMDensityTerms *terms)
+/* The density with `order` a constant after inlining (nm_density below): the compiler
+   then drops the jet work an order does not need (docs/benchmarks.md, "The density
+   specialized per order"); the arithmetic, and so every bit, is that of the general
+   code. */
+static inline __attribute__((always_inline)) double density(const NMModuli *mod, NMMetric met, const double u[NM_NARG], int order, double grad[NM_NARG], double hess[NM_NARG * NM_NARG], NMDensityTerms *terms)
 {
   const NMScaledTerms t = scaled_terms(met, u, order);
   /* r^2 f = kB (rH)^2 + k1 (rS)^2 + k2 (rT)^2 + k3 ((rB1)^2 + (rB2)^2) + sigma r^2 */
@@ -75,6 +79,15 @@ double nm_density(const NMModuli *mod, NMMetric met, const double u[NM_NARG], in
       for (int j = 0; j < NM_NARG; j++) hess[i * NM_NARG + j] = g.h[nm_jet_hidx(i, j)];
   if (terms) fill_terms(mod, met, &t, terms);
   return g.v;
+}
+
+double nm_density(const NMModuli *mod, NMMetric met, const double u[NM_NARG], int order, double grad[NM_NARG], double hess[NM_NARG * NM_NARG], NMDensityTerms *terms)
+{
+  switch (order) {
+  case 0: return density(mod, met, u, 0, grad, hess, terms);
+  case 1: return density(mod, met, u, 1, grad, hess, terms);
+  default: return density(mod, met, u, 2, grad, hess, terms);
+  }
 }
 
 double nm_core_energy(const NMModuli *mod, double core_radius, double phi0, double *d1, double *d2)

@@ -35,22 +35,6 @@ static NMCell element_geometry(NMProblem prob, PetscInt e)
   return cell;
 }
 
-/* The linear map from the element unknowns to the density arguments at the rule's point
-   with shape values L and derivatives dL (in xi): args = A elem, rows (phi, dphi/dx,
-   psi, dpsi/dx). */
-static void point_map(const PetscReal L[], const PetscReal dL[], PetscInt nodes, PetscReal width, PetscReal A[NM_NARG][NM_ELEM_MAX])
-{
-  const PetscReal inv = 1.0 / width;
-
-  PetscMemzero(A, sizeof(PetscReal) * NM_NARG * NM_ELEM_MAX);
-  for (PetscInt j = 0; j < nodes; j++) {
-    A[NM_ARG_PHI][2 * j]      = L[j];
-    A[NM_ARG_DPHI][2 * j]     = dL[j] * inv;
-    A[NM_ARG_PSI][2 * j + 1]  = L[j];
-    A[NM_ARG_DPSI][2 * j + 1] = dL[j] * inv;
-  }
-}
-
 /*
   NMElementArguments - the density's arguments at a point of an element of the given
   width from its k + 1 nodes: the fields of the element's polynomial (shape values L)
@@ -74,11 +58,17 @@ void NMElementArguments(const NMElement *elem, const PetscReal L[NM_ELEM_NODES_M
 
 /* Energy of one element, sum_q 2 pi width w_q g(x_q); with order >= 1 its gradient and
    with order >= 2 its Hessian in the element unknowns (node-major: phi_0, psi_0, ...).
+   The map from the unknowns to the density's arguments at a point is sparse: the unknown
+   (node j, field c) enters only the field's value (shape L_j) and derivative (D_j =
+   L_j'/width), arguments 2c and 2c + 1. The sums below run over those two terms only, in
+   the order of the full sum over the four arguments, whose other terms are exact zeros:
+   the same bits, a quarter of the multiplications of the element product.
    *in_domain is false when the tangent angle reaches pi/2 at a point of the rule. */
 static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNode *node, int order, PetscReal elem_grad[NM_ELEM_MAX], PetscReal elem_hess[NM_ELEM_MAX * NM_ELEM_MAX], PetscBool *in_domain)
 {
   const NMElement *elem   = cell->elem;
   const PetscInt   nelem  = 2 * cell->nodes;
+  const PetscReal  inv    = 1.0 / cell->width;
   PetscReal        energy = 0.0;
 
   if (in_domain) *in_domain = PETSC_TRUE;
@@ -87,8 +77,9 @@ static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNo
   if (order >= 2)
     for (int a = 0; a < nelem * nelem; a++) elem_hess[a] = 0.0;
   for (PetscInt q = 0; q < elem->rule.npoints; q++) {
-    const PetscReal weight = cell->weight[q];
-    PetscReal       A[NM_NARG][NM_ELEM_MAX], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
+    const PetscReal  weight = cell->weight[q];
+    const PetscReal *L      = elem->shape[q];
+    PetscReal        D[NM_ELEM_NODES_MAX], u[NM_NARG], grad[NM_NARG], hess[NM_NARG * NM_NARG];
 
     NMElementArguments(elem, elem->shape[q], elem->dshape[q], cell->width, node, u);
     if (in_domain && PetscAbsReal(u[NM_ARG_PHI]) >= PETSC_PI / 2) {
@@ -97,17 +88,25 @@ static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNo
     }
     energy += weight * nm_density(mod, cell->metric[q], u, order, grad, hess, NULL);
     if (order < 1) continue;
-    point_map(elem->shape[q], elem->dshape[q], cell->nodes, cell->width, A);
-    for (int a = 0; a < nelem; a++)
-      for (int k = 0; k < NM_NARG; k++) elem_grad[a] += weight * A[k][a] * grad[k];
+    for (PetscInt j = 0; j < cell->nodes; j++) D[j] = elem->dshape[q][j] * inv;
+    for (PetscInt a = 0; a < nelem; a++) { /* unknown a = (node a/2, field a%2): arguments 2(a%2), 2(a%2) + 1 */
+      const PetscInt ka = 2 * (a % 2);
+      elem_grad[a] += weight * L[a / 2] * grad[ka];
+      elem_grad[a] += weight * D[a / 2] * grad[ka + 1];
+    }
     if (order < 2) continue;
-    for (int a = 0; a < nelem; a++)
-      for (int b = 0; b < nelem; b++) {
-        PetscReal s = 0.0;
-        for (int k = 0; k < NM_NARG; k++)
-          for (int l = 0; l < NM_NARG; l++) s += A[k][a] * hess[k * NM_NARG + l] * A[l][b];
+    for (PetscInt a = 0; a < nelem; a++) {
+      const PetscInt  ka    = 2 * (a % 2);
+      const PetscReal Aa[2] = {L[a / 2], D[a / 2]};
+      for (PetscInt b = 0; b < nelem; b++) {
+        const PetscInt  kb    = 2 * (b % 2);
+        const PetscReal Ab[2] = {L[b / 2], D[b / 2]};
+        PetscReal       s     = 0.0;
+        for (int k = 0; k < 2; k++)
+          for (int l = 0; l < 2; l++) s += Aa[k] * hess[(ka + k) * NM_NARG + kb + l] * Ab[l];
         elem_hess[a * nelem + b] += weight * s;
       }
+    }
   }
   return energy;
 }
