@@ -3,7 +3,13 @@
 against their continuum values, and the flat aster's lowest director eigenvalue against
 its closed form, for k = 1..4 and a range of n; observed orders between successive n.
 
-Usage: scripts/fe_order_study.py NM_EXE [--sizes "24 48 96 192 384 768"] [--markdown]
+Usage: scripts/fe_order_study.py NM_EXE [--sizes "24 48 96 192 384 768"] [--markdown] [--contact]
+
+--contact: instead, the self-convergence of a state whose psi sits on a bound over part of
+the membrane (Fig. 3e's pointy vortex-to-aster: psi = pi/2 from a contact point to the
+edge), with no reference: the energies at each n and the observed orders
+log2((E_n - E_2n) / (E_2n - E_4n)) of three successive sizes (the default 15 starts; the
+minimum of that label).
 
 The continuum energies REF are the independent spectral solver's (scripts/spectral_reference.py,
 docs/validation.md "An independent spectral reference": 14 digits, spread <= 2e-14);
@@ -83,13 +89,34 @@ def rows(sizes, measure):
     return out
 
 
+def contact_study(exe, sizes, markdown):
+    label = "pointy vortex-to-aster"
+    out = []
+    for k in (1, 2, 3, 4):
+        energies = []
+        for n in sizes:
+            rc, d, se = summary(exe, ["solve", "-options_file", os.path.join(OPTS, "fig3e.opts"), "-fe_order", str(k), "-n", str(n)])
+            e = [m["energy"] for m in d["minima"] if m["state"] == label] if rc == 0 else []
+            energies.append(e[0] if e else float("nan"))
+        cells = ["%.10f" % e for e in energies]
+        for i in range(2, len(energies)):
+            d1, d2 = energies[i - 2] - energies[i - 1], energies[i - 1] - energies[i]
+            cells[i] += " (%.2f)" % (math.log2(abs(d1 / d2)) if d2 else float("nan"))
+        out.append((k, cells))
+    table("Fig. 3e, %s: F (observed order of the last three sizes)" % label, out, sizes, markdown)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("exe")
     ap.add_argument("--sizes", default="12 24 48 96 192 384 768")
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--contact", action="store_true")
     a = ap.parse_args()
     sizes = [int(s) for s in a.sizes.split()]
+    if a.contact:
+        contact_study(a.exe, sizes, a.markdown)
+        return 0
 
     def energy_error(scene):
         def measure(k, n):
