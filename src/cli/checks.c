@@ -295,6 +295,23 @@ static PetscErrorCode check_nonnegative(MPI_Comm comm, const NMOptionInfo *o)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The k-th of nemamorph's options: the scene's (params.c) first, then the table's; NULL past the end. */
+static PetscErrorCode option_at(PetscInt k, const NMOptionInfo **info)
+{
+  const NMOptionInfo *table;
+  PetscInt            nscene = 0, n;
+
+  PetscFunctionBeginUser;
+  for (const NMOptionInfo *e = NULL;; nscene++) {
+    PetscCall(NMParamsOptionGet(nscene, &e));
+    if (!e) break;
+  }
+  PetscCall(NMOptionsTableGet(&n, &table));
+  if (k < nscene) PetscCall(NMParamsOptionGet(k, info));
+  else *info = k - nscene < n ? &table[k - nscene] : NULL;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMCheckOptionValues - after PetscInitialize, from the tables of options
   (nemamorph/private/optionstable.h): every option that takes a value and is given has
@@ -303,17 +320,16 @@ static PetscErrorCode check_nonnegative(MPI_Comm comm, const NMOptionInfo *o)
 */
 PetscErrorCode NMCheckOptionValues(MPI_Comm comm)
 {
-  const NMOptionInfo *table, *scene;
+  const NMOptionInfo *table, *info;
   PetscInt            n;
 
   PetscFunctionBeginUser;
   for (PetscInt k = 0;; k++) {
-    PetscCall(NMParamsOptionGet(k, &scene));
-    if (!scene) break;
-    PetscCall(check_values_given(comm, scene));
+    PetscCall(option_at(k, &info));
+    if (!info) break;
+    PetscCall(check_values_given(comm, info));
   }
   PetscCall(NMOptionsTableGet(&n, &table));
-  for (PetscInt k = 0; k < n; k++) PetscCall(check_values_given(comm, &table[k]));
   /* PETSc's message for "-stability_nev abc" does not name the option */
   PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_FALSE));
   PetscCall(NMOptionsTableCheckNumbers(comm, "-", PETSC_TRUE));
@@ -417,25 +433,11 @@ static unsigned command_bit(const char *command)
 /* The entry of the tables (the scene's, then the others) called -name, NULL when none. */
 static PetscErrorCode table_entry(const char *name, const NMOptionInfo **entry)
 {
-  const NMOptionInfo *table, *scene;
-  PetscInt            n;
-
   PetscFunctionBeginUser;
-  *entry = NULL;
   for (PetscInt k = 0;; k++) {
-    PetscCall(NMParamsOptionGet(k, &scene));
-    if (!scene) break;
-    if (!strcasecmp(scene->name + 1, name)) {
-      *entry = scene;
-      PetscFunctionReturn(PETSC_SUCCESS);
-    }
+    PetscCall(option_at(k, entry));
+    if (!*entry || !strcasecmp((*entry)->name + 1, name)) break;
   }
-  PetscCall(NMOptionsTableGet(&n, &table));
-  for (PetscInt k = 0; k < n; k++)
-    if (!strcasecmp(table[k].name + 1, name)) {
-      *entry = &table[k];
-      break;
-    }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -471,18 +473,14 @@ static void name_list_free(NMNameList *list)
 /* nemamorph's options of one command (the scene's and the table's) into list. */
 static PetscErrorCode add_command_options(unsigned bit, NMNameList *list)
 {
-  const NMOptionInfo *table, *scene;
-  PetscInt            n;
+  const NMOptionInfo *info;
 
   PetscFunctionBeginUser;
   for (PetscInt k = 0;; k++) {
-    PetscCall(NMParamsOptionGet(k, &scene));
-    if (!scene) break;
-    if (scene->commands & bit) name_list_add(list, scene->name + 1, strlen(scene->name + 1));
+    PetscCall(option_at(k, &info));
+    if (!info) break;
+    if (info->commands & bit) name_list_add(list, info->name + 1, strlen(info->name + 1));
   }
-  PetscCall(NMOptionsTableGet(&n, &table));
-  for (PetscInt k = 0; k < n; k++)
-    if (table[k].commands & bit) name_list_add(list, table[k].name + 1, strlen(table[k].name + 1));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
