@@ -147,37 +147,32 @@ static PetscErrorCode lumped_mass(NMProblem prob, Vec m)
 }
 
 /*
-  The interpolation from a coarse problem of the same order to the finer one: at every
-  fine node, the coarse element's polynomial (exact for the coarse fields). For k = 1
-  the DMDA's interpolation, linear in the node index and so in the coordinate.
+  The interpolation from a coarse problem of the same order to the finer one of twice its
+  cells (grid sequencing, Richardson): at every fine node, the coarse element's
+  polynomial (exact for the coarse fields). Fine element e lies in the coarse element
+  e/2, its half e % 2, so fine node j of it sits at xi = (node_j + e % 2)/2 of the coarse
+  element, exactly (for k = 1: 0, 1/2 or 1, the weights of linear interpolation).
 */
 static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
 {
   const NMElement *elem = &((NMProblem_Monge *)coarse->data)->elem;
-  const PetscInt   k = elem->order, nc = coarse->params.n, elements = nc / k;
+  const PetscInt   k = elem->order, fine_elements = fine->params.n / k;
   PetscInt         xs, xm, cxs, cxm;
 
   PetscFunctionBeginUser;
-  PetscCheck(fine->fe_order == k, coarse->comm, PETSC_ERR_ARG_INCOMP, "Interpolation between element orders %" PetscInt_FMT " and %" PetscInt_FMT " is not supported", k, fine->fe_order);
-  if (k == 1) {
-    PetscCall(DMCreateInterpolation(coarse->da, fine->da, P, NULL));
-    PetscFunctionReturn(PETSC_SUCCESS);
-  }
+  PetscCheck(fine->fe_order == k && fine->params.n == 2 * coarse->params.n, coarse->comm, PETSC_ERR_ARG_INCOMP,
+             "Interpolation needs the same element order and twice the cells (got orders %" PetscInt_FMT ", %" PetscInt_FMT " and n %" PetscInt_FMT ", %" PetscInt_FMT ")", k, fine->fe_order, coarse->params.n, fine->params.n);
   PetscCall(DMDAGetCorners(fine->da, &xs, NULL, NULL, &xm, NULL, NULL));
   PetscCall(DMDAGetCorners(coarse->da, &cxs, NULL, NULL, &cxm, NULL, NULL));
   PetscCall(MatCreateAIJ(coarse->comm, 2 * xm, 2 * cxm, PETSC_DETERMINE, PETSC_DETERMINE, k + 1, NULL, k + 1, NULL, P));
   for (PetscInt i = xs; i < xs + xm; i++) {
-    const PetscReal u  = (fine->x[i] - coarse->x[0]) / (coarse->x[nc] - coarse->x[0]) * (PetscReal)elements;
-    const PetscInt  ec = PetscMax(0, PetscMin(elements - 1, (PetscInt)PetscFloorReal(u)));
-    PetscReal       L[NM_ELEM_NODES_MAX];
+    const PetscInt e = PetscMin(i / k, fine_elements - 1), j = i - k * e, ec = e / 2;
+    PetscReal      L[NM_ELEM_NODES_MAX];
 
-    NMElementShape(elem, u - (PetscReal)ec, L, NULL);
+    NMElementShape(elem, 0.5 * (elem->node[j] + (PetscReal)(e % 2)), L, NULL);
     for (PetscInt c = 0; c < 2; c++) {
       const PetscInt row = 2 * i + c;
-      for (PetscInt j = 0; j <= k; j++) {
-        const PetscInt col = 2 * (k * ec + j) + c;
-        PetscCall(MatSetValue(*P, row, col, L[j], INSERT_VALUES));
-      }
+      for (PetscInt m = 0; m <= k; m++) PetscCall(MatSetValue(*P, row, 2 * (k * ec + m) + c, L[m], INSERT_VALUES));
     }
   }
   PetscCall(MatAssemblyBegin(*P, MAT_FINAL_ASSEMBLY));

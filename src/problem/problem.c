@@ -229,8 +229,7 @@ PetscErrorCode NMProblemSetFEOrder(NMProblem prob, PetscInt order)
   prob->fe_order = order;
   PetscCall(attach_da(prob, da));
   PetscCall(PetscStrncpy(type, prob->type_name, sizeof(type)));
-  PetscCall(reset_type(prob));
-  prob->type_name[0] = 0;
+  prob->type_name[0] = 0; /* NMProblemSetType makes the type again (its reset frees the old grid and bounds) */
   PetscCall(NMProblemSetType(prob, type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
