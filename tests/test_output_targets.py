@@ -18,7 +18,8 @@ sweep -sweep_output and -sweep_journal.
 9. Aliased outputs, by the files they name: derived names (X.surface.h5 of
    -output_xdmf), "d/./F" and "d/F", a hard link, a symbolic link to the directory:
    refused before any work; distinct outputs run.
-12. SIGTERM and SIGINT during a solve's write leave no NAME.tmp-*; a later run removes
+12. SIGTERM and SIGINT during a solve's write leave no NAME.tmp-* (an ignored one is
+   ignored: the run goes on and writes its file); a later run removes
    the NAME.tmp-<pid> of dead processes and nothing else (a live pid, other names,
    other outputs' temporaries, a directory or link so named).
 """
@@ -303,7 +304,42 @@ def class9(top):
 SLOW = ["solve", "-n", "200000", "-starts", "cone", "-start_phases", "0", "-tao_max_it", "0", "-solve_polish", "false", "-solve_stability", "false"]
 
 
+def dispositions(ignored):
+    """For Popen's preexec_fn: SIGINT and SIGTERM at their default action in the child
+    (whatever this test inherited: a shell script's background job starts with SIGINT
+    ignored), or ignored when `ignored`, as such a job's child would inherit them."""
+    def set_them():
+        for s in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(s, signal.SIG_IGN if ignored else signal.SIG_DFL)
+    return set_them
+
+
+def class12_ignored():
+    """A signal ignored from the start stays ignored: the run goes on, writes its file
+    whole and leaves no temporary (it used to remove the temporary and fail at the rename)."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        with TempDir("nm_ignored_") as d:
+            out = os.path.join(d, "out.h5")
+            with open(out, "w") as f:
+                f.write("old\n")
+            print("+ %s -output %s, %s ignored, sent while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
+            p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, preexec_fn=dispositions(True))
+            t0, sent = time.time(), False
+            while time.time() - t0 < 60 and p.poll() is None and not sent:
+                if any(os.path.exists(t) and os.path.getsize(t) > 0 for t in glob.glob(out + ".tmp-*")):
+                    p.send_signal(sig)
+                    sent = True
+                time.sleep(0.001)
+            se = p.communicate(timeout=120)[1].decode("utf-8", "replace")
+            chk.check(sent, "%s ignored: sent while the temporary file was written" % sig.name)
+            chk.check(p.returncode == 0 and not se.strip(), "%s ignored: the run goes on and succeeds (rc %s): %s" % (sig.name, p.returncode, se[-300:]))
+            with open(out, "rb") as f:
+                chk.check(f.read(4) == b"\x89HDF", "%s ignored: the new file replaces the old one" % sig.name)
+            chk.check(not temporaries(d), "%s ignored: no NAME.tmp-* left: %s" % (sig.name, temporaries(d)))
+
+
 def class12(top):
+    class12_ignored()
     for sig in (signal.SIGTERM, signal.SIGINT):
         for attempt in range(3):  # a write can be over before it is caught: try again
             with TempDir("nm_signal_") as d:
@@ -311,7 +347,7 @@ def class12(top):
                 with open(out, "w") as f:
                     f.write("old\n")
                 print("+ %s -output %s, %s while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
-                p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, preexec_fn=dispositions(False))
                 t0, seen = time.time(), False
                 while time.time() - t0 < 60 and p.poll() is None:
                     tmps = [t for t in glob.glob(out + ".tmp-*") if os.path.exists(t) and os.path.getsize(t) > 0]  # the check's probe is empty

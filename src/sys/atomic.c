@@ -40,15 +40,26 @@ static void remove_inflight(int sig)
   else if (prev->sa_handler != SIG_IGN) prev->sa_handler(sig);
 }
 
+/* Catch sig unless it is ignored: a signal ignored from the start (SIGINT in a job started
+   in the background by a shell script, SIGTERM under some supervisors) stays ignored, so
+   that it neither removes the temporary file of a run that then goes on, nor stops it. */
+static void catch_unless_ignored(int sig, struct sigaction *prev)
+{
+  struct sigaction sa;
+
+  sigaction(sig, NULL, prev);
+  if (!(prev->sa_flags & SA_SIGINFO) && prev->sa_handler == SIG_IGN) return;
+  memset(&sa, 0, sizeof(sa));
+  sa.sa_handler = remove_inflight;
+  sigemptyset(&sa.sa_mask);
+  sigaction(sig, &sa, prev);
+}
+
 static void inflight_add(const char *tmp)
 {
   if (!handlers_installed) {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof(sa));
-    sa.sa_handler = remove_inflight;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_int);
-    sigaction(SIGTERM, &sa, &previous_term);
+    catch_unless_ignored(SIGINT, &previous_int);
+    catch_unless_ignored(SIGTERM, &previous_term);
     handlers_installed = 1;
   }
   for (int k = 0; k < NM_ATOMIC_SLOTS; k++)
