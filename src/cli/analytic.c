@@ -123,8 +123,7 @@ PetscErrorCode NMCommandAnalytic(MPI_Comm comm)
   if (format == NM_SUMMARY_JSON) {
     NMJson js;
     if (rank) PetscFunctionReturn(PETSC_SUCCESS);
-    nm_json_begin(&js, PETSC_STDOUT);
-    nm_json_string(&js, "command", "analytic");
+    NMSummaryJsonBegin(&js, "nemamorph-analytic-summary-1", "analytic");
     nm_json_real(&js, "core_radius", params.core_radius);
     nm_json_real(&js, "phase", params.phase);
     for (int k = 0; k < n; k++) nm_json_real(&js, values[k].key, values[k].value);

@@ -59,8 +59,7 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
   PetscCall(NMProblemGetComm(prob, &comm));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   if (rank) PetscFunctionReturn(PETSC_SUCCESS);
-  nm_json_begin(&js, PETSC_STDOUT);
-  nm_json_string(&js, "command", "stability");
+  NMSummaryJsonBegin(&js, "nemamorph-stability-summary-1", "stability");
   nm_json_string(&js, "stability_state", NMStabilityStates[which]);
   nm_json_string(&js, "state", state);
   nm_json_bool(&js, "converged", spec->converged && state_converged);

@@ -89,9 +89,10 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
   for (PetscInt k = 0; k < grid->npoints; k++)
     if (!PetscIsInfOrNanReal(rec[k].best.apex_height)) lo = PetscMin(lo, rec[k].best.apex_height), hi = PetscMax(hi, rec[k].best.apex_height);
   if (opt->format == NM_SUMMARY_JSON) {
-    NMJson js;
-    nm_json_begin(&js, PETSC_STDOUT);
-    nm_json_string(&js, "command", "sweep");
+    NMJson    js;
+    NMProblem prob; /* the discretization's keys: a problem of the first point, as every rank solves it */
+    PetscCall(NMProblemCreate(PETSC_COMM_SELF, &grid->params[0], &prob));
+    NMSummaryJsonBegin(&js, "nemamorph-sweep-summary-1", "sweep");
     nm_json_string(&js, "space", NMSweepSpaces[spec->space]);
     nm_json_string(&js, "description", grid->description);
     nm_json_int(&js, "points", (long)sum->npoints);
@@ -108,7 +109,8 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
     nm_json_string(&js, "output", opt->run.output);
     nm_json_string(&js, "journal", opt->run.journal);
     nm_json_string(&js, "starts", NMSweepStartModes[spec->starts]);
-    nm_json_int(&js, "n", (long)params->n);
+    PetscCall(NMDiscretizationJson(prob, &js));
+    PetscCall(NMProblemDestroy(&prob));
     nm_json_real(&js, "apex_height_min", lo <= hi ? lo : NAN);
     nm_json_real(&js, "apex_height_max", lo <= hi ? hi : NAN);
     nm_json_open(&js, "states", '{');
@@ -172,8 +174,7 @@ static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt
   PetscCall(PetscFree(cone));
   if (opt->format == NM_SUMMARY_JSON) {
     NMJson js;
-    nm_json_begin(&js, PETSC_STDOUT);
-    nm_json_string(&js, "command", "sweep");
+    NMSummaryJsonBegin(&js, "nemamorph-sweep-analytic-summary-1", "sweep");
     nm_json_string(&js, "solve", NMSweepSolveModes[spec->solve]);
     nm_json_string(&js, "space", NMSweepSpaces[spec->space]);
     nm_json_string(&js, "description", grid->description);

@@ -123,46 +123,33 @@ static PetscErrorCode threshold_richardson(MPI_Comm comm, const NMParams *params
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
+/* The JSON summary, on rank 0; the discretization's keys from a problem of the scene,
+   made on every rank (NMProblemCreate is collective). */
+static PetscErrorCode threshold_json(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, const PetscReal *critical, const NMThresholdStatus *status, const NMThresholdRichardson *rich, PetscReal analytic, PetscReal extrapolated,
+                                     PetscBool converged)
 {
-  PetscReal             critical[NM_MAX_RADII], extrapolated;
-  NMThresholdStatus     status[NM_MAX_RADII];
-  NMThresholdRichardson rich;
-  const PetscReal       analytic = NMThresholdAnalytic(params, opt->param, opt->range);
-  PetscMPIInt           rank;
+  NMProblem   prob;
+  PetscMPIInt rank;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscMemzero(&rich, sizeof(rich)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  *converged = PETSC_TRUE;
-  for (PetscInt k = 0; k < opt->nradii; k++) {
-    NMParams p    = *params;
-    p.core_radius = opt->radii[k];
-    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &status[k]));
-    if (status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
-    if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
-  }
-  if (opt->richardson) PetscCall(threshold_richardson(comm, params, opt, critical, status, &rich, converged));
-  extrapolated = *converged ? extrapolate(opt->radii, critical, opt->nradii) : NAN; /* from every radius or none */
-  if (opt->format == NM_SUMMARY_JSON) {
+  PetscCall(NMProblemCreate(comm, params, &prob));
+  if (rank == 0) {
     NMJson js;
-    if (rank) PetscFunctionReturn(PETSC_SUCCESS);
-    nm_json_begin(&js, PETSC_STDOUT);
-    nm_json_string(&js, "command", "threshold");
+    NMSummaryJsonBegin(&js, "nemamorph-threshold-summary-1", "threshold");
     nm_json_string(&js, "parameter", NMParamNames[opt->param]);
-    nm_json_bool(&js, "converged", *converged);
+    nm_json_bool(&js, "converged", converged);
     nm_json_string(&js, "status", NMThresholdStatuses[status[0]]);
     nm_json_real(&js, "critical_value", critical[0]);
     nm_json_real(&js, "analytic_value", analytic);
     if (opt->richardson) {
-      nm_json_int(&js, "richardson_order", (long)rich.order);
-      nm_json_string(&js, "status_2n", NMThresholdStatuses[rich.status[0]]);
-      nm_json_real(&js, "critical_2n", rich.critical[0]);
-      nm_json_real(&js, "critical_extrapolated", rich.extrapolated[0]);
-      nm_json_real(&js, "critical_error_estimate", rich.estimate[0]);
+      nm_json_int(&js, "richardson_order", (long)rich->order);
+      nm_json_string(&js, "status_2n", NMThresholdStatuses[rich->status[0]]);
+      nm_json_real(&js, "critical_2n", rich->critical[0]);
+      nm_json_real(&js, "critical_extrapolated", rich->extrapolated[0]);
+      nm_json_real(&js, "critical_error_estimate", rich->estimate[0]);
     }
-    nm_json_int(&js, "n", (long)params->n);
-    nm_json_string(&js, "grid", NMGridTypes[params->grid]);
+    PetscCall(NMDiscretizationJson(prob, &js));
     nm_json_real(&js, "core_radius", opt->radii[0]);
     nm_json_real(&js, "phase", params->phase);
     nm_json_open(&js, "range", '[');
@@ -177,9 +164,9 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
         nm_json_real(&js, "critical_value", critical[k]);
         nm_json_string(&js, "status", NMThresholdStatuses[status[k]]);
         if (opt->richardson) {
-          nm_json_real(&js, "critical_2n", rich.critical[k]);
-          nm_json_real(&js, "critical_extrapolated", rich.extrapolated[k]);
-          nm_json_real(&js, "critical_error_estimate", rich.estimate[k]);
+          nm_json_real(&js, "critical_2n", rich->critical[k]);
+          nm_json_real(&js, "critical_extrapolated", rich->extrapolated[k]);
+          nm_json_real(&js, "critical_error_estimate", rich->estimate[k]);
         }
         nm_json_close(&js, '}');
       }
@@ -188,6 +175,32 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
     }
     PetscCall(NMParamsJson(params, &js));
     nm_json_end(&js);
+  }
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
+{
+  PetscReal             critical[NM_MAX_RADII], extrapolated;
+  NMThresholdStatus     status[NM_MAX_RADII];
+  NMThresholdRichardson rich;
+  const PetscReal       analytic = NMThresholdAnalytic(params, opt->param, opt->range);
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(&rich, sizeof(rich)));
+  *converged = PETSC_TRUE;
+  for (PetscInt k = 0; k < opt->nradii; k++) {
+    NMParams p    = *params;
+    p.core_radius = opt->radii[k];
+    PetscCall(NMThresholdFind(comm, &p, opt->param, opt->range, opt->tol, &critical[k], &status[k]));
+    if (status[k] != NM_THRESHOLD_CONVERGED) *converged = PETSC_FALSE;
+    if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
+  }
+  if (opt->richardson) PetscCall(threshold_richardson(comm, params, opt, critical, status, &rich, converged));
+  extrapolated = *converged ? extrapolate(opt->radii, critical, opt->nradii) : NAN; /* from every radius or none */
+  if (opt->format == NM_SUMMARY_JSON) {
+    PetscCall(threshold_json(comm, params, opt, critical, status, &rich, analytic, extrapolated, *converged));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase,
@@ -245,15 +258,42 @@ static PetscErrorCode parse_scan(MPI_Comm comm, const char *spec, NMParamName *p
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The JSON summary of a scan, on rank 0; the discretization's keys as in threshold_json. */
+static PetscErrorCode scan_json(MPI_Comm comm, const NMParams *params, NMParamName param, PetscReal from, PetscReal to, PetscInt count, const PetscReal *lambda, PetscBool converged)
+{
+  NMProblem   prob;
+  PetscMPIInt rank;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(NMProblemCreate(comm, params, &prob));
+  if (rank == 0) {
+    NMJson js;
+    NMSummaryJsonBegin(&js, "nemamorph-threshold-scan-summary-1", "threshold");
+    nm_json_string(&js, "scan", NMParamNames[param]);
+    nm_json_bool(&js, "converged", converged);
+    nm_json_open(&js, "values", '[');
+    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, from + (to - from) * k / (count - 1));
+    nm_json_close(&js, ']');
+    nm_json_open(&js, "lambda_min_shape", '[');
+    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, lambda[k]);
+    nm_json_close(&js, ']');
+    PetscCall(NMDiscretizationJson(prob, &js));
+    nm_json_real(&js, "core_radius", params->core_radius);
+    PetscCall(NMParamsJson(params, &js));
+    nm_json_end(&js);
+  }
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, PetscBool *converged)
 {
   NMParamName param = NM_PARAM_K1;
   PetscReal   from = 0, to = 0, *lambda;
   PetscInt    count = 0;
-  PetscMPIInt rank;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(parse_scan(comm, opt->scan, &param, &from, &to, &count));
   PetscCall(PetscMalloc1(count, &lambda));
   *converged = PETSC_TRUE;
@@ -264,23 +304,8 @@ static PetscErrorCode run_scan(MPI_Comm comm, const NMParams *params, const NMTh
     PetscCall(NMFlatShapeEigenvalue(comm, &p, &lambda[k]));
     if (PetscIsNanReal(lambda[k])) *converged = PETSC_FALSE; /* the eigen-solve did not converge */
   }
-  if (opt->format == NM_SUMMARY_JSON && rank == 0) {
-    NMJson js;
-    nm_json_begin(&js, PETSC_STDOUT);
-    nm_json_string(&js, "command", "threshold");
-    nm_json_string(&js, "scan", NMParamNames[param]);
-    nm_json_bool(&js, "converged", *converged);
-    nm_json_open(&js, "values", '[');
-    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, from + (to - from) * k / (count - 1));
-    nm_json_close(&js, ']');
-    nm_json_open(&js, "lambda_min_shape", '[');
-    for (PetscInt k = 0; k < count; k++) nm_json_real(&js, NULL, lambda[k]);
-    nm_json_close(&js, ']');
-    nm_json_int(&js, "n", (long)params->n);
-    nm_json_real(&js, "core_radius", params->core_radius);
-    PetscCall(NMParamsJson(params, &js));
-    nm_json_end(&js);
-  } else if (opt->format == NM_SUMMARY_HUMAN) {
+  if (opt->format == NM_SUMMARY_JSON) PetscCall(scan_json(comm, params, param, from, to, count, lambda, *converged));
+  else {
     PetscCall(PetscPrintf(comm, "# %-14s lambda_min_shape (flat state, psi = %g)\n", NMParamNames[param], (double)params->phase));
     for (PetscInt k = 0; k < count; k++) {
       const double value = (double)(from + (to - from) * k / (count - 1));

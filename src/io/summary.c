@@ -1,8 +1,23 @@
 /* The summary of a solve: a short human table by default, one JSON object with
    -summary_format json. Printed by rank 0. */
 #include "nemamorph/private/io.h"
+#include "nemamorph/version.h"
 
 const char *const NMSummaryFormats[] = {"human", "json", "NMSummaryFormat", "NM_SUMMARY_", NULL};
+
+/*
+  NMSummaryJsonBegin - start the JSON summary object of a command on stdout with the
+  keys every summary has first: "format", the name and version of its layout
+  ("nemamorph-X-summary-1", JSON Schema docs/schemas/X-summary.schema.json), then
+  "nemamorph_version" and "command".
+*/
+void NMSummaryJsonBegin(NMJson *js, const char *format, const char *command)
+{
+  nm_json_begin(js, PETSC_STDOUT);
+  nm_json_string(js, "format", format);
+  nm_json_string(js, "nemamorph_version", NEMAMORPH_VERSION_STRING);
+  nm_json_string(js, "command", command);
+}
 
 /* NMDiscretizationJson - the keys of the discretization: grid, n, quadrature, fe_order. */
 PetscErrorCode NMDiscretizationJson(NMProblem prob, NMJson *js)
@@ -125,8 +140,7 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &p));
-  nm_json_begin(&js, PETSC_STDOUT);
-  nm_json_string(&js, "command", "solve");
+  NMSummaryJsonBegin(&js, "nemamorph-solve-summary-1", "solve");
   nm_json_bool(&js, "converged", best && best->converged);
   nm_json_real(&js, "energy", best ? best->energy : NAN);
   nm_json_real(&js, "apex_height", best ? best->apex_height : NAN);

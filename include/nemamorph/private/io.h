@@ -9,6 +9,7 @@
 #include "nemamorph/io.h"
 #include "nemamorph/private/output.h"
 
+PETSC_EXTERN void           NMSummaryJsonBegin(NMJson *, const char *format, const char *command);
 PETSC_EXTERN PetscErrorCode NMParamsJson(const NMParams *, NMJson *);
 PETSC_EXTERN PetscErrorCode NMDiscretizationJson(NMProblem, NMJson *);
 
