@@ -4,9 +4,10 @@
 set -euo pipefail
 
 # valgrind: scripts/memcheck.sh (docs/robustness.md); clang-format-14: scripts/check-format.sh;
-# binutils (readelf): the install test (tests/install); libjansson-dev: the sweep journal's reader
+# binutils (readelf): the install test (tests/install); libjansson-dev: the sweep journal's reader;
+# python3-jsonschema: the JSON summaries against docs/schemas (tests/cli/json_schema.py)
 packages=(petsc-dev slepc-dev libhdf5-openmpi-dev libjansson-dev pkg-config cmake make gcc
-  python3-h5py python3-matplotlib python3-numpy valgrind clang-format-14 binutils)
+  python3-h5py python3-matplotlib python3-numpy python3-jsonschema valgrind clang-format-14 binutils)
 
 missing=()
 for p in "${packages[@]}"; do
