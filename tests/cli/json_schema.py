@@ -53,6 +53,18 @@ THRESHOLD = ["-kB", "0.1", "-sigma", "0", "-k2", "0", "-k3", "0"]
 HEAD = ("format", "nemamorph_version", "command")
 # the entries of these arrays share one schema (#/$defs/minimum) and one table
 ALIASES = {"solve saddles[]": "solve minima[]", "solve failed_starts[]": "solve minima[]"}
+# the keys docs/output.md says are printed only in some runs ("with ... only", "only
+# when"); every other key of a PATH must be required by its schema
+OPTIONAL = {
+    "solve": {"energy_2n", "energy_extrapolated", "error_estimate", "richardson"},
+    "solve minima[]": {"primary_reason"},
+    "solve richardson": {"energy_4n", "observed_order", "field_change_4n", "iterations_4n"},
+    "* parameters": {"slope", "phase_edge", "phase"},
+    "stability": {"core_model", "modes_verdict", "modes_converged", "modes_time", "modes"},
+    "threshold": {"richardson_order", "status_2n", "critical_2n", "critical_extrapolated", "critical_error_estimate", "by_core_radius", "extrapolated_value"},
+    "threshold by_core_radius[]": {"critical_2n", "critical_extrapolated", "critical_error_estimate"},
+    "analytic": {"biological_estimate"},
+}
 
 
 def scenes(tmp):
@@ -92,14 +104,16 @@ def resolve(root, node):
 
 
 def schema_keys(kind, root):
-    """{PATH: set of keys} of one schema."""
-    keys = {}
+    """{PATH: set of keys} of one schema, and {PATH: set of the keys it requires}."""
+    keys, required = {}, {}
 
     def walk(node, path):
         node = resolve(root, node)
         for key, sub in node.get("properties", {}).items():
             here = "*" if path == kind and key in HEAD else path
             keys.setdefault(here, set()).add(key)
+            if key in node.get("required", []):
+                required.setdefault(here, set()).add(key)
             sub = resolve(root, sub)
             if key == "parameters":
                 walk(sub, "* parameters")
@@ -110,7 +124,7 @@ def schema_keys(kind, root):
                 walk(sub["items"], name)
 
     walk(root, kind)
-    return keys
+    return keys, required
 
 
 def printed_keys(kind, summary, schema_root, out):
@@ -286,8 +300,12 @@ def main():
 
     in_schemas = {}
     for kind, root in schemas.items():
-        for path, keys in schema_keys(kind, root).items():
-            in_schemas.setdefault(path, set()).update(keys)
+        keys, required = schema_keys(kind, root)
+        for path in keys:
+            in_schemas.setdefault(path, set()).update(keys[path])
+            want = keys[path] - OPTIONAL.get(path, set())
+            got = required.get(path, set())
+            chk.check(got == want, "%s-summary.schema.json %s: requires every key but the optional ones; not required %s, required but optional %s" % (kind, path, sorted(want - got), sorted(got - want)))
     docs = documented_keys(OUTPUT_MD)
     for path in sorted(set(in_schemas) | set(docs)):
         have, doc, seen = in_schemas.get(path, set()), docs.get(path), printed.get(path, set())
