@@ -10,7 +10,9 @@ Usage: json_schema.py NM_EXE SOURCE_DIR
   converges with a prescribed phase, stability of the flat state with -stability_modes and
   of a solved state, threshold with one core radius, with two and -solve_richardson,
   threshold -threshold_scan, analytic with -bio_*, a numeric line sweep of 2 points and a
-  closed-form simplex sweep; together they print every key of every schema;
+  closed-form simplex sweep; together they print every key of every schema; threshold
+  (-fe_order 2), its scan (-quadrature midpoint) and the sweep (-fe_order 2) report the
+  discretization they were given;
 - each summary: "format" is nemamorph-X-summary-1, docs/schemas/X-summary.schema.json
   exists, is a valid draft 2020-12 schema and the summary validates against it;
   "nemamorph_version" is the version `nemamorph -version` prints, "command" the command;
@@ -25,7 +27,8 @@ Usage: json_schema.py NM_EXE SOURCE_DIR
   member, "FORMAT KEY[]" for the objects of an array; "*" for the three keys every
   summary begins with, "* parameters" for the scene every summary has), every PATH of the
   schemas has its table, and every key of the schemas was printed by some scene;
-  `parameters` and the three first keys are the same in every schema.
+  `parameters` and the three first keys are the same in every schema; each schema
+  requires every key of each PATH but those docs/output.md calls optional (OPTIONAL).
 """
 import copy
 import json
@@ -81,12 +84,14 @@ def scenes(tmp):
          "solve", lambda d: not d["minima"] and len(d["failed_starts"]) == 1),
         ("stability flat modes", "stability", N + ["-stability_modes", "0,1"], "stability", lambda d: len(d["modes"]) >= 2),
         ("stability solved", "stability", N + ["-stability_state", "solved", "-starts", "cone", "-start_phases", "0"], "stability", lambda d: d["stability_state"] == "solved"),
-        ("threshold", "threshold", THRESHOLD + N, "threshold", lambda d: d["converged"]),
+        ("threshold", "threshold", THRESHOLD + N + ["-fe_order", "2"], "threshold", lambda d: d["converged"] and d["fe_order"] == 2),
         ("threshold radii richardson", "threshold", THRESHOLD + N + ["-threshold_core_radii", "1e-2,1e-4", "-solve_richardson", "-threshold_tol", "1e-12"], "threshold",
          lambda d: len(d["by_core_radius"]) == 2),
-        ("threshold scan", "threshold", THRESHOLD + N + ["-threshold_scan", "k1:0:1:3"], "threshold-scan", lambda d: len(d["values"]) == 3),
+        ("threshold scan", "threshold", THRESHOLD + N + ["-threshold_scan", "k1:0:1:3", "-quadrature", "midpoint"], "threshold-scan",
+         lambda d: len(d["values"]) == 3 and d["quadrature"] == "midpoint"),
         ("analytic bio", "analytic", ["-bio_kB", "1", "-bio_sigma", "1", "-bio_k", "1", "-bio_h", "1", "-bio_R", "10"], "analytic", lambda d: "biological_estimate" in d),
-        ("sweep", "sweep", N + ["-sweep_param", "k1", "-sweep_range", "0.3,0.5", "-sweep_points", "2", "-sweep_output", sw, "-sweep_quiet"], "sweep", lambda d: d["points"] == 2),
+        ("sweep", "sweep", N + ["-sweep_param", "k1", "-sweep_range", "0.3,0.5", "-sweep_points", "2", "-sweep_output", sw, "-sweep_quiet", "-fe_order", "2"], "sweep",
+         lambda d: d["points"] == 2 and d["fe_order"] == 2),
         ("sweep analytic", "sweep", FIGS1 + ["-sweep_space", "simplex", "-sweep_step", "0.25", "-sweep_output", swa], "sweep-analytic", lambda d: d["points"] == 15),
     ]
 
