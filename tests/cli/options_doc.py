@@ -10,7 +10,12 @@ COMMAND -help` and docs/options.md name the same options.
   commands in the table, and COMMAND -help shows exactly that text (for the nmanneal
   options: COMMAND -help -tao_type nmanneal);
 - every option of the table is documented in docs/options.md (the first column of
-  one of its tables), and every option documented there is in the table.
+  one of its tables), and every option documented there is in the table;
+- the default column of docs/options.md is the default COMMAND -help shows for each
+  of its options, for every command that lists it (numbers compared as numbers, 1/3 as
+  a fraction, true/false in any case; "as `-tao_*`" is the default of the -tao_
+  option); not compared: a default documented as "(unset)" or "(none...)" (the option
+  has no value until given) and the defaults computed from other options (COMPUTED).
 
 Usage: options_doc.py NEMAMORPH TEST_OPTIONS_TABLE DOCS_OPTIONS_MD
 """
@@ -101,6 +106,72 @@ def compare_helps(where, names, shown, helps, command):
 
 
 OPTION = re.compile(r"^\s+(-[A-Za-z0-9_]+)(:?) <")
+SHOWN_DEFAULT = re.compile(r"^\s+(-[A-Za-z0-9_]+):? <([^>]*)>")
+# defaults that depend on other options; docs/options.md says how, -help shows no number
+# or the value for the default scene
+COMPUTED = {"-sweep_journal", "-sweep_sum", "-sweep_param2", "-threshold_core_radii"}
+
+
+def shown_defaults(text):
+    """{option: the default -help shows} ("<now X : formerly Y>" or "<X : Y>": Y)."""
+    found = {}
+    for line in text.splitlines():
+        m = SHOWN_DEFAULT.match(line)
+        if m:
+            found.setdefault(m.group(1), m.group(2).split(" : ")[-1].replace("formerly ", "", 1).strip())
+    return found
+
+
+def as_value(text):
+    """A default as a comparable value: a float, a bool, or the text."""
+    text = text.strip()
+    m = re.match(r"^(-?[0-9.]+)/([0-9.]+)( each)?$", text)
+    if m:
+        return float(m.group(1)) / float(m.group(2))
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def same_default(doc, shown):
+    a, b = as_value(doc), as_value(shown)
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) <= 1e-5 * max(abs(a), abs(b))  # -help prints 6 digits
+    return a == b
+
+
+def documented_defaults(path):
+    """[(option, default column)] of the rows of docs/options.md with three or more columns."""
+    rows = []
+    for line in open(path, encoding="utf-8"):
+        cols = line.split("|")
+        if not line.startswith("| `-") or len(cols) < 5:
+            continue
+        for name in re.findall(r"`(-[A-Za-z0-9_]+)[^`]*`", cols[1]):
+            rows.append((name, cols[2].strip()))
+    return rows
+
+
+def check_defaults(doc, helps_by_command):
+    """The default column of docs/options.md against -help; returns how many it compared."""
+    rows = documented_defaults(doc)
+    docs = dict(rows)
+    compared = 0
+    for name, default in rows:
+        if name in COMPUTED or default.startswith("("):
+            continue
+        if default == "as `-tao_*`":
+            default = docs.get(name.replace("-polish_tao_", "-tao_", 1), default)
+        for command, shown in sorted(helps_by_command.items()):
+            if name not in shown:
+                continue
+            if not same_default(default, shown[name]):
+                fail("docs/options.md gives %s the default %r, %s -help shows %r" % (name, default, command, shown[name]))
+            compared += 1
+    return compared
 
 
 def help_sections(text):
@@ -131,11 +202,12 @@ def main():
     exe, table_exe, doc = sys.argv[1:4]
     table, helps = table_options(table_exe)
     check_helps(table, helps)
-    compared = 0
+    compared, shown_by_command = 0, {}
     if len(table) < 60:
         fail("the tables hold only %d options" % len(table))
     for command in COMMANDS:
         text = run([exe, command, "-help"])
+        shown_by_command[command] = shown_defaults(text)
         listed = help_sections(text)
         want = {n for n, (k, s, c) in table.items() if command in c and s in ("scene", "command")}
         for name in sorted(set(listed) - want):
@@ -154,6 +226,7 @@ def main():
     for command in sorted(set().union(*(table[n][2] for n in want))):
         shown_here = text if command == "solve" else run([exe, command, "-help", "-tao_type", "nmanneal"])
         compared += compare_helps(command + " -help -tao_type nmanneal", want, help_texts(shown_here), helps, command)
+    shown_by_command["solve -tao_type nmanneal"] = {n: v for n, v in shown_defaults(text).items() if n.startswith("-tao_nmanneal_")}
     shown = {m.group(1) for m in map(OPTION.match, text.splitlines()) if m}
     for name in sorted(n for n, (k, s, c) in table.items() if s == "petsc"):
         if name not in shown:
@@ -165,10 +238,13 @@ def main():
         fail("docs/options.md documents %s, which is not an option of the tables" % name)
     if compared != len(helps):
         fail("compared %d helps with -help, the table has %d" % (compared, len(helps)))
+    defaults = check_defaults(doc, shown_by_command)
+    if defaults < 80:
+        fail("compared only %d documented defaults with -help" % defaults)
     if failures:
         print("options_doc: FAILED (%d)" % len(failures))
         return 1
-    print("options_doc: passed (%d options, %d documented, %d helps as in -help)" % (len(table), len(docs), compared))
+    print("options_doc: passed (%d options, %d documented, %d helps and %d defaults as in -help)" % (len(table), len(docs), compared, defaults))
     return 0
 
 
