@@ -156,15 +156,15 @@ def printed_keys(kind, summary, schema_root, out):
 
 
 def documented_keys(path):
-    """{PATH: set of keys} from the tables after <!-- json-keys: PATH --> in docs/output.md."""
-    tables, current, row = {}, None, 0
+    """{PATH: set of keys} from the tables after <!-- json-keys: PATH --> in docs/output.md,
+    and the PATHs that have more than one table."""
+    tables, twice, current, row = {}, [], None, 0
     for line in open(path, encoding="utf-8"):
         m = re.match(r"^<!-- json-keys: (.+?) -->\s*$", line)
         if m:
             current, row = m.group(1), 0
             if current in tables:
-                print("FAIL: docs/output.md has two tables of %s" % current)
-                tables[current + " (twice)"] = set()
+                twice.append(current)
             tables[current] = set()
             continue
         if current is None:
@@ -177,7 +177,7 @@ def documented_keys(path):
         if row <= 2:  # header and separator
             continue
         tables[current].update(re.findall(r"`([A-Za-z0-9_]+)`", line.split("|")[1]))
-    return tables
+    return tables, twice
 
 
 OTHER_TYPE = {str: 12345, bool: "yes", int: "12", float: "1.5", type(None): "null", list: {}, dict: []}
@@ -311,7 +311,8 @@ def main():
             want = keys[path] - OPTIONAL.get(path, set())
             got = required.get(path, set())
             chk.check(got == want, "%s-summary.schema.json %s: requires every key but the optional ones; not required %s, required but optional %s" % (kind, path, sorted(want - got), sorted(got - want)))
-    docs = documented_keys(OUTPUT_MD)
+    docs, twice = documented_keys(OUTPUT_MD)
+    chk.check(not twice, "docs/output.md has one table of each PATH; twice: %s" % twice)
     for path in sorted(set(in_schemas) | set(docs)):
         have, doc, seen = in_schemas.get(path, set()), docs.get(path), printed.get(path, set())
         if not chk.check(doc is not None, "docs/output.md has a table <!-- json-keys: %s --> (keys %s)" % (path, sorted(have))):
