@@ -111,6 +111,44 @@ static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNo
   return energy;
 }
 
+/* Flops for -log_view, counted by hand from the code as written (not measured):
+   one nm_density() call (src/model/density.c) is 17 jet products (nm_jet_mul and
+   nm_jet_sqr), 10 nm_jet_axpby (with nm_jet_scale, which is one), 4 nm_jet_add and 5
+   nm_jet_compose (the four sines and cosines and the reciprocal), plus 17 scalar
+   operations (3 divisions, 6 products, 8 calls of sin and cos, each counted as one
+   flop). A jet holds a value, 4 first and 10 second derivatives, and src/model/jet.h
+   spends on them, at order 0 / 1 / 2: a product 1 / 1 + 4*3 / 1 + 12 + 10*7 flops, an
+   axpby 3 / 15 / 45, an add 1 / 5 / 15, a compose 0 / 4 / 44. The density's flops per
+   point are then 68 at order 0 (the energy), 428 at order 1 (and the gradient), 2158
+   at order 2 (and the Hessian). Per point the element adds: its arguments, 4 sums over
+   the k + 1 nodes and 2 divisions; the weighted sum, 2; with the gradient 13 (k + 1)
+   (the derivatives D_j and two products and a sum per unknown and argument); with the
+   Hessian 14 per pair of the 2 (k + 1) unknowns (the 2 x 2 product and the weighted
+   sum). Per element: its width and 1/width (2), the weights (2 per point), and adding
+   the element's gradient (2 (k + 1)) or Hessian (4 (k + 1)^2) into the global one. The
+   metric of the grid's map at a point and the core cap of node 0 are not counted. */
+typedef enum { NM_JET_MUL, NM_JET_AXPBY, NM_JET_ADD, NM_JET_COMPOSE, NM_JET_NOPS } NMJetOp;
+static const PetscLogDouble density_jet_ops[NM_JET_NOPS] = {17, 10, 4, 5};
+static const PetscLogDouble jet_op_flops[3][NM_JET_NOPS] = {{1, 3, 1, 0}, {13, 15, 5, 4}, {83, 45, 15, 44}};
+static const PetscLogDouble density_scalar_flops         = 17;
+
+/* The flops of one element of k + 1 nodes and npoints quadrature points, with the
+   derivatives of `order` (0 energy, 1 and gradient, 2 Hessian). */
+static PetscLogDouble element_flops(int order, PetscInt nodes, PetscInt npoints)
+{
+  const PetscLogDouble unknowns = 2.0 * nodes;
+  PetscLogDouble       point = density_scalar_flops + 8.0 * nodes + 2.0 + 2.0, element = 2.0 + 2.0 * npoints;
+
+  for (int op = 0; op < NM_JET_NOPS; op++) point += density_jet_ops[op] * jet_op_flops[order][op];
+  if (order >= 1) point += 13.0 * nodes;
+  if (order == 1) element += unknowns;
+  if (order >= 2) {
+    point += 14.0 * unknowns * unknowns;
+    element += unknowns * unknowns;
+  }
+  return element + npoints * point;
+}
+
 /* Elements this rank evaluates: those whose first node it owns (the DMDA's stencil
    width k brings the element's other nodes as ghosts). */
 static PetscErrorCode local_elements(NMProblem prob, PetscInt *first, PetscInt *end)
@@ -156,7 +194,7 @@ PetscErrorCode NMProblemEnergy_Monge(NMProblem prob, Vec X, PetscReal *energy, V
   const PetscInt  k     = prob->fe_order;
   const NMNode   *x;
   NMNode         *g     = NULL;
-  PetscInt        first = 0, end = 0;
+  PetscInt        first = 0, end = 0, evaluated = 0;
   PetscReal       local = 0.0, elem_grad[NM_ELEM_MAX] = {0};
   PetscBool       in_domain = PETSC_TRUE;
 
@@ -177,6 +215,7 @@ PetscErrorCode NMProblemEnergy_Monge(NMProblem prob, Vec X, PetscReal *energy, V
       in_domain = PETSC_FALSE;
       break;
     }
+    evaluated++;
     local += cell_energy(mod, &cell, node, order, elem_grad, NULL, &in_domain);
     if (G && in_domain)
       for (PetscInt j = 0; j < cell.nodes; j++) {
@@ -196,6 +235,7 @@ PetscErrorCode NMProblemEnergy_Monge(NMProblem prob, Vec X, PetscReal *energy, V
     PetscCall(VecSet(G, 0.0));
     PetscCall(DMLocalToGlobal(prob->da, prob->local_g, ADD_VALUES, G));
   }
+  PetscCall(PetscLogFlops(evaluated * element_flops(order, k + 1, ((NMProblem_Monge *)prob->data)->elem.rule.npoints)));
   PetscCall(MPIU_Allreduce(&local, energy, 1, MPIU_REAL, MPIU_SUM, prob->comm));
   PetscCall(PetscLogEventEnd(NM_EVENT_ENERGY, X, G, 0, 0));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -238,6 +278,7 @@ PetscErrorCode NMProblemHessian_Monge(NMProblem prob, Vec X, Mat H)
     PetscCall(MatSetValuesStencil(H, 1, &core, 1, &core, &d2, ADD_VALUES));
   }
   PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
+  PetscCall(PetscLogFlops((end - first) * element_flops(2, k + 1, ((NMProblem_Monge *)prob->data)->elem.rule.npoints)));
   PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
   if (H == prob->hessian) prob->hessian_assemblies++;
