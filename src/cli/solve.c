@@ -1,6 +1,7 @@
 /* nemamorph solve: one scene, minimized from every start; summary and HDF5 output. */
 #include "commands.h"
 #include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/sysimpl.h"
 
 typedef struct {
   NMSummaryFormat format;
@@ -54,6 +55,8 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   char           surface[PETSC_MAX_PATH_LEN];
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage()); /* the log stages */
+  PetscCall(PetscLogStagePush(NM_STAGE_SETUP));
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptions(comm, &params));
   PetscCall(solve_options(comm, &opt));
@@ -75,12 +78,17 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMSolverCreate(comm, &solver));
   PetscCall(NMSolverSetFromOptions(solver));
   PetscCall(NMSolverSetUp(solver, prob));
+  PetscCall(PetscLogStagePop());
   if (!help) {
+    PetscCall(PetscLogStagePush(NM_STAGE_STARTS)); /* the saddle check inside is the Stability stage */
     PetscCall(NMSolverSolve(solver, prob, &res));
     if (opt.richardson) PetscCall(NMSolverSolveRichardson(solver, prob, opt.observed_order ? 3 : 2, &res));
+    PetscCall(PetscLogStagePop());
+    PetscCall(PetscLogStagePush(NM_STAGE_OUTPUT));
     PetscCall(NMSolveSummaryView(prob, &res, opt.format));
     if (opt.write_output) PetscCall(NMSolveWriteHDF5(prob, &res, opt.output));
     if (opt.write_xdmf) PetscCall(NMSolveWriteXDMF(prob, &res, opt.output_xdmf, NULL));
+    PetscCall(PetscLogStagePop());
     {
       const NMMinimum *best      = NMSolveResultAnswer(&res);
       const PetscBool  converged = (PetscBool)(best && best->converged && res.nminima > 0);

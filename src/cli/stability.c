@@ -2,6 +2,7 @@
    in the same run), its blocks and the verdict. */
 #include "commands.h"
 #include "nemamorph/private/optionstable.h"
+#include "nemamorph/private/sysimpl.h"
 
 typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
 static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
@@ -99,6 +100,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   DM                 da;
 
   PetscFunctionBeginUser;
+  PetscCall(NMInitializePackage()); /* the log stages */
+  PetscCall(PetscLogStagePush(NM_STAGE_SETUP));
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(NMStabilityOptionsFromOptions(comm, &sopt));
@@ -123,6 +126,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCall(NMSolverSetFromOptions(solver));
     PetscCall(NMSolverSetUp(solver, prob));
   }
+  PetscCall(PetscLogStagePop());
   if (help) {
     PetscCall(PetscFree(modes));
     PetscCall(NMSolverDestroy(&solver));
@@ -134,7 +138,9 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   if (which == NM_STABILITY_FLAT) PetscCall(NMFlatState(prob, params.phase, X));
   else {
     const NMMinimum *m;
+    PetscCall(PetscLogStagePush(NM_STAGE_STARTS));
     PetscCall(NMSolverSolve(solver, prob, &res));
+    PetscCall(PetscLogStagePop());
     /* the answer; when every converged state was a saddle, the lowest saddle */
     m = res.nminima ? &res.minima[0] : (res.nsaddles ? &res.saddles[0] : NMSolveResultAnswer(&res));
     PetscCheck(m, comm, PETSC_ERR_USER_INPUT, "Option -stability_state solved: the solve had no start");
@@ -143,8 +149,11 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     state_converged = m->converged;
     solved          = PETSC_TRUE;
   }
+  PetscCall(PetscLogStagePush(NM_STAGE_STABILITY));
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
   if (modes_set) PetscCall(NMModeSpectrumCompute(prob, &sopt, nmodes, modes, core, &ms));
+  PetscCall(PetscLogStagePop());
+  PetscCall(PetscLogStagePush(NM_STAGE_OUTPUT));
   if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged, modes_set ? &ms : NULL));
   else {
     PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma,
@@ -160,6 +169,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   }
   PetscCall(PetscFree(modes));
   if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, output));
+  PetscCall(PetscLogStagePop());
   spectrum_converged = spec.converged;
   PetscCall(NMSpectrumDestroy(&spec));
   if (solved) PetscCall(NMSolveResultDestroy(&res));

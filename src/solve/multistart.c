@@ -1,6 +1,7 @@
 /* Multi-start minimization: one TAO solve per documented start, then the distinct
    converged minima sorted by energy; a solve from a given state. */
 #include "nemamorph/private/solveimpl.h"
+#include "nemamorph/private/sysimpl.h"
 
 /* With the reflection symmetry, report the branch with zeta(0) >= 0. */
 static PetscErrorCode choose_branch(NMProblem prob, Vec X, NMProfile *prof)
@@ -265,7 +266,11 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
-  if (solver->opt.check) PetscCall(NMSeparateSaddles(solver, prob, res));
+  if (solver->opt.check) {
+    PetscCall(PetscLogStagePush(NM_STAGE_STABILITY));
+    PetscCall(NMSeparateSaddles(solver, prob, res));
+    PetscCall(PetscLogStagePop());
+  }
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
   qsort(res->saddles, (size_t)res->nsaddles, sizeof(NMMinimum), compare_energy);
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);

@@ -7,6 +7,7 @@
 
 PetscClassId  NM_CLASSID, NM_STABILITY_CLASSID;
 PetscLogEvent NM_EVENT_ENERGY, NM_EVENT_HESSIAN, NM_EVENT_EIGEN;
+PetscLogStage NM_STAGE_SETUP, NM_STAGE_STARTS, NM_STAGE_STABILITY, NM_STAGE_OUTPUT;
 
 static PetscBool package_initialized = PETSC_FALSE;
 
@@ -20,8 +21,9 @@ static PetscErrorCode NMFinalizePackage(void)
 
 /*
   NMInitializePackage - register nemamorph's class ids, its log events (NMEnergyGrad,
-  NMHessian, NMEigenSolve) and its TAO types (nmanneal); check that SLEPc is
-  initialized. Called by every constructor of the library; calling it again does nothing.
+  NMHessian, NMEigenSolve), its log stages (Set-up, Starts, Stability, Output: the
+  commands push them around their phases) and its TAO types (nmanneal); check that
+  SLEPc is initialized. Called by every constructor of the library; calling it again does nothing.
 
   Not collective.
 
@@ -42,6 +44,10 @@ PetscErrorCode NMInitializePackage(void)
   PetscCall(TaoRegister(TAONMANNEAL, TaoCreate_NMAnneal));
   PetscCall(PetscClassIdRegister("nemamorph stability", &NM_STABILITY_CLASSID));
   PetscCall(PetscLogEventRegister("NMEigenSolve", NM_STABILITY_CLASSID, &NM_EVENT_EIGEN));
+  PetscCall(PetscLogStageRegister("Set-up", &NM_STAGE_SETUP));
+  PetscCall(PetscLogStageRegister("Starts", &NM_STAGE_STARTS));
+  PetscCall(PetscLogStageRegister("Stability", &NM_STAGE_STABILITY));
+  PetscCall(PetscLogStageRegister("Output", &NM_STAGE_OUTPUT));
   PetscCall(PetscRegisterFinalize(NMFinalizePackage));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
