@@ -39,9 +39,11 @@ PetscErrorCode NMMinimize(NMSolver solver, NMProblem prob, NMMinimum *m)
   m->primary_reason = m->reason;
   if (!m->converged && solver->opt.polish) {
     /* a first-order method stalls where F's rounding hides further decrease: finish with Newton */
+    PetscCall(PetscInfo(NULL, "nemamorph: start %s: the first TAO stopped unconverged (%s, projected gradient %g, rounding floor %g): the Newton polish runs\n", m->start, TaoConvergedReasons[m->reason], (double)m->gnorm, (double)m->gradient_floor));
     PetscCall(NMTaoSolverRun(solver, prob, NM_ROLE_POLISH, m));
     m->polished = PETSC_TRUE;
-  }
+    PetscCall(PetscInfo(NULL, "nemamorph: start %s: the Newton polish stopped with %s, projected gradient %g: %s\n", m->start, TaoConvergedReasons[m->reason], (double)m->gnorm, m->converged ? "converged" : "not converged"));
+  } else if (!m->converged) PetscCall(PetscInfo(NULL, "nemamorph: start %s: the first TAO stopped unconverged (%s); no Newton polish (-solve_polish false)\n", m->start, TaoConvergedReasons[m->reason]));
   if (solver->opt.print_reason) { /* -tao_converged_reason: the start's final reason (TAO's own print is off) */
     PetscViewer viewer      = PETSC_VIEWER_STDOUT_(solver->comm);
     char        polish[128] = "";
@@ -212,10 +214,12 @@ PetscErrorCode NMKeepDistinct(NMMinimum *list, PetscInt *count, NMMinimum *m, Pe
     PetscBool same;
     PetscCall(same_minimum(&list[k], m, &same));
     if (same) {
+      PetscCall(PetscInfo(NULL, "nemamorph: start %s: the same state as that of start %s (energies %.12g and %.12g): not kept\n", m->start, list[k].start, (double)m->energy, (double)list[k].energy));
       PetscCall(VecDestroy(&m->X));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
+  PetscCall(PetscInfo(NULL, "nemamorph: start %s: a new state (energy %.12g), distinct state %" PetscInt_FMT " so far\n", m->start, (double)m->energy, *count + 1));
   list[(*count)++] = *m;
   *kept            = PETSC_TRUE;
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -72,17 +72,21 @@ static PetscErrorCode escape_saddle(NMSolver solver, NMProblem prob, const NMMin
     PetscCall(VecDuplicate(saddle->X, &m.X));
     PetscCall(NMSaddleEscapeStart(saddle->X, mode, sign, m.X, &ok));
     if (!ok) {
+      PetscCall(PetscInfo(NULL, "nemamorph: saddle of start %s: its unstable mode is zero, no escape\n", saddle->start));
       PetscCall(VecDestroy(&m.X));
       break;
     }
+    PetscCall(PetscInfo(NULL, "nemamorph: saddle of start %s (energy %.12g, lambda_min %g): escaping along its unstable mode, %s\n", saddle->start, (double)saddle->energy, (double)saddle->lambda_min, sign > 0 ? "forward" : "backward"));
     PetscCall(NMReflectIntoBounds(prob, m.X));
     PetscCall(NMMinimize(solver, prob, &m));
     if (!m.converged) {
+      PetscCall(PetscInfo(NULL, "nemamorph: %s: not converged (%s), listed with the failed starts\n", m.start, TaoConvergedReasons[m.reason]));
       res->failed[res->nfailed++] = m;
       continue;
     }
     PetscCall(NMClassify(solver, prob, &m, &next_mode));
     PetscCall(VecDestroy(&next_mode));
+    PetscCall(PetscInfo(NULL, "nemamorph: %s: converged to a %s (energy %.12g)\n", m.start, m.stable ? "minimum" : "saddle", (double)m.energy));
     if (m.stable) PetscCall(NMKeepDistinct(res->minima, &res->nminima, &m, &kept));
     else PetscCall(NMKeepDistinct(res->saddles, &res->nsaddles, &m, &kept));
   }
@@ -106,6 +110,7 @@ PetscErrorCode NMSeparateSaddles(NMSolver solver, NMProblem prob, NMSolveResult 
       res->minima[kept++] = *m;
       PetscCall(VecDestroy(&mode));
     } else {
+      PetscCall(PetscInfo(NULL, "nemamorph: state of start %s is a saddle (lambda_min %g): listed apart from the minima%s\n", m->start, (double)m->lambda_min, solver->opt.escape && mode ? ", to be escaped from" : ""));
       modes[res->nsaddles]          = mode;
       res->saddles[res->nsaddles++] = *m;
     }

@@ -68,13 +68,17 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
     s->floor_gnorm = gnorm;
   }
   if (gnorm > 0 && gnorm <= s->floor) {
+    PetscCall(PetscInfo(tao, "nemamorph: iteration %" PetscInt_FMT ": gradient norm %g at its rounding floor %g: converged (TAO_CONVERGED_USER)\n", its, (double)gnorm, (double)s->floor));
     PetscCall(TaoSetConvergedReason(tao, TAO_CONVERGED_USER));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   if (its == 0 || f < s->best_energy - 100 * PETSC_MACHINE_EPSILON * PetscAbsReal(f)) {
     s->best_energy = f;
     s->best_it     = its;
-  } else if (its - s->best_it >= NM_STALL_ITS) PetscCall(TaoSetConvergedReason(tao, TAO_DIVERGED_USER));
+  } else if (its - s->best_it >= NM_STALL_ITS) {
+    PetscCall(PetscInfo(tao, "nemamorph: iteration %" PetscInt_FMT ": the energy %.15g has not decreased by more than rounding for %d iterations: stagnation (TAO_DIVERGED_USER)\n", its, (double)f, NM_STALL_ITS));
+    PetscCall(TaoSetConvergedReason(tao, TAO_DIVERGED_USER));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -336,6 +340,8 @@ PetscErrorCode NMTaoSolverRun(NMSolver solver, NMProblem prob, NMTaoRole role, N
   PetscCall(update_floor(s, Xt));
   m->gradient_floor = s->floor;
   m->converged      = (PetscBool)(m->reason > 0 && m->gnorm <= 10 * PetscMax(gatol, PetscMin(m->gradient_floor, NM_MAX_GRADIENT_FLOOR)));
+  if (m->reason > 0 && m->gradient_floor > NM_MAX_GRADIENT_FLOOR)
+    PetscCall(PetscInfo(s->tao, "nemamorph: start %s: the gradient's rounding floor %g is above %g, rounding noise: it does not make the state converged\n", m->start, (double)m->gradient_floor, NM_MAX_GRADIENT_FLOOR));
   m->iterations += its;
   m->solve_time += t1 - t0;
   if (!solver->opt.reuse) { /* not kept for the next start */
