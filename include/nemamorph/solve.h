@@ -74,6 +74,7 @@ PETSC_EXTERN PetscErrorCode NMSolverSolveFromState(NMSolver, NMProblem, Vec, con
 PETSC_EXTERN PetscErrorCode NMSolverView(NMSolver, PetscViewer);
 PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSolverSetStabilityCheck(NMSolver, NMStabilityCheck);
+PETSC_EXTERN PetscErrorCode NMSolverSetProgress(NMSolver, PetscBool);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolverSolveRichardson(NMSolver, NMProblem, PetscInt, NMSolveResult *);

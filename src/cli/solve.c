@@ -9,7 +9,7 @@ typedef struct {
   PetscBool       write_output;
   char            output_xdmf[PETSC_MAX_PATH_LEN];
   PetscBool       write_xdmf;
-  PetscBool       strict;
+  PetscBool       strict, quiet;
   PetscBool       richardson, observed_order;
 } NMSolveOptions;
 
@@ -31,6 +31,8 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscCall(PetscOptionsBool("-solve_richardson", text, "", opt->richardson, &opt->richardson, NULL));
   PetscCall(NMOptionCommandHelp("-solve_richardson_observed_order", NM_CMD_SOLVE, &text));
   PetscCall(PetscOptionsBool("-solve_richardson_observed_order", text, "", opt->observed_order, &opt->observed_order, NULL));
+  PetscCall(NMOptionHelp("-quiet", &text));
+  PetscCall(PetscOptionsBool("-quiet", text, "", opt->quiet, &opt->quiet, NULL));
   PetscCall(NMOptionHelp("-output_xdmf", &text));
   PetscCall(PetscOptionsString("-output_xdmf", text, "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
@@ -78,6 +80,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMSolverCreate(comm, &solver));
   PetscCall(NMSolverSetFromOptions(solver));
   PetscCall(NMSolverSetUp(solver, prob));
+  PetscCall(NMSolverSetProgress(solver, (PetscBool)!opt.quiet));
   PetscCall(PetscLogStagePop());
   if (!help) {
     PetscCall(PetscLogStagePush(NM_STAGE_STARTS)); /* the saddle check inside is the Stability stage */

@@ -245,6 +245,7 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   NMTaoSolver    *primary;
   TaoType         type;
   const NMParams *params;
+  NMFeedback      fb;
 
   PetscFunctionBeginUser;
   PetscCall(NMSolverBind(solver, prob));
@@ -260,13 +261,20 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   PetscCall(NMSolverCheckGridSequence(solver, prob));
   res->polish = solver->opt.polish;
   PetscCall(PetscTime(&t0));
+  PetscCall(NMFeedbackBegin(solver, res->nstarts, &fb));
   for (PetscInt s = 0; s < res->nstarts; s++) {
     NMMinimum m;
-    PetscCall(solve_one(solver, prob, &starts[s], &m));
+    char      name[sizeof(m.start)];
     PetscBool kept;
+
+    PetscCall(NMStartName(&starts[s], name, sizeof(name)));
+    PetscCall(NMFeedbackStartBegin(solver, prob, &fb, s, name));
+    PetscCall(solve_one(solver, prob, &starts[s], &m));
+    PetscCall(NMFeedbackStartEnd(solver, &fb, s, &m));
     if (m.converged) PetscCall(NMKeepDistinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
   }
+  PetscCall(NMFeedbackEnd(&fb));
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);

@@ -147,6 +147,21 @@ PetscErrorCode NMSolverSetStabilityCheck(NMSolver solver, NMStabilityCheck check
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMSolverSetProgress - whether NMSolverSolve() prints one progress line per start on
+  stderr (rank 0) once the solve has run longer than a second (docs/output.md,
+  "Progress and -info"); off by default: `solve` turns it on unless -quiet, the
+  sweep, which has its own progress, never does.
+
+  Not collective.
+*/
+PetscErrorCode NMSolverSetProgress(NMSolver solver, PetscBool progress)
+{
+  PetscFunctionBeginUser;
+  solver->progress = progress;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMSolverGetStabilityOptions - the -stability_* options the solver read. Not collective. */
 PetscErrorCode NMSolverGetStabilityOptions(NMSolver solver, NMStabilityOptions *opt)
 {

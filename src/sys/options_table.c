@@ -21,6 +21,7 @@ static const NMOptionInfo options[] = {
     {"-output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE, NULL},
     {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "Write the answer's surface as XDMF (+ .surface.h5) for ParaView"},
     {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
+    {"-quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "No progress on stderr (one line per start once the solve has run longer than a second)"},
     /* discretization (src/problem/problem.c) */
     {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the element integrals: gauss (k + 1 Gauss-Legendre points for -fe_order k) or midpoint (one point; -fe_order 1 only)"},
     {"-fe_order", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Element order k = 1..4: Lagrange elements of k cells (k + 1 nodes at Gauss-Lobatto points); -n must be a multiple of k"},

@@ -1,6 +1,6 @@
 /* Private declarations of the solve layer: the solver's struct, its TAO solvers with
    nemamorph's stopping tests (tao_setup.c), the starts (starts.c), the multi-start
-   (multistart.c) and the saddles (saddle.c). */
+   (multistart.c), the saddles (saddle.c) and the feedback while it runs (feedback.c). */
 #ifndef NEMAMORPH_PRIVATE_SOLVEIMPL_H
 #define NEMAMORPH_PRIVATE_SOLVEIMPL_H
 
@@ -72,7 +72,23 @@ struct _n_NMSolver {
   PetscInt           bound_id;  /* the DM id of the problem the TAO solvers serve (-1: none) */
   PetscInt           ntao;
   NMTaoSolver       *tao[NM_MAX_TAO_SOLVERS]; /* of the bound problem and its coarse problems */
+  PetscBool          progress;                /* a progress line per start on stderr (NMSolverSetProgress) */
 };
+
+/* The feedback of one multi-start (feedback.c): the monitor headers and the progress
+   lines, held until the solve has run long enough to print them. */
+#define NM_PROGRESS_LINE 256
+typedef struct {
+  PetscBool enabled; /* progress lines at all */
+  PetscInt  nstarts, nheld, nprinted;
+  PetscReal t0;
+  char (*held)[NM_PROGRESS_LINE];
+} NMFeedback;
+
+PETSC_INTERN PetscErrorCode NMFeedbackBegin(NMSolver, PetscInt, NMFeedback *);
+PETSC_INTERN PetscErrorCode NMFeedbackStartBegin(NMSolver, NMProblem, NMFeedback *, PetscInt, const char *);
+PETSC_INTERN PetscErrorCode NMFeedbackStartEnd(NMSolver, NMFeedback *, PetscInt, const NMMinimum *);
+PETSC_INTERN PetscErrorCode NMFeedbackEnd(NMFeedback *);
 
 PETSC_INTERN PetscErrorCode NMSolverBind(NMSolver, NMProblem);
 PETSC_INTERN PetscErrorCode NMSolverResetTao(NMSolver);
