@@ -16,8 +16,9 @@ Usage: feedback.py NM_EXE
   only the floor can converge), the Newton polish (-tao_max_it 3), the deduplication
   (two starts that reach the flat state) and the saddle escape (Fig. 2d at n = 100:
   the flat start with psi 0 ends on a saddle, tests/test_threshold.py);
-- -log_view lists the stages Set-up, Starts, Stability and Output, and NMEnergyGrad
-  and NMHessian with nonzero flops.
+- -log_view lists the stages Set-up, Starts, Stability and Output, the minimizations'
+  and the saddle check's flops in Starts and Stability, and NMEnergyGrad and NMHessian
+  with nonzero flops.
 """
 import json
 import re
@@ -99,6 +100,9 @@ def log_view():
     c.check(rc == 0, "-log_view: exit 0")
     stages = re.findall(r"^\s*\d+:\s+(\S+): ", out, re.M)
     c.check(all(s in stages for s in ("Set-up", "Starts", "Stability", "Output")), "-log_view: the four stages: %r" % stages)
+    # the work is inside the stages pushed around it: the minimizations and the saddle check have flops
+    stage_flops = {m.group(1): float(m.group(2)) for m in re.finditer(r"^\s*\d+:\s+(\S+): \S+\s+\S+\s+(\S+)", out, re.M)}
+    c.check(stage_flops.get("Starts", 0) > 0 and stage_flops.get("Stability", 0) > 0, "-log_view: flops in the stages Starts and Stability: %r" % stage_flops)
     for event in ("NMEnergyGrad", "NMHessian"):
         flops = [float(ln.split()[5]) for ln in out.splitlines() if ln.startswith(event + " ")]
         c.check(flops and max(flops) > 0, "-log_view: %s has nonzero flops: %r" % (event, flops))
