@@ -300,7 +300,8 @@ def class9(top):
 
 # --- 12: signals and stale temporaries ----------------------------------------------------
 
-SLOW = ["solve", "-n", "200000", "-starts", "cone", "-start_phases", "0", "-tao_max_it", "0", "-solve_polish", "false", "-solve_stability", "false"]
+# -quiet: the solve takes more than a second, and its progress line would come before the one line checked
+SLOW = ["solve", "-n", "200000", "-starts", "cone", "-start_phases", "0", "-tao_max_it", "0", "-solve_polish", "false", "-solve_stability", "false", "-quiet"]
 
 
 def class12(top):
