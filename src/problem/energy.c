@@ -125,7 +125,8 @@ static PetscReal cell_energy(const NMModuli *mod, const NMCell *cell, const NMNo
    (the derivatives D_j and two products and a sum per unknown and argument); with the
    Hessian 14 per pair of the 2 (k + 1) unknowns (the 2 x 2 product and the weighted
    sum). Per element: its width and 1/width (2), the weights (2 per point), and adding
-   the element's gradient (2 (k + 1)) or Hessian (4 (k + 1)^2) into the global one. The
+   the element's gradient into the global one (2 (k + 1)); the additions of the
+   element's Hessian into the matrix are MatSetValues' own, which PETSc logs itself. The
    metric of the grid's map at a point and the core cap of node 0 are not counted. */
 typedef enum { NM_JET_MUL, NM_JET_AXPBY, NM_JET_ADD, NM_JET_COMPOSE, NM_JET_NOPS } NMJetOp;
 static const PetscLogDouble density_jet_ops[NM_JET_NOPS] = {17, 10, 4, 5};
@@ -142,10 +143,7 @@ static PetscLogDouble element_flops(int order, PetscInt nodes, PetscInt npoints)
   for (int op = 0; op < NM_JET_NOPS; op++) point += density_jet_ops[op] * jet_op_flops[order][op];
   if (order >= 1) point += 13.0 * nodes;
   if (order == 1) element += unknowns;
-  if (order >= 2) {
-    point += 14.0 * unknowns * unknowns;
-    element += unknowns * unknowns;
-  }
+  if (order >= 2) point += 14.0 * unknowns * unknowns; /* (MatSetValues logs its own additions) */
   return element + npoints * point;
 }
 
