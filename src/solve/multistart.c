@@ -1,6 +1,7 @@
 /* Multi-start minimization: one TAO solve per documented start, then the distinct
    converged minima sorted by energy; a solve from a given state. */
 #include "nemamorph/private/solveimpl.h"
+#include "nemamorph/private/sysimpl.h"
 
 /* With the reflection symmetry, report the branch with zeta(0) >= 0. */
 static PetscErrorCode choose_branch(NMProblem prob, Vec X, NMProfile *prof)
@@ -38,9 +39,11 @@ PetscErrorCode NMMinimize(NMSolver solver, NMProblem prob, NMMinimum *m)
   m->primary_reason = m->reason;
   if (!m->converged && solver->opt.polish) {
     /* a first-order method stalls where F's rounding hides further decrease: finish with Newton */
+    PetscCall(PetscInfo(NULL, "nemamorph: start %s: the first TAO stopped unconverged (%s, projected gradient %g, rounding floor %g): the Newton polish runs\n", m->start, TaoConvergedReasons[m->reason], (double)m->gnorm, (double)m->gradient_floor));
     PetscCall(NMTaoSolverRun(solver, prob, NM_ROLE_POLISH, m));
     m->polished = PETSC_TRUE;
-  }
+    PetscCall(PetscInfo(NULL, "nemamorph: start %s: the Newton polish stopped with %s, projected gradient %g: %s\n", m->start, TaoConvergedReasons[m->reason], (double)m->gnorm, m->converged ? "converged" : "not converged"));
+  } else if (!m->converged) PetscCall(PetscInfo(NULL, "nemamorph: start %s: the first TAO stopped unconverged (%s); no Newton polish (-solve_polish false)\n", m->start, TaoConvergedReasons[m->reason]));
   if (solver->opt.print_reason) { /* -tao_converged_reason: the start's final reason (TAO's own print is off) */
     PetscViewer viewer      = PETSC_VIEWER_STDOUT_(solver->comm);
     char        polish[128] = "";
@@ -211,10 +214,12 @@ PetscErrorCode NMKeepDistinct(NMMinimum *list, PetscInt *count, NMMinimum *m, Pe
     PetscBool same;
     PetscCall(same_minimum(&list[k], m, &same));
     if (same) {
+      PetscCall(PetscInfo(NULL, "nemamorph: start %s: the same state as that of start %s (energies %.12g and %.12g): not kept\n", m->start, list[k].start, (double)m->energy, (double)list[k].energy));
       PetscCall(VecDestroy(&m->X));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
+  PetscCall(PetscInfo(NULL, "nemamorph: start %s: a new state (energy %.12g), distinct state %" PetscInt_FMT " so far\n", m->start, (double)m->energy, *count + 1));
   list[(*count)++] = *m;
   *kept            = PETSC_TRUE;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -240,6 +245,7 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   NMTaoSolver    *primary;
   TaoType         type;
   const NMParams *params;
+  NMFeedback      fb;
 
   PetscFunctionBeginUser;
   PetscCall(NMSolverBind(solver, prob));
@@ -255,17 +261,28 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   PetscCall(NMSolverCheckGridSequence(solver, prob));
   res->polish = solver->opt.polish;
   PetscCall(PetscTime(&t0));
+  PetscCall(NMFeedbackBegin(solver, res->nstarts, &fb));
   for (PetscInt s = 0; s < res->nstarts; s++) {
     NMMinimum m;
-    PetscCall(solve_one(solver, prob, &starts[s], &m));
+    char      name[sizeof(m.start)];
     PetscBool kept;
+
+    PetscCall(NMStartName(&starts[s], name, sizeof(name)));
+    PetscCall(NMFeedbackStartBegin(solver, prob, &fb, s, name));
+    PetscCall(solve_one(solver, prob, &starts[s], &m));
+    PetscCall(NMFeedbackStartEnd(solver, &fb, s, &m));
     if (m.converged) PetscCall(NMKeepDistinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
   }
+  PetscCall(NMFeedbackEnd(&fb));
   PetscCall(PetscTime(&t1));
   res->solve_time = t1 - t0;
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
-  if (solver->opt.check) PetscCall(NMSeparateSaddles(solver, prob, res));
+  if (solver->opt.check) {
+    PetscCall(PetscLogStagePush(NM_STAGE_STABILITY));
+    PetscCall(NMSeparateSaddles(solver, prob, res));
+    PetscCall(PetscLogStagePop());
+  }
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
   qsort(res->saddles, (size_t)res->nsaddles, sizeof(NMMinimum), compare_energy);
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);
