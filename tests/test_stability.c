@@ -76,7 +76,7 @@ static PetscErrorCode hessian_vs_gradient_differences(void)
 
 static PetscErrorCode flat_spectrum(PetscInt n, PetscReal psi, NMPhaseMode mode, NMSpectrum *spec)
 {
-  NMStabilityOptions opt = {4, 1e-8, 1e-12, PETSC_FALSE};
+  NMStabilityOptions opt = {4, 1e-8, 1e-12, PETSC_FALSE, "stability_"};
   NMProblem          prob;
   Vec                X;
 

@@ -33,10 +33,11 @@ typedef struct {
 
 /* Settings of a spectrum computation, from -stability_* options. */
 typedef struct {
-  PetscInt  nev;
-  PetscReal marginal_tol;
-  PetscReal decouple_tol;
-  PetscBool shape_only; /* when decoupled, solve only the shape block */
+  PetscInt    nev;
+  PetscReal   marginal_tol;
+  PetscReal   decouple_tol;
+  PetscBool   shape_only; /* when decoupled, solve only the shape block */
+  const char *eps_prefix; /* the eigen-solver's options prefix: "stability_" reads -stability_eps_type, -stability_st_type (NULL: none) */
 } NMStabilityOptions;
 
 PETSC_EXTERN PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm, const NMParams *, PetscReal *);
@@ -83,6 +84,8 @@ PETSC_EXTERN PetscErrorCode NMModeSpectrumDestroy(NMModeSpectrum *);
 
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);
+PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptionsWithPrefix(MPI_Comm, const char *, NMStabilityOptions *);
+PETSC_EXTERN PetscErrorCode NMSpectrumCheckEPSOptions(MPI_Comm, const char *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumDestroy(NMSpectrum *);
 PETSC_EXTERN PetscErrorCode NMSpectrumCountBelow(NMProblem, Vec, const NMStabilityOptions *, PetscReal, PetscInt *);

@@ -377,6 +377,17 @@ static size_t suggestion_limit(size_t len)
   return len <= 3 ? 1 : len <= 8 ? 2 : 3;
 }
 
+/* The prefix of the eigen-solver's options (SLEPc's EPS, ST, BV, DS, RG) per command
+   (docs/stability.md, "The eigen-solver"). */
+static const struct {
+  const char *command, *prefix;
+} eps_prefixes[] = {
+    {"stability", "stability_"},
+    {"solve", "solve_saddle_"},
+    {"sweep", "solve_saddle_"},
+    {"threshold", "threshold_"},
+};
+
 /* The PETSc objects whose options nemamorph's solvers take (TAO with its KSP and PC,
    SLEPc's EPS with its ST, BV, DS, RG): an option whose name has one of these as a
    component (-tao_*, -polish_tao_*, -stability_eps_*) is PETSc's to use. */
@@ -407,6 +418,27 @@ static int petsc_namespace(const char *name)
   for (size_t k = 0; k < sizeof(petsc_globals) / sizeof(petsc_globals[0]); k++) {
     const size_t len = strlen(petsc_globals[k]);
     if (!strncasecmp(name, petsc_globals[k], len) && (name[len] == '_' || name[len] == '\0')) return 1;
+  }
+  return 0;
+}
+
+/* For an unused option of the eigen-solver's objects without the command's prefix
+   (-eps_type, before the prefix), the name the command reads (stability_eps_type)
+   into out; 0 when there is none. */
+static int eps_suggestion(const char *command, const char *name, char *out, size_t size)
+{
+  static const char *const objects[] = {"eps_", "st_", "bv_", "ds_", "rg_"};
+  const long               at        = object_component(name);
+  int                      slepc     = 0;
+
+  if (at < 0) return 0;
+  for (size_t k = 0; k < sizeof(objects) / sizeof(objects[0]); k++) slepc |= !strncasecmp(name + at, objects[k], strlen(objects[k]));
+  if (!slepc) return 0;
+  for (size_t k = 0; k < sizeof(eps_prefixes) / sizeof(eps_prefixes[0]); k++) {
+    if (strcmp(command, eps_prefixes[k].command)) continue;
+    if ((size_t)at == strlen(eps_prefixes[k].prefix) && !strncasecmp(name, eps_prefixes[k].prefix, (size_t)at)) return 0;
+    snprintf(out, size, "%s%s", eps_prefixes[k].prefix, name + at);
+    return 1;
   }
   return 0;
 }
@@ -835,7 +867,12 @@ PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm comm, const char *command, Pet
     for (size_t k = 0; k < unused.n; k++) {
       const char *near  = closest_name(&known, unused.names[k]);
       int         exact = 0;
+      char        prefixed[NM_MAX_NAME_LEN + 32];
       for (size_t j = 0; j < known.n; j++) exact |= !strcasecmp(known.names[j], unused.names[k]);
+      if (eps_suggestion(command, unused.names[k], prefixed, sizeof(prefixed))) {
+        near  = prefixed;
+        exact = 0;
+      }
       if (exact) PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used (nemamorph %s does not read it here)\n", unused.names[k], command));
       else PetscCall(PetscFPrintf(PETSC_COMM_SELF, PETSC_STDERR, "nemamorph: warning: option -%s was set but never used%s%s%s\n", unused.names[k], near ? "; did you mean -" : "", near ? near : "", near ? "?" : ""));
       free(vals[k]);

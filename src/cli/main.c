@@ -44,6 +44,7 @@ static void option_with_value(const char *message, char *out, size_t size)
   char             *all = NULL, *save = NULL, *prev = NULL;
 
   out[0] = '\0';
+  if (!strncmp(message, "Option", 6)) return; /* names its option already */
   if (!strncmp(message, number, sizeof(number) - 1)) {
     value = message + sizeof(number) - 1;
     end   = strstr(value, " has no ");

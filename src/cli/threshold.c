@@ -305,6 +305,7 @@ PetscErrorCode NMCommandThreshold(MPI_Comm comm)
   PetscCall(NMParamsSetDefaults(&params));
   PetscCall(NMParamsSetFromOptionsFor(comm, PETSC_TRUE, &params));
   PetscCall(threshold_options(comm, &params, &opt));
+  PetscCall(NMSpectrumCheckEPSOptions(comm, "threshold_")); /* NMFlatShapeEigenvalue's -threshold_eps_* */
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) { /* list the discretization's options (-quadrature), read where the problem is created */
     NMProblem prob;

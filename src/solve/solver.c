@@ -29,7 +29,8 @@ PetscErrorCode NMSolverCreate(MPI_Comm comm, NMSolver *solver)
   s->opt.lmvm_h0                                                              = NM_LMVM_H0_HESSIAN;
   PetscCall(NMStartOptionsSetDefaults(&s->starts));
   PetscCall(NMStabilityOptionsSetDefaults(&s->stability));
-  *solver = s;
+  s->stability.eps_prefix = "solve_saddle_";
+  *solver                 = s;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -71,7 +72,7 @@ PetscErrorCode NMSolverSetFromOptions(NMSolver solver)
   PetscFunctionBeginUser;
   PetscCall(NMStartOptionsFromOptions(solver->comm, &solver->starts));
   PetscCall(read_solve_options(solver->comm, &solver->opt));
-  PetscCall(NMStabilityOptionsFromOptions(solver->comm, &solver->stability));
+  PetscCall(NMStabilityOptionsFromOptionsWithPrefix(solver->comm, "solve_saddle_", &solver->stability)); /* -solve_saddle_eps_type */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -159,7 +159,7 @@ static PetscErrorCode is_zero_mode(Mat H, Vec mass, Vec v, PetscBool *zero)
    NULL): a rigid motion allowed by the boundary conditions, full layout; when it is a
    zero mode, one more pair is computed and the pair along it removed. With `paired`
    (the cos and sin parts solved together) 2 nev pairs are computed and matched. */
-static PetscErrorCode solve_mode_block(Mat H, Vec mass, IS is, Vec rigid, PetscInt nev, PetscBool paired, PetscReal tol, NMModeBlock *blk)
+static PetscErrorCode solve_mode_block(Mat H, Vec mass, IS is, Vec rigid, PetscInt nev, PetscBool paired, PetscReal tol, const char *eps_prefix, NMModeBlock *blk)
 {
   PetscInt   nconv, below, nzero = 0, want, count = 0;
   PetscReal *values;
@@ -170,7 +170,7 @@ static PetscErrorCode solve_mode_block(Mat H, Vec mass, IS is, Vec rigid, PetscI
   if (rigid) PetscCall(is_zero_mode(H, mass, rigid, &zero));
   nzero = zero ? 1 : 0;
   want  = (paired ? 2 * nev : nev) + nzero;
-  PetscCall(NMPencilLowest(H, mass, is, want, &nconv, &values, &vectors, &below));
+  PetscCall(NMPencilLowest(H, mass, is, want, eps_prefix, &nconv, &values, &vectors, &below));
   PetscCall(PetscMalloc1(nconv + 1, &blk->eigenvalues));
   if (zero) {
     PetscCall(VecGetSubVector(rigid, is, &rsub));
@@ -318,7 +318,7 @@ static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions 
   if (nphi > 0) {
     blk[*nblk].m     = 0;
     blk[*nblk].block = NM_BLOCK_SHAPE;
-    PetscCall(solve_mode_block(H, mass, isphi, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
+    PetscCall(solve_mode_block(H, mass, isphi, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, opt->eps_prefix, &blk[(*nblk)++]));
   }
   if (npsi > 0) {
     /* the uniform rotation of the director: a rigid motion when every phase is free */
@@ -329,7 +329,7 @@ static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions 
     }
     blk[*nblk].m     = 0;
     blk[*nblk].block = NM_BLOCK_DIRECTOR;
-    PetscCall(solve_mode_block(H, mass, ispsi, rigid, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
+    PetscCall(solve_mode_block(H, mass, ispsi, rigid, opt->nev, PETSC_FALSE, opt->marginal_tol, opt->eps_prefix, &blk[(*nblk)++]));
     PetscCall(VecDestroy(&rigid));
   }
   PetscCall(ISDestroy(&isphi));
@@ -513,9 +513,9 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
     b->m                    = m;
     b->block                = NM_BLOCK_SHAPE;
     b->cos_sin_coupled      = coupled;
-    if (coupled) PetscCall(solve_mode_block(H, mass, is_s, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, b));
+    if (coupled) PetscCall(solve_mode_block(H, mass, is_s, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, opt->eps_prefix, b));
     else {
-      PetscCall(solve_mode_block(H, mass, is_sc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, b));
+      PetscCall(solve_mode_block(H, mass, is_sc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, opt->eps_prefix, b));
       b->multiplicity = 2;
     }
   }
@@ -525,9 +525,9 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
     b->m                    = m;
     b->block                = NM_BLOCK_DIRECTOR;
     b->cos_sin_coupled      = coupled;
-    if (coupled) PetscCall(solve_mode_block(H, mass, is_d, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, b));
+    if (coupled) PetscCall(solve_mode_block(H, mass, is_d, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, opt->eps_prefix, b));
     else {
-      PetscCall(solve_mode_block(H, mass, is_dc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, b));
+      PetscCall(solve_mode_block(H, mass, is_dc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, opt->eps_prefix, b));
       b->multiplicity = 2;
     }
   }

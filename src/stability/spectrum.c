@@ -14,7 +14,8 @@ const char *const NMStabilityChecks[] = {"spectrum", "inertia", "NMStabilityChec
 /*
   NMStabilityOptionsSetDefaults - the settings of a spectrum when no -stability_* option
   is given: the 6 lowest eigenpairs, marginal tolerance 1e-8, blocks decoupled below a
-  coupling of 1e-12, both blocks solved.
+  coupling of 1e-12, both blocks solved, the eigen-solver's options under the prefix
+  "stability_" (-stability_eps_type, -stability_st_type).
 
   Not collective.
 */
@@ -25,27 +26,32 @@ PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *opt)
   opt->marginal_tol = 1e-8;
   opt->decouple_tol = 1e-12;
   opt->shape_only   = PETSC_FALSE;
+  opt->eps_prefix   = "stability_";
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
-  NMStabilityOptionsFromOptions - the settings of a spectrum from -stability_nev and
-  -stability_marginal_tol, checked.
+  NMStabilityOptionsFromOptionsWithPrefix - the settings of a spectrum from -stability_nev
+  and -stability_marginal_tol, checked, with the eigen-solver's options under eps_prefix
+  (checked before any work, listed under -help: NMSpectrumCheckEPSOptions()).
 
   Collective.
 
   Input:
-. comm - communicator of the options and of the error
++ comm       - communicator of the options and of the error
+- eps_prefix - the eigen-solver's options prefix, a string that outlives opt ("stability_",
+               "solve_saddle_"; NULL: none, -eps_type)
 
   Output:
 . opt - the settings for NMSpectrumCompute()
 */
-PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
+PetscErrorCode NMStabilityOptionsFromOptionsWithPrefix(MPI_Comm comm, const char *eps_prefix, NMStabilityOptions *opt)
 {
   const char *text;
 
   PetscFunctionBeginUser;
   PetscCall(NMStabilityOptionsSetDefaults(opt));
+  opt->eps_prefix = eps_prefix;
   PetscOptionsBegin(comm, NULL, "nemamorph Hessian spectrum", "");
   PetscCall(NMOptionHelp("-stability_nev", &text));
   PetscCall(NMOptionsInt("-stability_nev", text, "", opt->nev, &opt->nev, NULL));
@@ -54,6 +60,20 @@ PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *
   PetscOptionsEnd();
   PetscCheck(opt->nev >= 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_nev must be >= 1 (got %" PetscInt_FMT ")", opt->nev);
   PetscCheck(!PetscIsInfOrNanReal(opt->marginal_tol) && opt->marginal_tol >= 0.0, comm, PETSC_ERR_USER_INPUT, "Option -stability_marginal_tol must be a finite number >= 0 (got %g)", (double)opt->marginal_tol);
+  PetscCall(NMSpectrumCheckEPSOptions(comm, eps_prefix));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMStabilityOptionsFromOptions - NMStabilityOptionsFromOptionsWithPrefix() with the
+  prefix "stability_": -stability_eps_type, -stability_st_type.
+
+  Collective.
+*/
+PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm comm, NMStabilityOptions *opt)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMStabilityOptionsFromOptionsWithPrefix(comm, "stability_", opt));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -168,27 +188,8 @@ static PetscErrorCode factor_package(Mat A, Mat B, PetscReal target, MatSolverTy
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* SLEPc's options of the eigen-solve that SLEPc refuses with a message (and a
-   traceback) naming no option: -eps_tol must be finite and > 0, -eps_max_it an
-   integer >= 1. */
-static PetscErrorCode check_eps_options(MPI_Comm comm)
-{
-  static const char *const reals[] = {"-eps_tol", NULL};
-  PetscReal                tol;
-  PetscInt                 maxit;
-  PetscBool                set;
-
-  PetscFunctionBeginUser;
-  PetscCall(NMOptionsCheckNumbers(comm, reals, PETSC_FALSE));
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_tol", &tol, &set));
-  PetscCheck(!set || (!PetscIsInfOrNanReal(tol) && tol > 0.0), comm, PETSC_ERR_USER_INPUT, "Option -eps_tol must be a finite number > 0 (got %g)", (double)tol);
-  PetscCall(NMOptionsCheckInt(comm, NULL, NULL, "-eps_max_it"));
-  PetscCall(PetscOptionsGetInt(NULL, NULL, "-eps_max_it", &maxit, &set));
-  PetscCheck(!set || maxit >= 1, comm, PETSC_ERR_USER_INPUT, "Option -eps_max_it must be >= 1 (got %" PetscInt_FMT ")", maxit);
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NMPairs *pairs)
+/* The nev eigenpairs of (A, B) nearest target, by the eigen-solver whose options carry prefix. */
+static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, const char *prefix, NMPairs *pairs)
 {
   MatSolverType package;
   MPI_Comm      comm = PetscObjectComm((PetscObject)A);
@@ -202,24 +203,16 @@ static PetscErrorCode eps_solve(Mat A, Mat B, PetscInt nev, PetscReal target, NM
   PetscCall(MatGetSize(A, &N, NULL));
   PetscCall(factor_package(A, B, target, &package));
   PetscCall(EPSCreate(comm, &eps));
+  PetscCall(NMSpectrumEPSConfigure(eps, prefix));
   PetscCall(EPSSetOperators(eps, A, B));
-  PetscCall(EPSSetProblemType(eps, EPS_GHEP));
   PetscCall(EPSSetDimensions(eps, PetscMin(nev, N), PETSC_DEFAULT, PETSC_DEFAULT));
-  PetscCall(EPSSetWhichEigenpairs(eps, EPS_TARGET_REAL));
-  PetscCall(EPSSetTolerances(eps, 1e-12, 1000));
   PetscCall(EPSGetST(eps, &st));
-  PetscCall(STSetType(st, STSINVERT));
-  PetscCall(STSetMatStructure(st, SUBSET_NONZERO_PATTERN));
   PetscCall(STGetKSP(st, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCLU));
   PetscCall(PCFactorSetMatSolverType(pc, package));
-  PetscCall(check_eps_options(comm));
-  PetscCall(EPSSetFromOptions(eps));
-  PetscCall(EPSSetTarget(eps, target)); /* -eps_target gives the first target, lowest_pairs() may move it */
   PetscCall(PetscLogEventBegin(NM_EVENT_EIGEN, A, B, 0, 0));
-  PetscCall(EPSSolve(eps));
+  PetscCall(NMSpectrumEPSSetUp(eps, prefix, target));
+  PetscCall(NMSpectrumEPSSolve(eps, prefix));
   PetscCall(PetscLogEventEnd(NM_EVENT_EIGEN, A, B, 0, 0));
   PetscCall(EPSGetConverged(eps, &nconv));
   nconv = PetscMin(nconv, PetscMin(nev, N));
@@ -298,17 +291,17 @@ static PetscErrorCode gershgorin_bounds(Mat A, Mat B, PetscReal *lower, PetscRea
    On return *below is the count of eigenvalues missed below the lowest found (0 when
    none) and pairs->nconv may be 0 (SLEPc converged no pair): the caller reports
    either as a spectrum that did not converge. */
-static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, NMPairs *pairs, PetscInt *below)
+static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, const char *prefix, NMPairs *pairs, PetscInt *below)
 {
   PetscReal target = NM_DEFAULT_TARGET, lower = 0.0, norm = 0.0, rounding;
 
   PetscFunctionBeginUser;
   *below = 0;
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-eps_target", &target, NULL));
+  PetscCall(PetscOptionsGetReal(NULL, prefix, "-eps_target", &target, NULL));
   PetscCall(gershgorin_bounds(A, B, &lower, &norm));
   rounding = PETSC_MACHINE_EPSILON * norm;
   for (PetscInt attempt = 0; attempt < NM_MAX_TARGETS; attempt++) {
-    PetscCall(eps_solve(A, B, nev, target, pairs));
+    PetscCall(eps_solve(A, B, nev, target, prefix, pairs));
     if (pairs->nconv == 0) PetscFunctionReturn(PETSC_SUCCESS);
     const PetscReal lowest = pairs_min(pairs);
     /* count below the lowest found, by more than its rounding error (x 100) */
@@ -365,7 +358,7 @@ static PetscErrorCode append_pairs(NMProblem prob, IS is, Vec m, const NMPairs *
 }
 
 /* The pencil on the unknowns `is` (skipped when empty), appended to the spectrum. */
-static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, PetscInt nev, PetscInt block, NMSpectrum *spec)
+static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, const NMStabilityOptions *opt, PetscInt block, NMSpectrum *spec)
 {
   PetscInt size, below;
   Mat      A, B;
@@ -377,7 +370,7 @@ static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, PetscInt nev, Pe
   PetscCall(ISGetSize(is, &size));
   if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(restricted_pencil(hessian, m, is, &A, &B));
-  PetscCall(lowest_pairs(A, B, nev, &pairs, &below));
+  PetscCall(lowest_pairs(A, B, opt->nev, opt->eps_prefix, &pairs, &below));
   spec->below_count += below;
   if (pairs.nconv == 0) spec->failed_blocks++;
   PetscCall(append_pairs(prob, is, m, &pairs, block, spec));
@@ -516,9 +509,9 @@ PetscErrorCode NMSpectrumCompute(NMProblem prob, Vec X, const NMStabilityOptions
   spec->decoupled     = r.decoupled;
   PetscCall(PetscMalloc4(2 * opt->nev, &spec->eigenvalues, 2 * opt->nev, &spec->residuals, 2 * opt->nev, &spec->blocks, 2 * opt->nev, &spec->modes));
   if (spec->decoupled) {
-    PetscCall(solve_block(prob, r.isphi, r.m, opt->nev, NM_BLOCK_SHAPE, spec));
-    if (!opt->shape_only) PetscCall(solve_block(prob, r.ispsi, r.m, opt->nev, NM_BLOCK_DIRECTOR, spec));
-  } else PetscCall(solve_block(prob, r.isall, r.m, opt->nev, -1, spec));
+    PetscCall(solve_block(prob, r.isphi, r.m, opt, NM_BLOCK_SHAPE, spec));
+    if (!opt->shape_only) PetscCall(solve_block(prob, r.ispsi, r.m, opt, NM_BLOCK_DIRECTOR, spec));
+  } else PetscCall(solve_block(prob, r.isall, r.m, opt, -1, spec));
   PetscCall(PetscTime(&t2));
   spec->hessian_time = t1 - t0;
   spec->eigen_time   = t2 - t1;
@@ -701,14 +694,14 @@ PetscErrorCode NMSpectrumFreeUnknowns(NMProblem prob, Vec X, PetscInt field, IS 
 . vectors - their eigenvectors
 - below   - eigenvalues missed below the lowest found (0 when none)
 */
-PetscErrorCode NMPencilLowest(Mat H, Vec m, IS is, PetscInt nev, PetscInt *nconv, PetscReal **values, Vec **vectors, PetscInt *below)
+PetscErrorCode NMPencilLowest(Mat H, Vec m, IS is, PetscInt nev, const char *prefix, PetscInt *nconv, PetscReal **values, Vec **vectors, PetscInt *below)
 {
   Mat     A, B;
   NMPairs pairs;
 
   PetscFunctionBeginUser;
   PetscCall(restricted_pencil(H, m, is, &A, &B));
-  PetscCall(lowest_pairs(A, B, nev, &pairs, below));
+  PetscCall(lowest_pairs(A, B, nev, prefix, &pairs, below));
   *nconv = pairs.nconv;
   PetscCall(PetscMalloc1(pairs.nconv, values));
   PetscCall(PetscMalloc1(pairs.nconv, vectors));

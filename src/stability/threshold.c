@@ -11,7 +11,7 @@
 */
 PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal *lambda)
 {
-  NMStabilityOptions opt = {1, 0.0, 1e-12, PETSC_TRUE};
+  NMStabilityOptions opt = {1, 0.0, 1e-12, PETSC_TRUE, "threshold_"}; /* -threshold_eps_type, -threshold_st_type */
   NMProblem          prob;
   NMSpectrum         spec;
   Vec                X;

@@ -2,12 +2,18 @@
 #ifndef NEMAMORPH_PRIVATE_STABILITYIMPL_H
 #define NEMAMORPH_PRIVATE_STABILITYIMPL_H
 
+#include <slepceps.h>
+
 #include "nemamorph/stability.h"
 
 PETSC_EXTERN PetscErrorCode NMPencilCountBelow(Mat, Mat, PetscReal, PetscInt *);
 /* spectrum.c's pieces for the mode spectra of modes.c */
 PETSC_EXTERN PetscErrorCode NMSpectrumFreeUnknowns(NMProblem, Vec, PetscInt, IS *);
-PETSC_EXTERN PetscErrorCode NMPencilLowest(Mat, Vec, IS, PetscInt, PetscInt *, PetscReal **, Vec **, PetscInt *);
+PETSC_EXTERN PetscErrorCode NMPencilLowest(Mat, Vec, IS, PetscInt, const char *, PetscInt *, PetscReal **, Vec **, PetscInt *);
+/* the eigen-solver under its options prefix (eps_options.c) */
+PETSC_EXTERN PetscErrorCode NMSpectrumEPSConfigure(EPS, const char *);
+PETSC_EXTERN PetscErrorCode NMSpectrumEPSSetUp(EPS, const char *, PetscReal);
+PETSC_EXTERN PetscErrorCode NMSpectrumEPSSolve(EPS, const char *);
 
 /* A banded LDL^T on rank 0 (band.c): Sylvester counts, and BLMVM's initial matrix. */
 typedef struct _n_NMBand {
