@@ -15,7 +15,7 @@
   includes itself through PETSC_OPTIONS or ~/.petscrc, and a missing file named there,
   give one line; -skip_petscrc skips ~/.petscrc;
 - class 11, messages that mislead: threshold range errors name -threshold_range; an
-  out-of-range phase is printed with all its digits; -eps_tol -1 names the option; a
+  out-of-range phase is printed with all its digits; -stability_eps_tol -1 names the option; a
   huge legal -n says how much memory it needs (run under a 4 GB address-space limit);
 - class 2, degenerate scenes: a core radius of 1 - 1e-12 (cells 5e-15 wide in ln r) is
   refused by solve, stability and threshold, so -strict can never pass it; a core
@@ -184,8 +184,8 @@ def messages(chk, d):
     refused(chk, "-phase just above pi/2", run([EXE, "solve", "-n", "16", "-phase_mode", "prescribed", "-phase", above], d), ["-phase", above])
     refused(chk, "-start_phases just above pi/2", run([EXE, "solve"] + FAST_SOLVE[:2] + ["-start_phases", above], d), ["-start_phases", above])
     refused(chk, "-phase_edge just above pi/2", run([EXE, "solve", "-n", "16", "-bc_phase", "fixed", "-phase_edge", above], d), ["-phase_edge", above])
-    refused(chk, "-eps_tol -1", run([EXE, "stability", "-n", "16", "-eps_tol", "-1"], d), ["-eps_tol"])
-    refused(chk, "-eps_tol 0", run([EXE, "stability", "-n", "16", "-eps_tol", "0"], d), ["-eps_tol"])
+    refused(chk, "-stability_eps_tol -1", run([EXE, "stability", "-n", "16", "-stability_eps_tol", "-1"], d), ["-stability_eps_tol"])
+    refused(chk, "-stability_eps_tol 0", run([EXE, "stability", "-n", "16", "-stability_eps_tol", "0"], d), ["-stability_eps_tol"])
     # the largest legal -n under a 4 GB address-space limit: at least 90 GB
     result = run([EXE, "solve", "-n", "100000000"], d, as_limit=4 << 30, timeout=60)
     if "Sanitizer" in result[2]:

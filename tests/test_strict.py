@@ -7,7 +7,7 @@ unconverged run exits 0.
 How each unconverged case is made, and why it cannot converge:
 - solve: one start, one BLMVM iteration, no Newton polish: one quasi-Newton step from
   a cone does not reach a gradient of 1e-8.
-- stability, eigen-solve: -eps_ncv 3 -eps_max_it 1: one Krylov-Schur restart of a
+- stability, eigen-solve: -stability_eps_ncv 3 -stability_eps_max_it 1: one Krylov-Schur restart of a
   3-vector basis does not bring a pair to SLEPc's tolerance 1e-12 (the report must say
   so: failed_blocks > 0, verdict unknown).
 - stability, state: -stability_state solved with the unconverged solve above.
@@ -24,7 +24,7 @@ from testlib import Checker, TempDir, run
 EXE = sys.argv[1]
 UNCONVERGED_SOLVE = ["-n", "50", "-starts", "cone", "-start_phases", "0", "-tao_max_it", "1", "-solve_polish", "false"]
 CONVERGED_SOLVE = ["-n", "50", "-starts", "cone", "-start_phases", "0", "-tao_type", "bnls"]
-NO_EIGENPAIR = ["-eps_ncv", "3", "-eps_max_it", "1", "-stability_nev", "2"]
+NO_EIGENPAIR = ["-stability_eps_ncv", "3", "-stability_eps_max_it", "1", "-stability_nev", "2"]
 APEX = ["-kB", "0.1", "-sigma", "0", "-k2", "0", "-k3", "0", "-n", "100"]  # SI eq:43 scene: a crossing at k1 ~ 0.06
 VORTEX = APEX + ["-phase", "1.5707963267948966"]
 
@@ -80,9 +80,9 @@ def main():
 
         strict_case(chk, d, "threshold no crossing", ["threshold"] + VORTEX, output=False,
                     json_check=lambda js: chk.check(js["status"] == "no_crossing" and js["critical_value"] is None, "threshold no crossing: status %r, critical %r" % (js["status"], js["critical_value"])))
-        strict_case(chk, d, "threshold eigen-solve", ["threshold"] + APEX + ["-eps_ncv", "3", "-eps_max_it", "1"], output=False,
+        strict_case(chk, d, "threshold eigen-solve", ["threshold"] + APEX + ["-threshold_eps_ncv", "3", "-threshold_eps_max_it", "1"], output=False,
                     json_check=lambda js: chk.check(js["status"] == "eigen_not_converged", "threshold eigen-solve: status %r" % js["status"]))
-        strict_case(chk, d, "threshold scan", ["threshold"] + APEX + ["-threshold_scan", "k1:0:1:3", "-eps_ncv", "3", "-eps_max_it", "1"], output=False,
+        strict_case(chk, d, "threshold scan", ["threshold"] + APEX + ["-threshold_scan", "k1:0:1:3", "-threshold_eps_ncv", "3", "-threshold_eps_max_it", "1"], output=False,
                     json_check=lambda js: chk.check(js["lambda_min_shape"] == [None] * 3, "threshold scan: every lambda null (%r)" % js["lambda_min_shape"]))
         converged_case(chk, "threshold", ["threshold"] + APEX)
         converged_case(chk, "threshold scan", ["threshold"] + APEX + ["-threshold_scan", "k1:0:1:3"])

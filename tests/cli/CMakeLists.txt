@@ -21,7 +21,8 @@ add_test(NAME cli_unused_options COMMAND ${NM_PYTHON} ${_cli}/unused_options.py 
 add_test(NAME cli_help_defaults COMMAND ${NM_PYTHON} ${_cli}/help_defaults.py ${NM_EXE})
 add_test(NAME cli_release_files COMMAND ${NM_PYTHON} ${_cli}/release_files.py ${NM_EXE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_yaml_options COMMAND ${NM_PYTHON} ${_cli}/yaml_options.py ${NM_EXE} ${PROJECT_SOURCE_DIR})
-set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options)
+add_test(NAME cli_eps_prefix COMMAND ${NM_PYTHON} ${_cli}/eps_prefix.py ${NM_EXE})
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options cli_eps_prefix)
 
 if(NM_MPIEXEC)
   add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})

@@ -237,9 +237,9 @@ def main():
             # the polish TAO is only built when a start stalls: it must still be checked first
             ("polish_tao_type bogus", [], ["-polish_tao_type", "bogus"], ["-polish_tao_type", "bogus"]),
             ("tao_ls_type bogus", [], ["-tao_ls_type", "bogus"], ["-tao_ls_type", "bogus"]),
-            ("eps_type bogus", ["stability"], ["-eps_type", "bogus"], ["-eps_type", "bogus"]),
-            ("st_type bogus", ["stability"], ["-st_type", "bogus"], ["-st_type", "bogus"]),
-            ("eps_ncv abc", ["stability"], ["-eps_ncv", "abc"], ["-eps_ncv", "abc"]),
+            ("stability_eps_type bogus", ["stability"], ["-stability_eps_type", "bogus"], ["-stability_eps_type", "bogus"]),
+            ("stability_st_type bogus", ["stability"], ["-stability_st_type", "bogus"], ["-stability_st_type", "bogus"]),
+            ("stability_eps_ncv abc", ["stability"], ["-stability_eps_ncv", "abc"], ["-stability_eps_ncv", "abc"]),
             ("polish_tao_type bogus, stability solved", ["stability"], ["-stability_state", "solved", "-polish_tao_type", "bogus"], ["-polish_tao_type"]),
         ]
         # very long strings: PETSc's buffers hold 4095 characters and would cut a path

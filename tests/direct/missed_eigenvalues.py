@@ -6,11 +6,11 @@ makes the spectrum not converged, verdict unknown).
 Usage: missed_eigenvalues.py NM_EXE
 
 The flat aster of Fig. 2c's scene on 10 cells (lowest eigenvalue about -0.42, shape):
-  A. -eps_target 0.05, 0.5, 2 with -stability_nev 1: SLEPc's first solve near the target
+  A. -stability_eps_target 0.05, 0.5, 2 with -stability_nev 1: SLEPc's first solve near the target
      finds an eigenvalue above the lowest; the retries must still find the lowest: the
      same lambda_min as the default run (the lowest eigenvalue of the pencil does not
      depend on where the search starts), converged, verdict unstable;
-  B. -st_type shift -eps_largest_real: SLEPc returns the top of the spectrum every time,
+  B. -stability_st_type shift -stability_eps_largest_real: SLEPc returns the top of the spectrum every time,
      so the eigenvalues below stay missed: missed_below > 0, converged false, verdict
      unknown (never "stable", which the eigenvalues found would suggest), and -strict
      exits non-zero.
@@ -39,12 +39,12 @@ def main():
     base = spectrum(chk, [])
     if base is not None and chk.check(base["spectrum_converged"] and base["lambda_min"] < 0, "default run: converged, lambda_min %r < 0" % base["lambda_min"]):
         for target in ("0.05", "0.5", "2"):
-            js = spectrum(chk, ["-eps_target", target, "-stability_nev", "1"])
+            js = spectrum(chk, ["-stability_eps_target", target, "-stability_nev", "1"])
             if js is None:
                 continue
             chk.check(rel_diff(js["lambda_min"], base["lambda_min"]) < 1e-10, "A target %s: lambda_min %r is the default run's %r" % (target, js["lambda_min"], base["lambda_min"]))
             chk.check(js["spectrum_converged"] and js["missed_below"] == 0 and js["verdict"] == "unstable", "A target %s: converged, nothing missed, unstable (%s, %s, %s)" % (target, js["spectrum_converged"], js["missed_below"], js["verdict"]))
-    top = ["-st_type", "shift", "-eps_largest_real"]
+    top = ["-stability_st_type", "shift", "-stability_eps_largest_real"]
     js = spectrum(chk, top)
     if js is not None:
         chk.check(js["missed_below"] > 0, "B: the eigenvalues below the top are counted as missed (%s)" % js["missed_below"])
