@@ -1,6 +1,6 @@
 static const char help[] = "Prints the lowest Hessian eigenvalues of the flat state (its stability spectrum).\n"
                            "Scene options as for nemamorph stability (-phase: the flat state's uniform phase),\n"
-                           "-stability_nev and the other -stability_* options, every -eps_* option of SLEPc.\n\n";
+                           "-stability_nev and the other -stability_* options, SLEPc's under -stability_ (-stability_eps_type).\n\n";
 
 /*
   Example 2: is the flat membrane stable? The lowest eigenvalues of the Hessian of the
