@@ -12,7 +12,9 @@ stability, -solve_saddle_eps_* for the saddle check of solve (and sweep),
   unconverged, while the unprefixed spelling changes nothing and is reported unused with
   the prefixed name suggested;
 - -stability_eps_tol 1e-10 is used (not reported) and leaves the verdict and lambda_min
-  (to 1e-8) as the run without it has them.
+  (to 1e-8) as the run without it has them;
+- the check before the work does not count as a use: solve -solve_stability false
+  -solve_saddle_eps_tol 1e-10 reports the option unused.
 Usage: eps_prefix.py NM_EXE
 """
 import json
@@ -53,6 +55,7 @@ def check_refused(chk, label, argv, needles):
     if chk.check(len(lines) == 1, tag + "one stderr line, got %r" % se[:600]):
         chk.check(lines[0].startswith("nemamorph: error: Option"), tag + "a nemamorph error naming an option: %r" % lines[0])
         chk.check("PETSC ERROR" not in lines[0], tag + "no traceback: %r" % lines[0])
+        chk.check(lines[0].count("Option") == 1, tag + "the option named once, not twice: %r" % lines[0])
         for n in needles:
             chk.check(n in lines[0], tag + "names %s: %r" % (n, lines[0]))
 
@@ -91,6 +94,9 @@ def check_applied(chk):
         states = [m["state"] for m in solved["minima"] + solved["saddles"]]
         chk.check(states and all("stability unknown" in s for s in states), "-solve_saddle_eps_* reach the saddle check: %r" % states)
     chk.check("never used" not in se, "-solve_saddle_eps_* used, not reported: %r" % se)
+    # checked before the work, but without a saddle check nothing uses it: still reported
+    rc, so, se = run([EXE, "solve"] + SOLVE + ["-solve_stability", "false", "-solve_saddle_eps_tol", "1e-10"])
+    chk.check(rc == 0 and "option -solve_saddle_eps_tol was set but never used" in se, "solve -solve_stability false: -solve_saddle_eps_tol reported unused: %r" % se)
     rc, so, se = run([EXE, "solve"] + SOLVE + ["-eps_tol", "1e-10"])
     chk.check(rc == 0 and "option -eps_tol was set but never used; did you mean -solve_saddle_eps_tol?" in se, "solve: unprefixed -eps_tol reported with -solve_saddle_eps_tol suggested: %r" % se)
 
