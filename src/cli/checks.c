@@ -382,9 +382,7 @@ static size_t suggestion_limit(size_t len)
 static const struct {
   const char *command, *prefix;
 } eps_prefixes[] = {
-    {"stability", "stability_"},
-    {"solve", "solve_saddle_"},
-    {"sweep", "solve_saddle_"},
+    {"stability", "stability_"}, {"solve", "solve_saddle_"}, {"sweep", "solve_saddle_"}, {"sweep", "threshold_"}, /* -sweep_flat_stability */
     {"threshold", "threshold_"},
 };
 
@@ -422,9 +420,9 @@ static int petsc_namespace(const char *name)
   return 0;
 }
 
-/* For an unused option of the eigen-solver's objects without the command's prefix
-   (-eps_type, before the prefix), the name the command reads (stability_eps_type)
-   into out; 0 when there is none. */
+/* For an unused option of the eigen-solver's objects without one of the command's
+   prefixes (-eps_type, before the prefix), the name the command reads with its first
+   prefix (stability_eps_type) into out; 0 when there is none. */
 static int eps_suggestion(const char *command, const char *name, char *out, size_t size)
 {
   static const char *const objects[] = {"eps_", "st_", "bv_", "ds_", "rg_"};
@@ -434,12 +432,13 @@ static int eps_suggestion(const char *command, const char *name, char *out, size
   if (at < 0) return 0;
   for (size_t k = 0; k < sizeof(objects) / sizeof(objects[0]); k++) slepc |= !strncasecmp(name + at, objects[k], strlen(objects[k]));
   if (!slepc) return 0;
-  for (size_t k = 0; k < sizeof(eps_prefixes) / sizeof(eps_prefixes[0]); k++) {
-    if (strcmp(command, eps_prefixes[k].command)) continue;
-    if ((size_t)at == strlen(eps_prefixes[k].prefix) && !strncasecmp(name, eps_prefixes[k].prefix, (size_t)at)) return 0;
-    snprintf(out, size, "%s%s", eps_prefixes[k].prefix, name + at);
-    return 1;
-  }
+  for (size_t k = 0; k < sizeof(eps_prefixes) / sizeof(eps_prefixes[0]); k++) /* one of the command's prefixes: nothing to suggest */
+    if (!strcmp(command, eps_prefixes[k].command) && (size_t)at == strlen(eps_prefixes[k].prefix) && !strncasecmp(name, eps_prefixes[k].prefix, (size_t)at)) return 0;
+  for (size_t k = 0; k < sizeof(eps_prefixes) / sizeof(eps_prefixes[0]); k++)
+    if (!strcmp(command, eps_prefixes[k].command)) {
+      snprintf(out, size, "%s%s", eps_prefixes[k].prefix, name + at);
+      return 1;
+    }
   return 0;
 }
 

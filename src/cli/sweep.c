@@ -237,6 +237,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   }
   PetscCall(NMSweepSpecSetFromOptions(comm, &params, &spec));
   PetscCall(sweep_run_options(comm, &spec, &opt));
+  if (spec.flat_stability) PetscCall(NMSpectrumCheckEPSOptions(comm, "threshold_")); /* NMFlatShapeEigenvalue's -threshold_eps_* */
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
     PetscCall(solve_options_view(comm, &params));
