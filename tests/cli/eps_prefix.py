@@ -21,7 +21,7 @@ import json
 import sys
 
 sys.dont_write_bytecode = True
-from cli_common import Checker, run
+from cli_common import Checker, TempDir, run
 
 EXE = sys.argv[1]
 QUICK = ["-n", "16"]
@@ -119,6 +119,8 @@ def main():
     ]
     for label, argv, needles in cases:
         check_refused(chk, label, argv, needles)
+    with TempDir("nm_eps_prefix_") as d:  # sweep's flat-state check: before any point
+        check_refused(chk, "sweep threshold_eps_type bogus", ["sweep"] + QUICK + ["-sweep_points", "2", "-sweep_output", d + "/s.h5", "-threshold_eps_type", "bogus"], ["-threshold_eps_type", "bogus"])
     check_applied(chk)
     chk.finish()
 
