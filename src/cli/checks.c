@@ -581,7 +581,7 @@ static PetscErrorCode option_value(const char *option, PetscInt n, char **names,
       *set = (PetscBool)(values[k] && values[k][0]);
       PetscFunctionReturn(PETSC_SUCCESS);
     }
-  PetscCall(PetscOptionsUsed(NULL, option, &used));
+  PetscCall(PetscOptionsUsed(NULL, option + 1, &used)); /* the name without its dash */
   if (used) PetscCall(PetscOptionsGetString(NULL, NULL, option, out, size, set));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -690,9 +690,9 @@ static PetscErrorCode harvest_petsc_names(PetscInt n, char **names, char **value
   for (PetscInt k = 0; k < n; k++) {
     char      option[NM_MAX_NAME_LEN + 2];
     PetscBool used;
-    snprintf(option, sizeof(option), "-%s", names[k]);
-    PetscCall(PetscOptionsUsed(NULL, option, &used));
+    PetscCall(PetscOptionsUsed(NULL, names[k], &used)); /* the name as the database holds it, without the dash */
     if (!used) continue;
+    snprintf(option, sizeof(option), "-%s", names[k]);
     PetscCall(PetscOptionsClearValue(NULL, option));
     PetscCall(PetscOptionsSetValue(NULL, option, values[k]));
   }
@@ -832,10 +832,8 @@ PetscErrorCode NMCheckUnusedOptionsAfter(MPI_Comm comm, const char *command, Pet
     char *c = buffer;
     PetscCall(PetscMalloc1(m + 1, &flags));
     for (PetscInt k = 0; k < m; k++, c += strlen(c) + 1) {
-      char      option[NM_MAX_NAME_LEN + 2];
       PetscBool used;
-      snprintf(option, sizeof(option), "-%s", c);
-      PetscCall(PetscOptionsUsed(NULL, option, &used));
+      PetscCall(PetscOptionsUsed(NULL, c, &used)); /* the name as the database holds it, without the dash */
       flags[k] = used ? 1 : 0;
     }
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, flags, (PetscMPIInt)m, MPI_INT, MPI_MAX, comm));

@@ -71,6 +71,13 @@ with TempDir("nm_unused_") as tmp:
         else:
             c.check(parse_json(out, what + " -strict") is not None, "%s -strict: the summary printed before the error" % what)
 
+    # an option of an object that the type the user chose creates (bnls's KSP, prefix
+    # tao_bnk_): the suggestion needs the used -tao_type's value (PetscOptionsUsed takes the
+    # name without its dash)
+    rc, out, err = run([EXE, "solve"] + SCENE + ["-summary_format", "json", "-tao_type", "bnls", "-tao_bnk_ksp_rtoll", "1e-5"], cwd=tmp)
+    lines = reported(err)
+    c.check(rc == 0 and len(lines) == 1 and "did you mean -tao_bnk_ksp_rtol?" in lines[0], "solve -tao_type bnls -tao_bnk_ksp_rtoll: suggests -tao_bnk_ksp_rtol: %r" % lines)
+
     # an option of another command: named, and with -strict an error before any work
     rc, out, err = run([EXE, "solve"] + SCENE + ["-summary_format", "json", "-sweep_points", "3"], cwd=tmp)
     lines = reported(err)
