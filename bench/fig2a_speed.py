@@ -29,8 +29,10 @@ import sys
 import tempfile
 import time
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.environ.get("NEMAMORPH", os.path.join(ROOT, "build", "nemamorph"))
@@ -58,11 +60,9 @@ def sweep(k, n, step, h5, ranks=2):
 
 
 def read(h5):
-    with h5py.File(h5, "r") as f:
-        s = f["sweep"]
-        keys = [tuple(round(float(x), 9) for x in v) for v in zip(s["k1"][:], s["k2"][:], s["k3"][:])]
-        return {kk: (float(e), st.decode(), bool(sb)) for kk, e, st, sb in
-                zip(keys, s["energy"][:], s["state"][:], s["stable"][:])}
+    s = nemamorph.read_sweep(h5).points
+    keys = [tuple(round(float(x), 9) for x in v) for v in zip(s["k1"], s["k2"], s["k3"])]
+    return {kk: (float(e), str(st), bool(sb)) for kk, e, st, sb in zip(keys, s["energy"], s["state"], s["stable"])}
 
 
 def compare(ref, cand):

@@ -13,7 +13,6 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -24,6 +23,8 @@ sys.path.insert(0, os.path.join(HERE, "..", "tests"))
 hr = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(hr)
 sys.argv = _argv
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+import nemamorph  # noqa: E402
 
 
 def energy(P, r, phi, psi, rule):
@@ -38,21 +39,15 @@ def energy(P, r, phi, psi, rule):
     return F + 2 * math.pi * P["kB"] * (1 - math.cos(p0)) + 2 * math.pi * P["sigma"] * D ** 2 / (1 + math.cos(p0))
 
 
-def text(v):
-    return v.decode() if isinstance(v, bytes) else v
-
-
 def main():
     print("| file | # | state | reported F | F midpoint | F gauss | gauss - midpoint | max abs phi |")
     print("|---|---|---|---|---|---|---|---|")
     for path in sys.argv[1:]:
-        with h5py.File(path, "r") as f:
-            pa = f["parameters"].attrs
-            P = {k: text(pa[k]) for k in ["kB", "sigma", "k1", "k2", "k3", "core_radius", "grid"]}
-            for k in sorted(f["minima"].keys(), key=int):
-                g = f["minima"][k]
-                e = [energy(P, g["r"][:], g["phi"][:], g["psi"][:], q) for q in ("midpoint", "gauss")]
-                print("| %s | %s | %s | %.6f | %.6f | %.6f | %+.4f | %.4f |" % (os.path.basename(path), k, text(g.attrs["state"]), g.attrs["energy"], e[0], e[1], e[1] - e[0], g.attrs["max_abs_phi"]))
+        f = nemamorph.read_solve(path)
+        P = {k: f.parameters[k] for k in ["kB", "sigma", "k1", "k2", "k3", "core_radius", "grid"]}
+        for k, g in enumerate(f.minima):
+            e = [energy(P, g.r, g.phi, g.psi, q) for q in ("midpoint", "gauss")]
+            print("| %s | %s | %s | %.6f | %.6f | %.6f | %+.4f | %.4f |" % (os.path.basename(path), k, g.label, g.energy, e[0], e[1], e[1] - e[0], g.max_abs_phi))
     return 0
 
 

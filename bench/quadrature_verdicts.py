@@ -24,7 +24,8 @@ import os
 import subprocess
 import sys
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES = ["fig1d", "fig1e", "fig2c", "fig2d", "fig3c", "fig3d", "fig3e", "fig4b", "fig4c", "fig4d", "fig4e", "fig4f"]
@@ -53,11 +54,10 @@ def sweep(exe, out, panel, n, rule):
         p = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
         if p.returncode != 0:
             raise RuntimeError("%s: %s" % (" ".join(argv), p.stderr[-500:]))
-    with h5py.File(path, "r") as f:
-        s = f["sweep"]
-        keys = ("k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope")
-        vals = list(zip(*[s[k][:] for k in keys]))
-        return {tuple(round(float(x), 12) for x in v): (st.decode(), bool(sb), float(e)) for v, st, sb, e in zip(vals, s["state"][:], s["stable"][:], s["energy"][:])}
+    s = nemamorph.read_sweep(path).points
+    keys = ("k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope")
+    vals = list(zip(*[s[k] for k in keys]))
+    return {tuple(round(float(x), 12) for x in v): (str(st), bool(sb), float(e)) for v, st, sb, e in zip(vals, s["state"], s["stable"], s["energy"])}
 
 
 def summary(js):

@@ -12,23 +12,25 @@ summary, and the solve time of each file; exits 0 when every point agrees, 1 whe
 point differs or is not a converged stable minimum in either file. Used to validate a
 cheaper -sweep_starts mode against the full multi-start (docs/benchmarks.md)."""
 import argparse
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 VALUES = ("k1", "k2", "k3", "kB", "sigma", "phase", "phase_edge", "core_radius", "slope")
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        s = f["sweep"]
-        d = {k: s[k][:] for k in VALUES + ("energy", "apex_height", "converged", "stable", "solve_time", "nminima")}
-        d["state"] = [x.decode() for x in s["state"][:]]
-        d["start"] = [x.decode() for x in s["start"][:]]
-        d["starts"] = f.attrs.get("starts", b"?")
-        d["starts"] = d["starts"].decode() if isinstance(d["starts"], bytes) else str(d["starts"])
-        d["n"] = int(f["parameters"].attrs["n"])
+    f = nemamorph.read_sweep(path)
+    s = f.points
+    d = {k: s[k] for k in VALUES + ("energy", "apex_height", "converged", "stable", "solve_time", "nminima")}
+    d["state"] = s["state"].tolist()
+    d["start"] = s["start"].tolist()
+    d["starts"] = str(f.attrs.get("starts", "?"))
+    d["n"] = int(f.parameters["n"])
     return d
 
 

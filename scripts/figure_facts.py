@@ -4,7 +4,7 @@ scripts/figures.sh leaves in BUILD_DIR/figures/.
 
     /usr/bin/python3 scripts/figure_facts.py [BUILD_DIR/figures]
 
-Only reads the files (h5py) and the contours plot_phase.py draws; no formula of the
+Only reads the files (python/nemamorph) and the contours plot_phase.py draws; no formula of the
 paper is evaluated here (Eq. 5 and Eq. 6 k1 values are k1 - eq5_margin, k1 - eq6_margin,
 the closed forms nemamorph wrote per point).
 """
@@ -14,22 +14,19 @@ import math
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_phase  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 W = sys.argv[1] if len(sys.argv) > 1 else "build/figures"
 FLAT = plot_phase.FLAT_HEIGHT
 
 
 def sweep(name):
-    s = h5py.File(os.path.join(W, name), "r")["sweep"]
-    d = {k: s[k][()] for k in s.keys()}
-    if "state" in d:
-        d["state"] = np.array([x.decode() for x in d["state"]])
-    return d
+    return dict(nemamorph.read_sweep(os.path.join(W, name)).points)
 
 
 def at(d, key, v):

@@ -40,8 +40,10 @@ import subprocess
 import sys
 import tempfile
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -95,18 +97,18 @@ def nonlinear_boundary(exe, line, delta, n, p_lin, tmp):
                         "-sweep_output", out, "-sweep_quiet", "-sweep_overwrite"], capture_output=True, text=True)
     if p.returncode:
         sys.exit("offset_study: sweep failed:\n" + p.stderr)
-    with h5py.File(out, "r") as f:
-        s, m = f["sweep"], f["minima"]
-        pv = s[line["param"]][:]
-        h = np.abs(s["apex_height"][:])
-        ok = (s["converged"][:] == 1) & (s["stable"][:] == 1)
-        off = m["offset"][:]
-        mh = np.abs(m["apex_height"][:])
-        labels = [x.decode() for x in s["state"][:]]
-        mlabels = [x.decode() for x in m["state"][:]]
-        # every stable minimum at every point that is not flat (max |phi| >= 1e-3 rad): a
-        # deformed state coexisting with the flat one
-        minima_deformed = [[(mlabels[j], float(mh[j])) for j in range(off[i], off[i + 1]) if not mlabels[j].startswith("flat")] for i in range(len(pv))]
+    f = nemamorph.read_sweep(out)
+    s, m = f.points, f.minima
+    pv = s[line["param"]]
+    h = np.abs(s["apex_height"])
+    ok = (s["converged"] == 1) & (s["stable"] == 1)
+    off = m["offset"]
+    mh = np.abs(m["apex_height"])
+    labels = s["state"].tolist()
+    mlabels = m["state"].tolist()
+    # every stable minimum at every point that is not flat (max |phi| >= 1e-3 rad): a
+    # deformed state coexisting with the flat one
+    minima_deformed = [[(mlabels[j], float(mh[j])) for j in range(off[i], off[i + 1]) if not mlabels[j].startswith("flat")] for i in range(len(pv))]
     if not ok.all():
         sys.exit("offset_study: the sweep has answers that are not converged stable minima: %s" % labels)
     # deformed: the answer's label is not flat (max |phi| >= 1e-3 rad, docs/model.md); near

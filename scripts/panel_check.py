@@ -26,22 +26,22 @@ Flat means the answer's label is flat (max |phi| < 1e-3 rad, docs/model.md).
 import argparse
 import json
 import math
+import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        s = f["sweep"]
-        d = {k: s[k][:] for k in s.keys() if k not in ("state", "start")}
-        d["state"] = np.array([x.decode() for x in s["state"][:]])
-        d["start"] = np.array([x.decode() for x in s["start"][:]])
-        d["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-        d["n"] = int(f["parameters"].attrs["n"])
-        d["core_radius"] = float(f["parameters"].attrs["core_radius"])
+    f = nemamorph.read_sweep(path)
+    d = dict(f.points)
+    d["attrs"] = f.attrs
+    d["n"] = int(f.parameters["n"])
+    d["core_radius"] = float(f.parameters["core_radius"])
     d["flat"] = np.array([x.startswith("flat") for x in d["state"]])
     d["ok"] = (d["converged"] == 1) & (d["stable"] == 1)
     return d

@@ -61,6 +61,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
+
 LABEL_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
                 "#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354", "#756bb1", "#636363"]
 NUMERIC_QUANTITIES = ["apex_height", "psi_edge", "psi_center", "energy", "lambda_min", "lambda_min_shape", "nminima"]
@@ -98,10 +101,6 @@ class InputError(Exception):
     """A problem with the input, reported in one line with exit status 2."""
 
 
-def text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
-
-
 def close(a, b, tol=1e-9):
     return abs(float(a) - float(b)) <= tol * max(1.0, abs(float(a)), abs(float(b)))
 
@@ -113,28 +112,20 @@ class Sweep:
 
     def __init__(self, path):
         try:
-            import h5py
+            import h5py  # noqa: F401 (the module's readers need it)
         except ImportError as e:
             raise InputError("h5py is needed (%s); use /usr/bin/python3" % e)
-        if not os.path.exists(path):
-            raise InputError("%s: no such file" % path)
         try:
-            f = h5py.File(path, "r")
-        except OSError as e:
-            raise InputError("%s: not an HDF5 file (%s)" % (path, e))
-        with f:
-            if text(f.attrs.get("format", "")) != "nemamorph-sweep-1" or "sweep" not in f:
-                raise InputError("%s: not a nemamorph sweep file (format %r)" % (path, text(f.attrs.get("format", "none"))))
-            s = f["sweep"]
-            self.d = {k: s[k][()] for k in s.keys()}
-            self.attrs = {k: (text(v) if isinstance(v, (bytes, str)) else v) for k, v in f.attrs.items()}
-            self.params = {k: (text(v) if isinstance(v, (bytes, str)) else v) for k, v in f["parameters"].attrs.items()}
+            f = nemamorph.read_sweep(path)
+        except nemamorph.FormatError as e:
+            raise InputError(str(e))
+        self.d = dict(f.points)
+        self.attrs = f.attrs
+        self.params = f.parameters
         self.path = path
         self.name = os.path.basename(path)
         self.space = self.attrs["space"]
-        self.kind = self.attrs.get("solve", "numeric")
-        if "state" in self.d:
-            self.d["state"] = np.array([text(x) for x in self.d["state"]])
+        self.kind = f.kind
         if self.kind == "numeric" and "converged" not in self.d:
             raise InputError("%s: a numeric sweep file without /sweep/converged" % path)
         if "cone_slope2" not in self.d:

@@ -28,6 +28,9 @@ from fractions import Fraction
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
+
 CMAP = "coolwarm"
 PERCENTILE = 98.0  # of |K|, weighted by area: the colour limit
 LIMIT_FLOOR = 1e-3  # below this (1/R^2 units) a state is drawn as flat, not as noise
@@ -43,15 +46,9 @@ class InputError(Exception):
     """A problem with the input that is reported in one line, exit status 2."""
 
 
-def _text(value):
-    if isinstance(value, (bytes, np.bytes_)):
-        return value.decode("utf-8", "replace").strip("\x00 ")
-    return str(value)
-
-
-def _scalar(value):
-    a = np.asarray(value)
-    return a.reshape(-1)[0].item() if a.size else None
+def _plain(value):
+    """An attribute as the module reads it, strings without surrounding blanks."""
+    return value.strip() if isinstance(value, str) else value
 
 
 def load_state(path, minimum=None, kind="minima"):
@@ -59,52 +56,36 @@ def load_state(path, minimum=None, kind="minima"):
 
     minimum: None for /state, or the index K of /<kind>/K (int or string);
     kind: "minima" or "saddles"."""
-    import h5py
-
-    if not os.path.exists(path):
-        raise InputError(f"{path}: no such file")
     try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        raise InputError(f"{path}: not an HDF5 file ({e})")
-    with f:
-        if minimum is None:
-            group = "/state"
-        else:
-            try:
-                k = int(str(minimum), 10)
-            except ValueError:
-                raise InputError(f"--{'minimum' if kind == 'minima' else 'saddle'} {minimum!r}: not an integer")
-            nmin = len(f[kind]) if kind in f else 0
-            if k < 0 or k >= nmin:
-                have = f"the file has {nmin} {kind}" + (f" (0..{nmin - 1})" if nmin else "")
-                raise InputError(f"--{'minimum' if kind == 'minima' else 'saddle'} {k}: {path} has no group /{kind}/{k}; {have}")
-            group = f"/{kind}/{k}"
-        if group not in f:
-            raise InputError(f"{path}: no group {group} (not a file of nemamorph solve -output?)")
-        g = f[group]
-        need = ["r", "zeta", "phi", "psi", "r_mid", "K", "H"]
-        missing = [d for d in need if d not in g]
-        if missing:
-            raise InputError(f"{path}: group {group} lacks dataset(s) {', '.join(missing)}")
-        s = {d: np.asarray(g[d][...], dtype=float).reshape(-1) for d in need}
-        n = s["r"].size - 1
-        for d in ("zeta", "phi", "psi"):
-            if s[d].size != n + 1:
-                raise InputError(f"{path}: {group}/{d} has {s[d].size} values, expected {n + 1}")
-        for d in ("r_mid", "K", "H"):
-            if s[d].size != n:
-                raise InputError(f"{path}: {group}/{d} has {s[d].size} values, expected {n}")
-        attrs = {k: (_text(v) if np.asarray(v).dtype.kind in "SUO" else _scalar(v)) for k, v in g.attrs.items()}
-        params = {}
-        if "parameters" in f:
-            params = {k: (_text(v) if np.asarray(v).dtype.kind in "SUO" else _scalar(v))
-                      for k, v in f["parameters"].attrs.items()}
-        s["attrs"] = attrs
-        s["params"] = params
-        s["group"] = group
-        s["nminima"] = len(f["minima"]) if "minima" in f else 0
-        s["path"] = path
+        f = nemamorph.read_solve(path)
+    except nemamorph.FormatError as e:
+        raise InputError(str(e))
+    option = "minimum" if kind == "minima" else "saddle"
+    states = f.minima if kind == "minima" else f.saddles
+    if minimum is None:
+        state = f.answer
+        if state is None:
+            raise InputError(f"{path}: no group /state (not a file of nemamorph solve -output?)")
+    else:
+        try:
+            k = int(str(minimum), 10)
+        except ValueError:
+            raise InputError(f"--{option} {minimum!r}: not an integer")
+        nmin = len(states)
+        if k < 0 or k >= nmin:
+            have = f"the file has {nmin} {kind}" + (f" (0..{nmin - 1})" if nmin else "")
+            raise InputError(f"--{option} {k}: {path} has no group /{kind}/{k}; {have}")
+        state = states[k]
+    group = state.group
+    missing = [d for d in ("r_mid", "K", "H") if d not in state.arrays]
+    if missing:
+        raise InputError(f"{path}: group {group} lacks dataset(s) {', '.join(missing)}")
+    s = {d: np.asarray(state.arrays[d], dtype=float) for d in ("r", "zeta", "phi", "psi", "r_mid", "K", "H")}
+    s["attrs"] = {k: _plain(v) for k, v in state.attrs.items()}
+    s["params"] = {k: _plain(v) for k, v in f.parameters.items()}
+    s["group"] = group
+    s["nminima"] = len(f.minima)
+    s["path"] = path
     return s
 
 

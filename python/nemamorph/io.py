@@ -284,9 +284,9 @@ def read_surface(path):
         check_format(f, path, "nemamorph-surface-", "surface")
         arrays = {k: column(v) for k, v in f.items() if hasattr(v, "dtype")}
         attrs = attributes(f)
-    for k in ("geometry", "director"):
+    for k, width in (("geometry", 3), ("director", 3), ("connectivity", 4)):
         if k in arrays:
-            arrays[k] = arrays[k].reshape(-1, 3)
+            arrays[k] = arrays[k].reshape(-1, width)
     return Surface("/", arrays, attrs)
 
 
