@@ -126,6 +126,7 @@ add_subdirectory(sweep)
 add_subdirectory(validation)
 add_subdirectory(stress)
 add_subdirectory(install)
+add_subdirectory(python)
 
 add_test(NAME strict COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_strict.py ${NM_EXE})
 set_tests_properties(strict PROPERTIES LABELS "cli" TIMEOUT 60)
