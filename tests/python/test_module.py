@@ -152,6 +152,12 @@ def error_checks():
         c.check(False, "run() raises on -n -3")
     except nemamorph.NemamorphError as e:
         c.check(rc != 0 and line and str(e) == line[0] and e.returncode == rc, "run() raises with nemamorph's line %r: %r (rc %r)" % (line, str(e), e.returncode))
+    # on two ranks mpiexec writes its own lines after nemamorph's: the error is still nemamorph's
+    try:
+        nemamorph.run("solve", {"n": -3}, exe=EXE, mpiexec=["mpiexec", "--oversubscribe"], ranks=2)
+        c.check(False, "run() raises on -n -3 on two ranks")
+    except nemamorph.NemamorphError as e:
+        c.check(line and str(e) == line[0], "run() on two ranks raises with nemamorph's line %r: %r" % (line, str(e)))
     c.check(nemamorph.option_args({"k1": 0.1, "starts": ["flat", "cone"], "strict": True, "-x": None}) == ["-k1", "0.1", "-starts", "flat,cone", "-strict", "true", "-x"],
             "option_args: the dict as argv")
 
