@@ -26,3 +26,9 @@ set(NM_PC_MPI_CFLAGS "-I${NM_PC_MPI_CFLAGS}")
 list(JOIN MPI_C_LIBRARIES " " NM_PC_MPI_LIBS)
 configure_file(cmake/nemamorph.pc.in ${CMAKE_CURRENT_BINARY_DIR}/nemamorph.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nemamorph.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The Python module python/nemamorph (docs/python.md). PREFIX/lib/python3/dist-packages is
+# on the path of Debian's python3 for the prefixes /usr/local and /usr; for another
+# prefix set PYTHONPATH to it.
+set(NM_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the Python module nemamorph, relative to the prefix")
+install(DIRECTORY python/nemamorph DESTINATION ${NM_INSTALL_PYTHONDIR} FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

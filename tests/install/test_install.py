@@ -14,7 +14,10 @@ Usage: test_install.py BUILD_DIR SOURCE_DIR NM_EXE
    ex1's lowest energy at Fig. 2c, n = 200, is tests/test_reference.py's continuum
    reference (docs/model.md) within that test's relative tolerance 1e-5; ex2's lowest
    eigenvalue of the flat state is `nemamorph stability`'s; ex3's HDF5 file reads back with
-   the scanned values and, at k1 = 0.4, `nemamorph solve`'s energy.
+   the scanned values and, at k1 = 0.4, `nemamorph solve`'s energy;
+5. the Python module is installed under lib/python3/dist-packages: imported from there
+   (PYTHONPATH, in a directory without build/), its run() finds the installed program and
+   read_solve() reads the file it wrote, with the JSON summary's energy.
 """
 import json
 import os
@@ -135,6 +138,29 @@ def check_examples(dirs, tmp):
         c.check(len(energy) == 4 and rel_diff(energy[1], scan_energy) <= 1e-10, "ex3 (%s): energy at k1 = 0.4 %r = nemamorph solve's %r" % (how, energy[1] if energy else None, scan_energy))
 
 
+PY_CHECK = r"""
+import os, sys, nemamorph
+prefix = os.path.realpath(sys.argv[1])
+assert os.path.realpath(nemamorph.__file__).startswith(prefix + os.sep), nemamorph.__file__
+assert os.path.realpath(nemamorph.find_exe()) == os.path.join(prefix, "bin", "nemamorph"), nemamorph.find_exe()
+js = nemamorph.run("solve", {"options_file": sys.argv[2], "n": 30, "output": "m.h5"})
+f = nemamorph.read_solve("m.h5")
+print("energy", js["energy"], f.answer.energy, f.answer.r.size)
+"""
+
+
+def check_python(prefix, tmp):
+    site = os.path.join(prefix, "lib", "python3", "dist-packages")
+    c.check(os.path.isfile(os.path.join(site, "nemamorph", "__init__.py")), "the Python module is installed in %s" % site)
+    work = os.path.join(tmp, "python")
+    os.makedirs(work)
+    env = {"PYTHONPATH": site, "NEMAMORPH": "", "PATH": "/usr/bin:/bin", "PYTHONDONTWRITEBYTECODE": "1"}
+    out = must([sys.executable, "-c", PY_CHECK, prefix, FIG2C], cwd=work, env=env) or ""
+    m = re.fullmatch(r"energy (\S+) (\S+) (\d+)\n", out)
+    c.check(m is not None and m.group(1) == m.group(2) and m.group(3) == "31",
+            "the installed module runs the installed program and reads its file (JSON energy = HDF5 energy, n + 1 = 31 nodes): %r" % out)
+
+
 with TempDir("nm_install_") as tmp:
     prefix = os.path.join(tmp, "prefix")
     major, minor, patch = project_version()
@@ -143,4 +169,5 @@ with TempDir("nm_install_") as tmp:
         check_library(prefix, major, minor, patch)
         check_version(prefix, "%s.%s.%s" % (major, minor, patch))
         check_examples(build_examples(prefix, tmp), tmp)
+        check_python(prefix, tmp)
 c.finish()
