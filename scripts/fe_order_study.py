@@ -19,12 +19,13 @@ pointy aster of Fig. 3c from the flat start), the default solver. tests/validati
 uses the functions below.
 """
 import argparse
-import json
 import math
 import os
 import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OPTS = os.path.join(ROOT, "options")
@@ -36,11 +37,11 @@ DIRECTOR_EXACT = 2 * (K3 - K1) - 2 * (K1 - K3) ** 2 / K3
 
 def summary(exe, args, ranks=1, timeout=120):
     """The JSON summary of a nemamorph command; (returncode, dict or None, stderr)."""
-    cmd = [exe] + args + ["-summary_format", "json"]
-    if ranks > 1:
-        cmd = [shutil.which("mpiexec") or "mpiexec", "-n", str(ranks)] + cmd
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    return p.returncode, (json.loads(p.stdout) if p.returncode == 0 else None), p.stderr
+    mpiexec = (shutil.which("mpiexec") or "mpiexec") if ranks > 1 else None
+    try:
+        return 0, nemamorph.run(args[0], exe=exe, args=args[1:], mpiexec=mpiexec, ranks=ranks, timeout=timeout), ""
+    except nemamorph.NemamorphError as e:
+        return e.returncode, None, e.stderr
 
 
 def solve_args(scene, k, n, extra=()):

@@ -11,10 +11,11 @@ With --intrinsic: the tables with -core_model intrinsic.
 
 Usage: /usr/bin/python3 scripts/modes_flat_scan.py [BUILD_DIR] [--convergence] [--intrinsic]
 """
-import json
 import os
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
 EXE = os.path.join(ARGS[0] if ARGS else "build", "nemamorph")
@@ -24,8 +25,7 @@ N = 200
 
 def lowest_shape(args):
     core = ["-core_model", "intrinsic" if "--intrinsic" in sys.argv else "projected"]
-    out = subprocess.run([EXE, "stability", "-n", str(N), "-summary_format", "json", "-stability_modes", "0:%d" % M] + core + args, check=True, capture_output=True, text=True).stdout
-    js = json.loads(out)
+    js = nemamorph.run("stability", exe=EXE, args=["-n", str(N), "-stability_modes", "0:%d" % M] + core + args)
     # None: the eigen-solve of that block did not converge (printed n/c)
     return {b["m"]: (b["eigenvalues"][0] if b["converged"] and b["eigenvalues"] else None) for b in js["modes"] if b["block"] == "shape"}
 
@@ -56,8 +56,8 @@ def convergence():
         print("|---:|---|" + "---:|" * len(ns) + "---|")
         vals = {}
         for n in ns:
-            out = subprocess.run([EXE, "stability", "-n", str(n), "-phase", psi, "-summary_format", "json", "-stability_modes", "1,2,4", "-stability_nev", "1"] + fig2c, check=True, capture_output=True, text=True).stdout
-            for b in json.loads(out)["modes"]:
+            js = nemamorph.run("stability", exe=EXE, args=["-n", str(n), "-phase", psi, "-stability_modes", "1,2,4", "-stability_nev", "1"] + fig2c)
+            for b in js["modes"]:
                 vals.setdefault((b["m"], b["block"]), []).append(b["eigenvalues"][0])
         for (m, block), v in sorted(vals.items()):
             orders = [math.log2(abs(v[i] - v[i + 1]) / abs(v[i + 1] - v[i + 2])) for i in range(len(v) - 2)]

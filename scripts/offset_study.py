@@ -33,7 +33,6 @@ triangle is a one-parameter family):
            (thresholds at two k2) and solves the sweep at k2 = 0.6 - (b), fixed.
 """
 import argparse
-import json
 import math
 import os
 import subprocess
@@ -59,10 +58,10 @@ LINES = {
 
 
 def run_json(exe, *args):
-    p = subprocess.run([exe, *args, "-summary_format", "json"], capture_output=True, text=True)
-    if p.returncode:
-        sys.exit("offset_study: %s failed:\n%s" % (" ".join([exe, *args]), p.stderr))
-    return json.loads(p.stdout)
+    try:
+        return nemamorph.run(args[0], exe=exe, args=args[1:])
+    except nemamorph.NemamorphError as e:
+        sys.exit("offset_study: %s failed:\n%s" % (" ".join([exe, *args]), e.stderr))
 
 
 def eq5_crossing(exe, line, delta):

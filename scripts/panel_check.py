@@ -24,10 +24,8 @@ The closed forms come from `nemamorph analytic` (docs/analytic.md), never re-cod
 Flat means the answer's label is flat (max |phi| < 1e-3 rad, docs/model.md).
 """
 import argparse
-import json
 import math
 import os
-import subprocess
 import sys
 
 import numpy as np
@@ -52,10 +50,10 @@ class Analytic:
         self.exe = exe
 
     def __call__(self, *args):
-        p = subprocess.run([self.exe, "analytic", *args, "-summary_format", "json"], capture_output=True, text=True)
-        if p.returncode:
-            sys.exit("panel_check: nemamorph analytic %s failed: %s" % (" ".join(args), p.stderr))
-        return json.loads(p.stdout)
+        try:
+            return nemamorph.run("analytic", exe=self.exe, args=args)
+        except nemamorph.NemamorphError as e:
+            sys.exit("panel_check: nemamorph analytic %s failed: %s" % (" ".join(args), e.stderr))
 
 
 def sign_change(x, y):

@@ -6,18 +6,19 @@ Usage: scripts/stability_study.py [--exe build/nemamorph] [--png docs/figures/th
 Prints markdown tables on stdout.
 """
 import argparse
-import json
 import math
 import os
-import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def run(exe, *args):
-    out = subprocess.run([exe, *args, "-summary_format", "json"], check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    return nemamorph.run(args[0], exe=exe, args=args[1:])
 
 
 def convergence_in_n(exe):
