@@ -241,7 +241,7 @@ class Journal:
                 self.writers.append(obj["writer"])
             elif obj.get("complete"):
                 self.complete = True
-            else:
+            elif "index" in obj:
                 self.records.append(obj)
         if self.header is None:
             raise FormatError("%s: an empty journal" % path)
