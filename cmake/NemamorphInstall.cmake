@@ -27,8 +27,14 @@ list(JOIN MPI_C_LIBRARIES " " NM_PC_MPI_LIBS)
 configure_file(cmake/nemamorph.pc.in ${CMAKE_CURRENT_BINARY_DIR}/nemamorph.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nemamorph.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-# The Python module python/nemamorph (docs/python.md). PREFIX/lib/python3/dist-packages is
-# on the path of Debian's python3 for the prefixes /usr/local and /usr; for another
-# prefix set PYTHONPATH to it.
-set(NM_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the Python module nemamorph, relative to the prefix")
+# The Python module python/nemamorph (docs/python.md), into PREFIX/lib/pythonX.Y/dist-packages
+# of /usr/bin/python3 (X.Y its version): on Debian that directory is on python3's path for
+# the prefix /usr/local (and /usr); for another prefix set PYTHONPATH to it.
+find_program(NM_INSTALL_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(_nm_python_version python3)
+if(NM_INSTALL_PYTHON)
+  execute_process(COMMAND ${NM_INSTALL_PYTHON} -c "import sys; print('python%d.%d' % sys.version_info[:2])"
+    OUTPUT_VARIABLE _nm_python_version OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(NM_INSTALL_PYTHONDIR lib/${_nm_python_version}/dist-packages CACHE STRING "Where cmake --install puts the Python module nemamorph, relative to the prefix")
 install(DIRECTORY python/nemamorph DESTINATION ${NM_INSTALL_PYTHONDIR} FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

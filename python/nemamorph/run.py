@@ -26,7 +26,7 @@ def find_exe(exe=None):
         return os.environ["NEMAMORPH"]
     candidates = [os.path.join("build", "nemamorph"),
                   os.path.join(HERE, "..", "..", "build", "nemamorph"),  # <repo>/python/nemamorph
-                  os.path.join(HERE, "..", "..", "..", "..", "bin", "nemamorph")]  # <prefix>/lib/python3/dist-packages/nemamorph
+                  os.path.join(HERE, "..", "..", "..", "..", "bin", "nemamorph")]  # <prefix>/lib/python3.X/dist-packages/nemamorph
     for c in candidates:
         if os.access(c, os.X_OK) and os.path.isfile(c):
             return os.path.abspath(c)

@@ -15,9 +15,11 @@ Usage: test_install.py BUILD_DIR SOURCE_DIR NM_EXE
    reference (docs/model.md) within that test's relative tolerance 1e-5; ex2's lowest
    eigenvalue of the flat state is `nemamorph stability`'s; ex3's HDF5 file reads back with
    the scanned values and, at k1 = 0.4, `nemamorph solve`'s energy;
-5. the Python module is installed under lib/python3/dist-packages: imported from there
-   (PYTHONPATH, in a directory without build/), its run() finds the installed program and
-   read_solve() reads the file it wrote, with the JSON summary's energy.
+5. the Python module is installed under lib/pythonX.Y/dist-packages, X.Y the version of
+   the python3 running this test, a directory on that python's path for the prefix
+   /usr/local; imported from there (PYTHONPATH, in a directory without build/), its run()
+   finds the installed program and read_solve() reads the file it wrote, with the JSON
+   summary's energy.
 """
 import json
 import os
@@ -150,8 +152,10 @@ print("energy", js["energy"], f.answer.energy, f.answer.r.size)
 
 
 def check_python(prefix, tmp):
-    site = os.path.join(prefix, "lib", "python3", "dist-packages")
+    rel = os.path.join("lib", "python%d.%d" % sys.version_info[:2], "dist-packages")
+    site = os.path.join(prefix, rel)
     c.check(os.path.isfile(os.path.join(site, "nemamorph", "__init__.py")), "the Python module is installed in %s" % site)
+    c.check(os.path.join("/usr/local", rel) in sys.path, "/usr/local/%s is on python3's path: %s" % (rel, sys.path))
     work = os.path.join(tmp, "python")
     os.makedirs(work)
     env = {"PYTHONPATH": site, "NEMAMORPH": "", "PATH": "/usr/bin:/bin", "PYTHONDONTWRITEBYTECODE": "1"}
