@@ -9,7 +9,7 @@ Usage: test_module.py NM_EXE SOURCE_DIR
 - the same file rewritten with variable-length UTF-8 strings and /state a soft link to
   /minima/0 reads the same;
 - read_stability(): eigenvalues, lambda_min, verdict and blocks equal to the JSON's;
-- read_sweep() and read_journal() on one sweep: every point's energy, label and minima
+- read_sweep() and read_journal() on one sweep (and a copy with vlen string datasets): every point's energy, label and minima
   count in the HDF5 file equal to the journal's record (two writers again), the rows
   cover the points once, minima_of(p) has nminima[p] entries; a byte changed in the
   journal fails its checksum;
@@ -131,6 +131,18 @@ def sweep_checks(tmp):
         ok = same(float(sw["energy"][p]), r.get("energy")) and sw["state"][p] == r.get("state") and int(sw["nminima"][p]) == len(r.get("minima", [])) == len(sw.minima_of(p)["energy"])
         c.check(ok, "point %d: energy %r, state %r, nminima %r in HDF5 = journal %r %r %r" % (p, sw["energy"][p], sw["state"][p], sw["nminima"][p], r.get("energy"), r.get("state"), len(r.get("minima", []))))
         c.check(all(sw.points[k][p] == r["values"][k] for k in r.get("values", {})), "point %d: scene values equal the journal's" % p)
+    # the string datasets as variable-length UTF-8 read the same
+    vlen = os.path.join(tmp, "sw_vlen.h5")
+    shutil.copy(h5, vlen)
+    with h5py.File(vlen, "r+") as f:
+        for g in ("sweep", "minima"):
+            for k in ("state", "start"):
+                labels = [x.decode() for x in f[g][k][()]]
+                del f[g][k]
+                f[g].create_dataset(k, data=labels, dtype=h5py.string_dtype("utf-8"))
+    sv = nemamorph.read_sweep(vlen)
+    c.check(sv["state"].tolist() == sw["state"].tolist() and sv.minima["start"].tolist() == sw.minima["start"].tolist() and sw["state"][0] != "",
+            "sweep: vlen string datasets read as the fixed-length ones: %s" % sv["state"][:3])
     bad = os.path.join(tmp, "bad.journal")
     data = bytearray(open(h5 + ".journal", "rb").read())
     at = data.index(b'"energy":') + len(b'"energy":')
