@@ -24,24 +24,22 @@ The closed forms come from `nemamorph analytic` (docs/analytic.md), never re-cod
 Flat means the answer's label is flat (max |phi| < 1e-3 rad, docs/model.md).
 """
 import argparse
-import json
 import math
-import subprocess
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import nemamorph  # noqa: E402
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        s = f["sweep"]
-        d = {k: s[k][:] for k in s.keys() if k not in ("state", "start")}
-        d["state"] = np.array([x.decode() for x in s["state"][:]])
-        d["start"] = np.array([x.decode() for x in s["start"][:]])
-        d["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-        d["n"] = int(f["parameters"].attrs["n"])
-        d["core_radius"] = float(f["parameters"].attrs["core_radius"])
+    f = nemamorph.read_sweep(path)
+    d = dict(f.points)
+    d["attrs"] = f.attrs
+    d["n"] = int(f.parameters["n"])
+    d["core_radius"] = float(f.parameters["core_radius"])
     d["flat"] = np.array([x.startswith("flat") for x in d["state"]])
     d["ok"] = (d["converged"] == 1) & (d["stable"] == 1)
     return d
@@ -52,10 +50,10 @@ class Analytic:
         self.exe = exe
 
     def __call__(self, *args):
-        p = subprocess.run([self.exe, "analytic", *args, "-summary_format", "json"], capture_output=True, text=True)
-        if p.returncode:
-            sys.exit("panel_check: nemamorph analytic %s failed: %s" % (" ".join(args), p.stderr))
-        return json.loads(p.stdout)
+        try:
+            return nemamorph.run("analytic", exe=self.exe, args=args)
+        except nemamorph.NemamorphError as e:
+            sys.exit("panel_check: nemamorph analytic %s failed: %s" % (" ".join(args), e.stderr))
 
 
 def sign_change(x, y):
