@@ -54,7 +54,8 @@ PETSC_EXTERN PetscReal      NMThresholdAnalytic(const NMParams *, NMParamName, c
 typedef enum { NM_CORE_PROJECTED, NM_CORE_INTRINSIC } NMCoreModel;
 PETSC_EXTERN const char *const NMCoreModels[];
 
-/* One block (shape or director) of one angular mode m of the flat state (modes.c):
+/* One block (shape, director, or mixed when they couple on a solved state) of one
+   angular mode m of the flat or a solved axisymmetric state (modes.c):
    its lowest eigenvalues, ascending, with the zero modes (rigid motions the boundary
    conditions allow) removed and counted. For m >= 1 every eigenvalue has the cos and
    the sin copy: multiplicity 2 (1 when the pairs could not be matched). */
@@ -64,6 +65,7 @@ typedef struct {
   PetscInt   nconv, multiplicity, zero_modes, below_count;
   PetscReal *eigenvalues;
   PetscBool  cos_sin_coupled; /* a spiral: the cos and sin parts were solved together */
+  PetscReal  coupling;        /* Frobenius norm of the mode's shape-director block over that of its Hessian (0 on the flat state) */
   PetscBool  converged;
   NMVerdict  verdict;
 } NMModeBlock;
@@ -72,13 +74,14 @@ typedef struct {
   PetscInt     nblocks;
   NMModeBlock *blocks;
   NMCoreModel  core;
+  PetscBool    solved;    /* the modes of a solved axisymmetric state (else of the flat state) */
   PetscBool    converged; /* every block converged */
   NMVerdict    verdict;   /* stable only if every block of every requested m is */
   PetscReal    time;      /* seconds: assembly and solves of every mode */
 } NMModeSpectrum;
 
 PETSC_EXTERN PetscErrorCode NMModesFromOptions(MPI_Comm, PetscBool *, PetscInt *, PetscInt **, NMCoreModel *);
-PETSC_EXTERN PetscErrorCode NMModeSpectrumCompute(NMProblem, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMModeSpectrum *);
+PETSC_EXTERN PetscErrorCode NMModeSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMModeSpectrum *);
 PETSC_EXTERN PetscErrorCode NMModeSpectrumDestroy(NMModeSpectrum *);
 
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);

@@ -10,6 +10,7 @@ static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilitySt
 static void modes_json(const NMModeSpectrum *ms, NMJson *js)
 {
   nm_json_string(js, "core_model", NMCoreModels[ms->core]);
+  nm_json_string(js, "modes_state", ms->solved ? "solved" : "flat");
   nm_json_string(js, "modes_verdict", NMVerdicts[ms->verdict]);
   nm_json_bool(js, "modes_converged", ms->converged);
   nm_json_real(js, "modes_time", ms->time);
@@ -24,6 +25,7 @@ static void modes_json(const NMModeSpectrum *ms, NMJson *js)
     nm_json_close(js, ']');
     nm_json_int(js, "multiplicity", (long)blk->multiplicity);
     nm_json_bool(js, "cos_sin_coupled", blk->cos_sin_coupled);
+    nm_json_real(js, "shape_director_coupling", blk->coupling);
     nm_json_int(js, "zero_modes", (long)blk->zero_modes);
     nm_json_int(js, "missed_below", (long)blk->below_count);
     nm_json_bool(js, "converged", blk->converged);
@@ -36,12 +38,13 @@ static void modes_json(const NMModeSpectrum *ms, NMJson *js)
 static PetscErrorCode modes_view(MPI_Comm comm, const NMModeSpectrum *ms)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(comm, "  angular modes (core model %s): verdict %s over every requested m%s\n", NMCoreModels[ms->core], NMVerdicts[ms->verdict], ms->converged ? "" : " (NOT CONVERGED)"));
+  PetscCall(PetscPrintf(comm, "  angular modes of the %s state (core model %s): verdict %s over every requested m%s\n", ms->solved ? "solved" : "flat", NMCoreModels[ms->core], NMVerdicts[ms->verdict], ms->converged ? "" : " (NOT CONVERGED)"));
   PetscCall(PetscPrintf(comm, "    %4s  %-8s  %-8s  %4s  %4s  %s\n", "m", "block", "verdict", "mult", "zero", "lowest eigenvalues"));
   for (PetscInt b = 0; b < ms->nblocks; b++) {
     const NMModeBlock *blk = &ms->blocks[b];
     PetscCall(PetscPrintf(comm, "    %4" PetscInt_FMT "  %-8s  %-8s  %4" PetscInt_FMT "  %4" PetscInt_FMT " ", blk->m, NMBlocks[blk->block], NMVerdicts[blk->verdict], blk->multiplicity, blk->zero_modes));
     for (PetscInt k = 0; k < blk->nconv; k++) PetscCall(PetscPrintf(comm, " %.9g", (double)blk->eigenvalues[k]));
+    if (ms->solved) PetscCall(PetscPrintf(comm, "  (shape-director coupling %.2e)", (double)blk->coupling));
     PetscCall(PetscPrintf(comm, "%s\n", blk->converged ? "" : "  NOT CONVERGED"));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -115,7 +118,6 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscOptionsEnd();
   PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
-  PetscCheck(!modes_set || which == NM_STABILITY_FLAT, comm, PETSC_ERR_SUP, "Option -stability_modes needs -stability_state flat (the modes of solved states are not implemented yet, issue 13)");
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help || which == NM_STABILITY_SOLVED) { /* every solver option read before any work */
@@ -142,9 +144,12 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCall(PetscStrncpy(state, m->state, sizeof(state)));
     state_converged = m->converged;
     solved          = PETSC_TRUE;
+    /* the second variation is the stability of a stationary point only */
+    PetscCheck(!modes_set || (m->converged && !m->gauge_limited), comm, PETSC_ERR_USER_INPUT, "Option -stability_modes with -stability_state solved needs a converged state inside the Monge gauge (the solve's answer '%s' is %s)", m->state,
+               m->converged ? "gauge-limited" : "not converged");
   }
   PetscCall(NMSpectrumCompute(prob, X, &sopt, &spec));
-  if (modes_set) PetscCall(NMModeSpectrumCompute(prob, &sopt, nmodes, modes, core, &ms));
+  if (modes_set) PetscCall(NMModeSpectrumCompute(prob, solved ? X : NULL, &sopt, nmodes, modes, core, &ms));
   if (format == NM_SUMMARY_JSON) PetscCall(stability_json(prob, &spec, which, state, state_converged, modes_set ? &ms : NULL));
   else {
     PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma,

@@ -1,4 +1,6 @@
-/* The spectrum of every angular mode m of a flat state (issue 13, phase 1): per m the
+/* The spectrum of every angular mode m of the flat state (issue 13, phase 1) or of a
+   solved axisymmetric state (phase 2: the state's fields at each Gauss point, shape and
+   director in one mixed block where they couple): per m the
    Hessian of the energy in the amplitudes of a perturbation cos(m theta), sin(m theta)
    of the height and of the director angle, from the two-dimensional density
    (nm_mode_hessian, src/model/density2d.c), on the radial grid; solved with the pencil
@@ -9,7 +11,9 @@
    spectrum, computed from the 2-D density.
    m >= 1: h = r U(t) cos(m theta) (+ sin), Hermite cubic U on the log grid with nodal
    unknowns (U, S = U + U_t = h_r), P1 director angle B; lumped mass of
-   int int |grad h|^2 dt dtheta = pi int (S^2 + m^2 U^2) dt and pi int B^2 dt. */
+   int int |grad h|^2 dt dtheta = pi int (S^2 + m^2 U^2) dt and pi int B^2 dt (on a
+   solved state too: the flat metric's mass, so the inertia is the state's and the
+   eigenvalues are those of this mass). */
 #include <errno.h>
 #include <slepceps.h>
 
@@ -158,7 +162,8 @@ static PetscErrorCode is_zero_mode(Mat H, Vec mass, Vec v, PetscBool *zero)
 /* Solve the pencil (H, diag(mass)) on `is` for one block and fill it. `rigid` (may be
    NULL): a rigid motion allowed by the boundary conditions, full layout; when it is a
    zero mode, one more pair is computed and the pair along it removed. With `paired`
-   (the cos and sin parts solved together) 2 nev pairs are computed and matched. */
+   (the cos and sin parts solved together) 2 nev pairs are computed and each double
+   eigenvalue kept once. */
 static PetscErrorCode solve_mode_block(Mat H, Vec mass, IS is, Vec rigid, PetscInt nev, PetscBool paired, PetscReal tol, NMModeBlock *blk)
 {
   PetscInt   nconv, below, nzero = 0, want, count = 0;
@@ -189,13 +194,14 @@ static PetscErrorCode solve_mode_block(Mat H, Vec mass, IS is, Vec rigid, PetscI
   }
   qsort(blk->eigenvalues, (size_t)count, sizeof(PetscReal), cmp_real);
   blk->multiplicity = paired ? 2 : 1;
-  if (paired) { /* the cos and sin copies: match them in pairs */
-    PetscBool ok = (PetscBool)(count % 2 == 0);
-    for (PetscInt k = 0; ok && k + 1 < count; k += 2) ok = (PetscBool)(PetscAbsReal(blk->eigenvalues[k + 1] - blk->eigenvalues[k]) <= 1e-7 * PetscMax(1.0, PetscAbsReal(blk->eigenvalues[k])));
-    if (ok) {
-      for (PetscInt k = 0; 2 * k < count; k++) blk->eigenvalues[k] = blk->eigenvalues[2 * k];
-      count /= 2;
-    } else blk->multiplicity = 1;
+  if (paired) {
+    /* the cos and sin copies: every eigenvalue is double (the rotation by pi/(2m) maps
+       one copy to the other), but the Krylov solve may return one copy of a pair or both:
+       keep each value once */
+    PetscInt unique = 0;
+    for (PetscInt k = 0; k < count; k++)
+      if (unique == 0 || PetscAbsReal(blk->eigenvalues[k] - blk->eigenvalues[unique - 1]) > 1e-7 * PetscMax(1.0, PetscAbsReal(blk->eigenvalues[k]))) blk->eigenvalues[unique++] = blk->eigenvalues[k];
+    count = unique;
   }
   blk->nconv       = PetscMin(count, nev);
   blk->below_count = below;
@@ -223,41 +229,60 @@ static PetscErrorCode block_norm(Mat H, IS a, IS b, PetscReal *norm)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* ---------------------------------------------------------------- m = 0 */
+/* ---------------------------------------------------------------- the core */
 
-/* The Hessian at the axisymmetric state X from the 2-D density, in the problem's layout
-   and quadrature, with the projected cap at m = 0 (today's cap) at node 0. */
-/* The flat state's nematic energy per unit t and theta at the core, for the intrinsic core. */
-static PetscReal core_nematic(const NMParams *params)
+/* The state's nematic energy per unit t and theta at the core, r^2 f sqrt(g) at
+   r = Delta without the tension, for the intrinsic core: on the flat state
+   k1 cos^2 psi + k3 sin^2 psi. x: the state's nodes (local array). */
+static PetscReal core_nematic(NMProblem prob, const NMNode *x)
 {
-  const PetscReal c = PetscCosReal(params->phase), s = PetscSinReal(params->phase);
-  return params->moduli.k1 * c * c + params->moduli.k3 * s * s;
+  const PetscReal width      = prob->x[1] - prob->x[0];
+  const NMMetric  met        = NMProblemElementMetric_Monge(prob, 0, 0.0);
+  const PetscReal u[NM_NARG] = {PetscRealPart(x[0].phi), PetscRealPart(x[1].phi - x[0].phi) / width, PetscRealPart(x[0].psi), PetscRealPart(x[1].psi - x[0].psi) / width};
+  NMModuli        no_tension = prob->params.moduli;
+
+  no_tension.sigma = 0.0;
+  return nm_density2d_axisymmetric(&no_tension, met, u, NULL, NULL) * met.r / met.drdx;
 }
 
-/* The core's Hessian of mode m in (U, U_t): the projected cap, and with the intrinsic
-   core the ring the annulus gains. */
-static void core_hessian(const NMParams *params, NMCoreModel core, PetscInt m, PetscReal C[4])
+/* The core's Hessian of mode m >= 1 in (U, U_t): the projected cap (linearized about the
+   disc r < Delta), and with the intrinsic core the ring the annulus gains. */
+static void core_hessian(NMProblem prob, const NMNode *x, NMCoreModel core, PetscInt m, PetscReal C[4])
 {
-  nm_mode_core_hessian(&params->moduli, params->core_radius, (int)m, C);
+  nm_mode_core_hessian(&prob->params.moduli, prob->params.core_radius, (int)m, C);
   if (core == NM_CORE_INTRINSIC) {
     PetscReal Ci[4];
-    nm_mode_core_intrinsic_hessian(params->core_radius, (int)m, core_nematic(params), Ci);
+    nm_mode_core_intrinsic_hessian(prob->params.core_radius, (int)m, core_nematic(prob, x), Ci);
     for (int k = 0; k < 4; k++) C[k] += Ci[k];
   }
 }
 
-static PetscErrorCode assemble_m0(NMProblem prob, Vec X, NMCoreModel core_model, Mat H)
+/* The core's second derivative at m = 0 in phi0 = phi(Delta): model.md's cap at the
+   state's phi0 (today's), with the intrinsic core the ring along phi0 = U + U_t. On the
+   flat state the cap's is nm_mode_core_hessian()'s at m = 0. */
+static PetscReal core_hessian_m0(NMProblem prob, const NMNode *x, NMCoreModel core)
+{
+  PetscReal d2, Ci[4];
+
+  (void)nm_core_energy(&prob->params.moduli, prob->params.core_radius, PetscRealPart(x[0].phi), NULL, &d2);
+  if (core != NM_CORE_INTRINSIC) return d2;
+  nm_mode_core_intrinsic_hessian(prob->params.core_radius, 0, core_nematic(prob, x), Ci);
+  return d2 + Ci[3];
+}
+
+/* ---------------------------------------------------------------- m = 0 */
+
+/* The Hessian at the axisymmetric state x (local array) from the 2-D density, in the
+   problem's layout and quadrature, with the core at node 0. */
+static PetscErrorCode assemble_m0(NMProblem prob, const NMNode *x, NMCoreModel core_model, Mat H)
 {
   const NMElement  *elem = &((NMProblem_Monge *)prob->data)->elem; /* P1 (NMModeSpectrumCompute checks) */
   const NMQuadRule *rule = &elem->rule;
   const NMModuli   *mod  = &prob->params.moduli;
-  const NMNode     *x;
   PetscInt          xs, xm;
 
   PetscFunctionBeginUser;
   PetscCall(MatZeroEntries(H));
-  PetscCall(DMGlobalToLocal(prob->da, X, INSERT_VALUES, prob->local_x));
-  PetscCall(DMDAVecGetArrayRead(prob->da, prob->local_x, &x));
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
   for (PetscInt i = xs; i < PetscMin(xs + xm, prob->params.n); i++) {
     const PetscReal width = prob->x[i + 1] - prob->x[i];
@@ -284,54 +309,67 @@ static PetscErrorCode assemble_m0(NMProblem prob, Vec X, NMCoreModel core_model,
     PetscCall(MatSetValuesBlockedStencil(H, 2, nodes, 2, nodes, E, ADD_VALUES));
   }
   if (xs == 0) {
-    PetscReal  C[4];
-    MatStencil core = {0};
-    /* phi0 = U + U_t: the cap's Hessian along (U, U_t) = (0, 1) */
-    core_hessian(&prob->params, core_model, 0, C);
-    PetscCall(MatSetValuesStencil(H, 1, &core, 1, &core, &C[3], ADD_VALUES));
+    const PetscReal C0   = core_hessian_m0(prob, x, core_model);
+    MatStencil      core = {0};
+    PetscCall(MatSetValuesStencil(H, 1, &core, 1, &core, &C0, ADD_VALUES));
   }
-  PetscCall(DMDAVecRestoreArrayRead(prob->da, prob->local_x, &x));
   PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
+/* m = 0: today's unknowns, mass and blocks. On a solved state shape and director couple:
+   when their block does not vanish, one mixed block of both. */
+static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMNode *x, PetscBool solved, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
 {
   const NMParams *params = &prob->params;
   Mat             H;
   Vec             mass, rigid = NULL;
-  IS              isphi, ispsi;
+  IS              isphi, ispsi, isall;
   PetscInt        nphi, npsi, npsi_all;
+  PetscReal       total, sd;
 
   PetscFunctionBeginUser;
   PetscCall(MatDuplicate(prob->hessian, MAT_DO_NOT_COPY_VALUES, &H));
-  PetscCall(assemble_m0(prob, X, core, H));
+  PetscCall(assemble_m0(prob, x, core, H));
   PetscCall(DMCreateGlobalVector(prob->da, &mass));
   PetscCall(NMProblemLumpedMass(prob, mass));
   PetscCall(NMSpectrumFreeUnknowns(prob, X, 0, &isphi));
   PetscCall(NMSpectrumFreeUnknowns(prob, X, 1, &ispsi));
   PetscCall(ISGetSize(isphi, &nphi));
   PetscCall(ISGetSize(ispsi, &npsi));
+  PetscCall(MatNorm(H, NORM_FROBENIUS, &total));
+  PetscCall(block_norm(H, isphi, ispsi, &sd));
   npsi_all = params->n + 1;
   *nblk    = 0;
-  if (nphi > 0) {
-    blk[*nblk].m     = 0;
-    blk[*nblk].block = NM_BLOCK_SHAPE;
-    PetscCall(solve_mode_block(H, mass, isphi, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
+  /* the uniform rotation of the director: a rigid motion when every phase is free */
+  if (npsi > 0 && npsi == npsi_all) {
+    PetscCall(VecDuplicate(X, &rigid));
+    PetscCall(VecSet(rigid, 0.0));
+    PetscCall(VecStrideSet(rigid, 1, 1.0));
   }
-  if (npsi > 0) {
-    /* the uniform rotation of the director: a rigid motion when every phase is free */
-    if (npsi == npsi_all) {
-      PetscCall(VecDuplicate(X, &rigid));
-      PetscCall(VecSet(rigid, 0.0));
-      PetscCall(VecStrideSet(rigid, 1, 1.0));
+  if (solved && sd > opt->decouple_tol * total) {
+    PetscCall(ISSum(isphi, ispsi, &isall));
+    blk[*nblk].m        = 0;
+    blk[*nblk].block    = NM_BLOCK_MIXED;
+    blk[*nblk].coupling = sd / total;
+    PetscCall(solve_mode_block(H, mass, isall, rigid, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
+    PetscCall(ISDestroy(&isall));
+  } else {
+    if (nphi > 0) {
+      blk[*nblk].m        = 0;
+      blk[*nblk].block    = NM_BLOCK_SHAPE;
+      blk[*nblk].coupling = sd / total;
+      PetscCall(solve_mode_block(H, mass, isphi, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
     }
-    blk[*nblk].m     = 0;
-    blk[*nblk].block = NM_BLOCK_DIRECTOR;
-    PetscCall(solve_mode_block(H, mass, ispsi, rigid, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
-    PetscCall(VecDestroy(&rigid));
+    if (npsi > 0) {
+      blk[*nblk].m        = 0;
+      blk[*nblk].block    = NM_BLOCK_DIRECTOR;
+      blk[*nblk].coupling = sd / total;
+      PetscCall(solve_mode_block(H, mass, ispsi, rigid, opt->nev, PETSC_FALSE, opt->marginal_tol, &blk[(*nblk)++]));
+    }
   }
+  PetscCall(VecDestroy(&rigid));
   PetscCall(ISDestroy(&isphi));
   PetscCall(ISDestroy(&ispsi));
   PetscCall(VecDestroy(&mass));
@@ -375,7 +413,22 @@ static void cell_map_m(PetscReal xi, PetscReal h, PetscReal Bm[NM_MODE_NZ][NCELL
   }
 }
 
-static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, NMCoreModel core, DM dm, Mat H, Vec mass)
+/* The state's (phi, phi_t, psi, psi_t) at xi of cell i of the log grid (x = t): P1 nodes. */
+static void state_at(NMProblem prob, const NMNode *x, PetscInt i, PetscReal xi, PetscReal base[NM_NARG])
+{
+  const PetscReal h = prob->x[i + 1] - prob->x[i];
+  base[NM_ARG_PHI]  = PetscRealPart((1.0 - xi) * x[i].phi + xi * x[i + 1].phi);
+  base[NM_ARG_DPHI] = PetscRealPart(x[i + 1].phi - x[i].phi) / h;
+  base[NM_ARG_PSI]  = PetscRealPart((1.0 - xi) * x[i].psi + xi * x[i + 1].psi);
+  base[NM_ARG_DPSI] = PetscRealPart(x[i + 1].psi - x[i].psi) / h;
+}
+
+/* The Hessian and the lumped mass of mode m >= 1 about the state x (local array). On the
+   flat state (solved false) the local fields do not depend on r (h_r, h_theta/r and their
+   r d/dr, d/dtheta; chi and its) and the density's only r is the tension's sigma r^2: the
+   mode Hessian at r is K0 + sigma r^2 Ks, two evaluations per m. On a solved state the
+   fields are the state's at each Gauss point (state_at), one evaluation per point. */
+static PetscErrorCode assemble_m(NMProblem prob, const NMNode *x, PetscBool solved, PetscInt m, NMCoreModel core, DM dm, Mat H, Vec mass)
 {
   const NMParams *params        = &prob->params;
   const PetscReal base[NM_NARG] = {0.0, 0.0, params->phase, 0.0};
@@ -385,12 +438,11 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, NMCoreModel core, D
   PetscReal       K0[NM_MODE_NZ * NM_MODE_NZ], Ks[NM_MODE_NZ * NM_MODE_NZ];
 
   PetscFunctionBeginUser;
-  /* On the flat state the local fields (h_r, h_theta/r and their r d/dr, d/dtheta; chi
-     and its) do not depend on r, and the density's only r is the tension's sigma r^2:
-     the mode Hessian at r is K0 + sigma r^2 Ks, two evaluations per m. */
   bare.sigma = 0.0;
-  nm_mode_hessian(&bare, 1.0, base, (int)m, K0);
-  nm_mode_hessian(&tension, 1.0, base, (int)m, Ks);
+  if (!solved) {
+    nm_mode_hessian(&bare, 1.0, base, (int)m, K0);
+    nm_mode_hessian(&tension, 1.0, base, (int)m, Ks);
+  }
   PetscCall(MatZeroEntries(H));
   PetscCall(DMDAGetCorners(dm, &xs, NULL, NULL, &xm, NULL, NULL));
   for (PetscInt i = xs; i < PetscMin(xs + xm, params->n); i++) {
@@ -400,7 +452,12 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, NMCoreModel core, D
     for (int q = 0; q < 4; q++) {
       const PetscReal r = PetscExpReal(prob->x[i] + gauss4_xi[q] * h);
       PetscReal       K[NM_MODE_NZ * NM_MODE_NZ], Bm[NM_MODE_NZ][NCELL], KB[NM_MODE_NZ][NCELL];
-      for (int k = 0; k < NM_MODE_NZ * NM_MODE_NZ; k++) K[k] = K0[k] + params->moduli.sigma * r * r * Ks[k];
+      if (solved) {
+        PetscReal local[NM_NARG];
+        state_at(prob, x, i, gauss4_xi[q], local);
+        nm_mode_hessian(&params->moduli, r, local, (int)m, K);
+      } else
+        for (int k = 0; k < NM_MODE_NZ * NM_MODE_NZ; k++) K[k] = K0[k] + params->moduli.sigma * r * r * Ks[k];
       cell_map_m(gauss4_xi[q], h, Bm);
       for (int k = 0; k < NM_MODE_NZ; k++)
         for (int b = 0; b < NCELL; b++) {
@@ -417,7 +474,7 @@ static PetscErrorCode assemble_m(NMProblem prob, PetscInt m, NMCoreModel core, D
   }
   if (xs == 0) { /* the core cap, in (U, U_t) = (U, S - U) of each part */
     PetscReal C[4], Cs[4];
-    core_hessian(params, core, m, C);
+    core_hessian(prob, x, core, m, C);
     /* T = [[1, 0], [-1, 1]] maps (U, S) to (U, U_t); Cs = T^T C T */
     Cs[0] = C[0] - C[1] - C[2] + C[3];
     Cs[1] = C[1] - C[3];
@@ -475,15 +532,63 @@ static PetscErrorCode free_unknowns_m(NMProblem prob, DM dm, const int dofs[], i
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
+/* Solve the block on the unknowns `dofs` of mode m >= 1, with the cos and sin parts
+   `even` and `odd` (each ndofs/2 dofs, the same spectrum: the rotation by pi/(2m) maps
+   one to the other) apart when they decouple, else together (a spiral). */
+static PetscErrorCode solve_parts(NMProblem prob, DM dm, Mat H, Vec mass, PetscReal total, const int even[], const int odd[], const int dofs[], int ndofs, const NMStabilityOptions *opt, NMModeBlock *b)
+{
+  IS        is_e, is_o, is_all;
+  PetscReal cs;
+
+  PetscFunctionBeginUser;
+  PetscCall(free_unknowns_m(prob, dm, even, ndofs / 2, &is_e));
+  PetscCall(free_unknowns_m(prob, dm, odd, ndofs / 2, &is_o));
+  PetscCall(free_unknowns_m(prob, dm, dofs, ndofs, &is_all));
+  PetscCall(block_norm(H, is_e, is_o, &cs));
+  b->cos_sin_coupled = (PetscBool)(cs > opt->decouple_tol * total);
+  if (b->cos_sin_coupled) PetscCall(solve_mode_block(H, mass, is_all, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, b));
+  else {
+    PetscCall(solve_mode_block(H, mass, is_e, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, b));
+    b->multiplicity = 2;
+  }
+  PetscCall(ISDestroy(&is_e));
+  PetscCall(ISDestroy(&is_o));
+  PetscCall(ISDestroy(&is_all));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The mixed block of a solved state, where shape and director couple. Under theta ->
+   -theta (chi -> -chi) an aster's or a vortex's perturbation (U cos, B sin) is even and
+   (U sin, B cos) odd: those parts decouple; otherwise try (U cos, B cos) against
+   (U sin, B sin); a spiral couples both (solve_parts then solves all six together). */
+static PetscErrorCode solve_mixed(NMProblem prob, DM dm, Mat H, Vec mass, PetscReal total, const NMStabilityOptions *opt, NMModeBlock *b)
+{
+  const int all[] = {DOF_UC, DOF_SC, DOF_US, DOF_SS, DOF_BC, DOF_BS};
+  const int ev[] = {DOF_UC, DOF_SC, DOF_BS}, od[] = {DOF_US, DOF_SS, DOF_BC};
+  const int cc[] = {DOF_UC, DOF_SC, DOF_BC}, ss[] = {DOF_US, DOF_SS, DOF_BS};
+  IS        is_e, is_o;
+  PetscReal reflect;
+
+  PetscFunctionBeginUser;
+  PetscCall(free_unknowns_m(prob, dm, ev, 3, &is_e));
+  PetscCall(free_unknowns_m(prob, dm, od, 3, &is_o));
+  PetscCall(block_norm(H, is_e, is_o, &reflect));
+  PetscCall(ISDestroy(&is_e));
+  PetscCall(ISDestroy(&is_o));
+  if (reflect <= opt->decouple_tol * total) PetscCall(solve_parts(prob, dm, H, mass, total, ev, od, all, 6, opt, b));
+  else PetscCall(solve_parts(prob, dm, H, mass, total, cc, ss, all, 6, opt, b));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode mode_m(NMProblem prob, const NMNode *x, PetscBool solved, PetscInt m, const NMStabilityOptions *opt, NMCoreModel core, NMModeBlock blk[2], PetscInt *nblk)
 {
   const int shape_c[] = {DOF_UC, DOF_SC}, shape_s[] = {DOF_US, DOF_SS}, shape[] = {DOF_UC, DOF_SC, DOF_US, DOF_SS};
   const int dir_c[] = {DOF_BC}, dir_s[] = {DOF_BS}, dir[] = {DOF_BC, DOF_BS};
   DM        dm;
   Mat       H;
   Vec       mass;
-  IS        is_sc, is_ss, is_s, is_dc, is_ds, is_d;
-  PetscReal total, sd, cs_shape, cs_dir;
+  IS        is_s, is_d;
+  PetscReal total, sd;
   PetscInt  nshape, ndir;
 
   PetscFunctionBeginUser;
@@ -491,51 +596,39 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
   PetscCall(DMSetUp(dm));
   PetscCall(DMCreateMatrix(dm, &H));
   PetscCall(DMCreateGlobalVector(dm, &mass));
-  PetscCall(assemble_m(prob, m, core, dm, H, mass));
-  PetscCall(free_unknowns_m(prob, dm, shape_c, 2, &is_sc));
-  PetscCall(free_unknowns_m(prob, dm, shape_s, 2, &is_ss));
+  PetscCall(assemble_m(prob, x, solved, m, core, dm, H, mass));
   PetscCall(free_unknowns_m(prob, dm, shape, 4, &is_s));
-  PetscCall(free_unknowns_m(prob, dm, dir_c, 1, &is_dc));
-  PetscCall(free_unknowns_m(prob, dm, dir_s, 1, &is_ds));
   PetscCall(free_unknowns_m(prob, dm, dir, 2, &is_d));
   PetscCall(MatNorm(H, NORM_FROBENIUS, &total));
   PetscCall(block_norm(H, is_s, is_d, &sd));
-  PetscCall(block_norm(H, is_sc, is_ss, &cs_shape));
-  PetscCall(block_norm(H, is_dc, is_ds, &cs_dir));
-  /* the flat state is even under h -> -h: docs/stability.md */
-  PetscCheck(sd <= opt->decouple_tol * total, prob->comm, PETSC_ERR_PLIB, "Mode %" PetscInt_FMT ": the shape-director block of a flat state is not zero (%g of %g)", m, (double)sd, (double)total);
+  /* the flat state is even under h -> -h: docs/stability.md; a solved one need not be */
+  PetscCheck(solved || sd <= opt->decouple_tol * total, prob->comm, PETSC_ERR_PLIB, "Mode %" PetscInt_FMT ": the shape-director block of a flat state is not zero (%g of %g)", m, (double)sd, (double)total);
   PetscCall(ISGetSize(is_s, &nshape));
   PetscCall(ISGetSize(is_d, &ndir));
   *nblk = 0;
-  if (nshape > 0) {
-    NMModeBlock    *b       = &blk[(*nblk)++];
-    const PetscBool coupled = (PetscBool)(cs_shape > opt->decouple_tol * total);
-    b->m                    = m;
-    b->block                = NM_BLOCK_SHAPE;
-    b->cos_sin_coupled      = coupled;
-    if (coupled) PetscCall(solve_mode_block(H, mass, is_s, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, b));
-    else {
-      PetscCall(solve_mode_block(H, mass, is_sc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, b));
-      b->multiplicity = 2;
+  if (sd > opt->decouple_tol * total) {
+    NMModeBlock *b = &blk[(*nblk)++];
+    b->m           = m;
+    b->block       = NM_BLOCK_MIXED;
+    b->coupling    = sd / total;
+    PetscCall(solve_mixed(prob, dm, H, mass, total, opt, b));
+  } else {
+    if (nshape > 0) {
+      NMModeBlock *b = &blk[(*nblk)++];
+      b->m           = m;
+      b->block       = NM_BLOCK_SHAPE;
+      b->coupling    = sd / total;
+      PetscCall(solve_parts(prob, dm, H, mass, total, shape_c, shape_s, shape, 4, opt, b));
+    }
+    if (ndir > 0) {
+      NMModeBlock *b = &blk[(*nblk)++];
+      b->m           = m;
+      b->block       = NM_BLOCK_DIRECTOR;
+      b->coupling    = sd / total;
+      PetscCall(solve_parts(prob, dm, H, mass, total, dir_c, dir_s, dir, 2, opt, b));
     }
   }
-  if (ndir > 0) {
-    NMModeBlock    *b       = &blk[(*nblk)++];
-    const PetscBool coupled = (PetscBool)(cs_dir > opt->decouple_tol * total);
-    b->m                    = m;
-    b->block                = NM_BLOCK_DIRECTOR;
-    b->cos_sin_coupled      = coupled;
-    if (coupled) PetscCall(solve_mode_block(H, mass, is_d, NULL, opt->nev, PETSC_TRUE, opt->marginal_tol, b));
-    else {
-      PetscCall(solve_mode_block(H, mass, is_dc, NULL, opt->nev, PETSC_FALSE, opt->marginal_tol, b));
-      b->multiplicity = 2;
-    }
-  }
-  PetscCall(ISDestroy(&is_sc));
-  PetscCall(ISDestroy(&is_ss));
   PetscCall(ISDestroy(&is_s));
-  PetscCall(ISDestroy(&is_dc));
-  PetscCall(ISDestroy(&is_ds));
   PetscCall(ISDestroy(&is_d));
   PetscCall(VecDestroy(&mass));
   PetscCall(MatDestroy(&H));
@@ -545,13 +638,16 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
 
 /*
   NMModeSpectrumCompute - the lowest eigenvalues of every requested angular mode m of the
-  flat state phi = 0, psi = -phase: per m a shape block and (unless the phase is
-  prescribed) a director block, with the zero modes removed and counted.
+  flat state phi = 0, psi = -phase, or of a solved axisymmetric state: per m a shape
+  block and (unless the phase is prescribed) a director block, or on a solved state where
+  they couple one mixed block, with the zero modes removed and counted.
 
   Collective. Free with NMModeSpectrumDestroy().
 
   Input:
 + prob   - the problem (log grid for m >= 1)
+. state  - the solved state (a converged stationary point of the axisymmetric problem),
+           or NULL for the flat state
 . opt    - nev, marginal tolerance, decoupling tolerance
 . nmodes - number of modes
 . modes  - the modes m >= 0
@@ -560,11 +656,13 @@ static PetscErrorCode mode_m(NMProblem prob, PetscInt m, const NMStabilityOption
   Output:
 . ms - the blocks in the order of the modes, the verdict (stable only if every block is)
 */
-PetscErrorCode NMModeSpectrumCompute(NMProblem prob, const NMStabilityOptions *opt, PetscInt nmodes, const PetscInt modes[], NMCoreModel core, NMModeSpectrum *ms)
+PetscErrorCode NMModeSpectrumCompute(NMProblem prob, Vec state, const NMStabilityOptions *opt, PetscInt nmodes, const PetscInt modes[], NMCoreModel core, NMModeSpectrum *ms)
 {
   const NMParams *params = &prob->params;
+  const PetscBool solved = (PetscBool)(state != NULL);
   PetscReal       t0, t1;
-  Vec             X;
+  Vec             X, Xl;
+  const NMNode   *x;
   PetscBool       any_unknown = PETSC_FALSE, any_marginal = PETSC_FALSE, any_unstable = PETSC_FALSE;
 
   PetscFunctionBeginUser;
@@ -574,22 +672,30 @@ PetscErrorCode NMModeSpectrumCompute(NMProblem prob, const NMStabilityOptions *o
   for (PetscInt k = 0; k < nmodes; k++) {
     if (modes[k] == 0) continue;
     PetscCheck(params->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_SUP, "Option -stability_modes: the modes m >= 1 need -grid log (got -grid %s)", NMGridTypes[params->grid]);
+    if (solved) continue; /* the solve met the boundary conditions */
     PetscCheck(params->bc_slope == NM_SLOPE_FREE || params->slope == 0.0, prob->comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 are those of the flat state, which needs -slope 0 with -bc_slope clamped (got %g)",
                (double)params->slope);
     PetscCheck(params->bc_phase == NM_EDGE_PHASE_FREE || params->phase_edge == params->phase, prob->comm, PETSC_ERR_USER_INPUT,
                "Option -stability_modes: the modes m >= 1 are those of the flat state with uniform phase, which needs -phase_edge equal to -phase (got %g and %g)", (double)params->phase_edge, (double)params->phase);
   }
-  ms->core = core;
+  ms->core   = core;
+  ms->solved = solved;
   PetscCall(PetscTime(&t0));
   PetscCall(PetscCalloc1(2 * nmodes, &ms->blocks));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
-  PetscCall(NMFlatState(prob, params->phase, X));
+  if (solved) PetscCall(VecCopy(state, X));
+  else PetscCall(NMFlatState(prob, params->phase, X));
+  PetscCall(DMGetLocalVector(prob->da, &Xl));
+  PetscCall(DMGlobalToLocal(prob->da, X, INSERT_VALUES, Xl));
+  PetscCall(DMDAVecGetArrayRead(prob->da, Xl, &x));
   for (PetscInt k = 0; k < nmodes; k++) {
     PetscInt nblk = 0;
-    if (modes[k] == 0) PetscCall(mode_zero(prob, X, opt, core, &ms->blocks[ms->nblocks], &nblk));
-    else PetscCall(mode_m(prob, modes[k], opt, core, &ms->blocks[ms->nblocks], &nblk));
+    if (modes[k] == 0) PetscCall(mode_zero(prob, X, x, solved, opt, core, &ms->blocks[ms->nblocks], &nblk));
+    else PetscCall(mode_m(prob, x, solved, modes[k], opt, core, &ms->blocks[ms->nblocks], &nblk));
     ms->nblocks += nblk;
   }
+  PetscCall(DMDAVecRestoreArrayRead(prob->da, Xl, &x));
+  PetscCall(DMRestoreLocalVector(prob->da, &Xl));
   PetscCall(VecDestroy(&X));
   PetscCall(PetscTime(&t1));
   ms->time      = t1 - t0;
