@@ -65,6 +65,9 @@ set_tests_properties(modes_fd2d PROPERTIES LABELS "unit" TIMEOUT 120)
 # stability -stability_modes: m = 0 = today, closed forms, zero modes, errors.
 add_test(NAME modes_spectrum COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_spectrum.py ${NM_EXE})
 set_tests_properties(modes_spectrum PROPERTIES LABELS "stability" TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# stability -stability_state solved -stability_modes: m = 0 = today, convergence, refusal.
+add_test(NAME modes_solved COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_solved.py ${NM_EXE})
+set_tests_properties(modes_solved PROPERTIES LABELS "stability" TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 
 set_tests_properties(density analytic discrete discrete_mpi discrete_oddeven PROPERTIES LABELS "unit" TIMEOUT 120)
 

@@ -146,7 +146,6 @@ def main():
             (["-stability_modes", "1001"], "-stability_modes"),
             (["-stability_modes", "1", "-grid", "uniform"], "-grid log"),
             (["-stability_modes", "1", "-bc_slope", "clamped", "-slope", "1"], "-slope 0"),
-            (["-stability_modes", "1", "-stability_state", "solved"], "-stability_state flat"),
             (["-stability_modes", "1", "-core_model", "spherical"], "-core_model"),
         ]
         for args, word in bad:
