@@ -62,6 +62,12 @@ add_executable(modes_form modes_form.c)
 target_link_libraries(modes_form PRIVATE nemamorph_model)
 add_test(NAME modes_fd2d COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_fd2d.py $<TARGET_FILE:modes_form>)
 set_tests_properties(modes_fd2d PROPERTIES LABELS "unit" TIMEOUT 120)
+# the assembled mode Hessian about a deformed state against the continuous form.
+add_executable(test_modes_assembly test_modes_assembly.c)
+target_include_directories(test_modes_assembly PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_modes_assembly PRIVATE nemamorph)
+add_test(NAME modes_assembly COMMAND test_modes_assembly)
+set_tests_properties(modes_assembly PROPERTIES LABELS "unit" TIMEOUT 60)
 # stability -stability_modes: m = 0 = today, closed forms, zero modes, errors.
 add_test(NAME modes_spectrum COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_spectrum.py ${NM_EXE})
 set_tests_properties(modes_spectrum PROPERTIES LABELS "stability" TIMEOUT 300 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

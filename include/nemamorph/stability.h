@@ -83,6 +83,7 @@ typedef struct {
 PETSC_EXTERN PetscErrorCode NMModesFromOptions(MPI_Comm, PetscBool *, PetscInt *, PetscInt **, NMCoreModel *);
 PETSC_EXTERN PetscErrorCode NMModeSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMModeSpectrum *);
 PETSC_EXTERN PetscErrorCode NMModeSpectrumDestroy(NMModeSpectrum *);
+PETSC_EXTERN PetscErrorCode NMModeHessian(NMProblem, Vec, PetscInt, NMCoreModel, DM *, Mat *, Vec *);
 
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsSetDefaults(NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMStabilityOptionsFromOptions(MPI_Comm, NMStabilityOptions *);

@@ -503,6 +503,46 @@ static PetscErrorCode assemble_m(NMProblem prob, const NMNode *x, PetscBool solv
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The DMDA of mode m >= 1 (NDOF per node), its Hessian about the state x and its mass. */
+static PetscErrorCode create_mode_system(NMProblem prob, const NMNode *x, PetscBool solved, PetscInt m, NMCoreModel core, DM *dm, Mat *H, Vec *mass)
+{
+  PetscFunctionBeginUser;
+  PetscCall(DMDACreate1d(prob->comm, DM_BOUNDARY_NONE, prob->params.n + 1, NDOF, 1, NULL, dm));
+  PetscCall(DMSetUp(*dm));
+  PetscCall(DMCreateMatrix(*dm, H));
+  PetscCall(DMCreateGlobalVector(*dm, mass));
+  PetscCall(assemble_m(prob, x, solved, m, core, *dm, *H, *mass));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMModeHessian - the Hessian of mode m >= 1 (all nodes, no boundary condition applied;
+  the core at node 0 included) and its lumped mass, about the axisymmetric state X (NULL:
+  the flat state), on a DMDA with six unknowns per node: Uc, Sc, Us, Ss (the height's
+  U and S = U + U_t of the cos and sin parts), Bc, Bs (the director angle's). For tests.
+
+  Collective. The caller destroys dm, H and mass.
+*/
+PetscErrorCode NMModeHessian(NMProblem prob, Vec X, PetscInt m, NMCoreModel core, DM *dm, Mat *H, Vec *mass)
+{
+  Vec           Xg, Xl;
+  const NMNode *x;
+
+  PetscFunctionBeginUser;
+  PetscCheck(m >= 1 && prob->params.grid == NM_GRID_LOG && prob->fe_order == 1, prob->comm, PETSC_ERR_SUP, "NMModeHessian: m >= 1 on -grid log with -fe_order 1 only");
+  PetscCall(DMCreateGlobalVector(prob->da, &Xg));
+  if (X) PetscCall(VecCopy(X, Xg));
+  else PetscCall(NMFlatState(prob, prob->params.phase, Xg));
+  PetscCall(DMGetLocalVector(prob->da, &Xl));
+  PetscCall(DMGlobalToLocal(prob->da, Xg, INSERT_VALUES, Xl));
+  PetscCall(DMDAVecGetArrayRead(prob->da, Xl, &x));
+  PetscCall(create_mode_system(prob, x, (PetscBool)(X != NULL), m, core, dm, H, mass));
+  PetscCall(DMDAVecRestoreArrayRead(prob->da, Xl, &x));
+  PetscCall(DMRestoreLocalVector(prob->da, &Xl));
+  PetscCall(VecDestroy(&Xg));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The free unknowns of mode m >= 1 among `dofs` (node dofs, count ndofs): the edge height
    is pinned (U = 0 at r = 1), the edge slope (S) when clamped, the edge phase (B) when
    fixed; no director unknowns with a prescribed phase. */
@@ -592,11 +632,7 @@ static PetscErrorCode mode_m(NMProblem prob, const NMNode *x, PetscBool solved, 
   PetscInt  nshape, ndir;
 
   PetscFunctionBeginUser;
-  PetscCall(DMDACreate1d(prob->comm, DM_BOUNDARY_NONE, prob->params.n + 1, NDOF, 1, NULL, &dm));
-  PetscCall(DMSetUp(dm));
-  PetscCall(DMCreateMatrix(dm, &H));
-  PetscCall(DMCreateGlobalVector(dm, &mass));
-  PetscCall(assemble_m(prob, x, solved, m, core, dm, H, mass));
+  PetscCall(create_mode_system(prob, x, solved, m, core, &dm, &H, &mass));
   PetscCall(free_unknowns_m(prob, dm, shape, 4, &is_s));
   PetscCall(free_unknowns_m(prob, dm, dir, 2, &is_d));
   PetscCall(MatNorm(H, NORM_FROBENIUS, &total));
