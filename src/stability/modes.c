@@ -349,7 +349,7 @@ static PetscErrorCode mode_zero(NMProblem prob, Vec X, const NMNode *x, PetscBoo
     PetscCall(VecStrideSet(rigid, 1, 1.0));
   }
   if (solved && sd > opt->decouple_tol * total) {
-    PetscCall(ISSum(isphi, ispsi, &isall));
+    PetscCall(NMSpectrumFreeUnknowns(prob, X, -1, &isall)); /* both fields */
     blk[*nblk].m        = 0;
     blk[*nblk].block    = NM_BLOCK_MIXED;
     blk[*nblk].coupling = sd / total;
