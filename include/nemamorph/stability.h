@@ -58,7 +58,7 @@ PETSC_EXTERN const char *const NMCoreModels[];
    angular mode m of the flat or a solved axisymmetric state (modes.c):
    its lowest eigenvalues, ascending, with the zero modes (rigid motions the boundary
    conditions allow) removed and counted. For m >= 1 every eigenvalue has the cos and
-   the sin copy: multiplicity 2 (1 when the pairs could not be matched). */
+   the sin copy: multiplicity 2, each reported once. */
 typedef struct {
   PetscInt   m;
   NMBlock    block;
