@@ -63,7 +63,7 @@ OPTIONAL = {
     "solve minima[]": {"primary_reason"},
     "solve richardson": {"energy_4n", "observed_order", "field_change_4n", "iterations_4n"},
     "* parameters": {"slope", "phase_edge", "phase"},
-    "stability": {"core_model", "modes_verdict", "modes_converged", "modes_time", "modes"},
+    "stability": {"core_model", "modes_state", "modes_verdict", "modes_converged", "modes_time", "modes"},
     "threshold": {"richardson_order", "status_2n", "critical_2n", "critical_extrapolated", "critical_error_estimate", "by_core_radius", "extrapolated_value"},
     "threshold by_core_radius[]": {"critical_2n", "critical_extrapolated", "critical_error_estimate"},
     "analytic": {"biological_estimate"},
