@@ -126,12 +126,15 @@ def main():
             e_c, e_f = abs(coarse - ref[which]), abs(fine - ref[which])
             ratio = e_c / e_f
             # the finite differences converge to the mode form at their order 2: the
-            # error against it falls by 4 (3.4 to 4.6: observed orders 1.77 to 2.2) when h
-            # halves, and the Richardson
-            # extrapolation of the two grids agrees with it to 2e-3
+            # error against it falls by 4 when h halves (3.5 to 4.5 on the flat states,
+            # observed 3.90 to 3.98; on the dome 3.4 to 4.6, observed 3.62 to 4.57: there the
+            # t and theta errors have opposite signs and are of one size, so their sum is
+            # not yet asymptotic at these grids), and the Richardson extrapolation of the
+            # two grids agrees with it to 2e-3
             extrapolated = fine + (fine - coarse) / 3.0
             rel = abs(extrapolated - ref[which]) / abs(ref[which])
-            ok = 3.4 <= ratio <= 4.6 and rel < 2e-3
+            lo, hi = (3.5, 4.5) if deform == flat else (3.4, 4.6)
+            ok = lo <= ratio <= hi and rel < 2e-3
             failures += not ok
             print(f"{'PASS' if ok else 'FAIL'} m = {m} psi = {psi:.3f} (A, C) = {deform} {which}: mode form {ref[which]:.10g}, "
                   f"2-D FD {coarse:.10g} (coarse), {fine:.10g} (fine), error ratio {ratio:.2f}, "
