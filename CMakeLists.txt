@@ -13,6 +13,9 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET SLEPc)
 # Debian's PETSc.pc gives neither MPI's nor HDF5's include paths.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+# The dimension scales of the sweep file (H5DSset_scale, src/sweep/sweep_hdf5.c) are in
+# HDF5's high-level library, which hdf5-openmpi.pc does not name; Debian's libhdf5-dev has it.
+find_library(NM_HDF5_HL NAMES hdf5_hl hdf5_openmpi_hl HINTS ${HDF5_LIBRARY_DIRS} REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 # The sweep journal's lines are read with jansson (src/sweep/record.c; Debian libjansson-dev).
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
@@ -59,7 +62,7 @@ target_compile_options(nemamorph PRIVATE ${NM_WARNINGS})
 target_compile_definitions(nemamorph PUBLIC _POSIX_C_SOURCE=200809L)
 target_link_libraries(nemamorph PUBLIC PkgConfig::SLEPC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C m)
 # private: no public header names jansson, and the shared library carries its own dependency
-target_link_libraries(nemamorph PRIVATE PkgConfig::JANSSON)
+target_link_libraries(nemamorph PRIVATE PkgConfig::JANSSON ${NM_HDF5_HL})
 
 file(GLOB NM_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
 add_executable(nemamorph_exe ${NM_CLI_SOURCES})

@@ -12,7 +12,7 @@ A single-scene file is run as `solve` and `stability` (JSON summaries); a sweep 
 a coarse `sweep` (-sweep_step 0.25 or 3 x 3 points, -n 40, so that the whole run takes
 about a minute), whose HDF5 file is dumped dataset by dataset. What a refactoring may not
 change is compared bit for bit (every number printed with 17 digits, every string);
-what varies from run to run is dropped: wall and solve times, dates, and the sweep's
+what varies from run to run is dropped: wall and solve times, dates, command lines, and the sweep's
 timing datasets, rates. Used for issue 11 ("the answers of all options files are bit-identical
 before and after").
 """
@@ -22,7 +22,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-VOLATILE = ("time", "wall", "date", "load", "per_second")
+VOLATILE = ("time", "wall", "date", "load", "per_second", "command_line")
 
 
 def volatile(key):

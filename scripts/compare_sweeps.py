@@ -24,8 +24,8 @@ def load(path):
     with h5py.File(path, "r") as f:
         s = f["sweep"]
         d = {k: s[k][:] for k in VALUES + ("energy", "apex_height", "converged", "stable", "solve_time", "nminima")}
-        d["state"] = [x.decode() for x in s["state"][:]]
-        d["start"] = [x.decode() for x in s["start"][:]]
+        d["state"] = [(x.decode() if isinstance(x, bytes) else x) for x in s["state"][:]]
+        d["start"] = [(x.decode() if isinstance(x, bytes) else x) for x in s["start"][:]]
         d["starts"] = f.attrs.get("starts", b"?")
         d["starts"] = d["starts"].decode() if isinstance(d["starts"], bytes) else str(d["starts"])
         d["n"] = int(f["parameters"].attrs["n"])

@@ -28,7 +28,7 @@ def sweep(name):
     s = h5py.File(os.path.join(W, name), "r")["sweep"]
     d = {k: s[k][()] for k in s.keys()}
     if "state" in d:
-        d["state"] = np.array([x.decode() for x in d["state"]])
+        d["state"] = np.array([(x.decode() if isinstance(x, bytes) else x) for x in d["state"]])
     return d
 
 

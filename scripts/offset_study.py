@@ -102,8 +102,8 @@ def nonlinear_boundary(exe, line, delta, n, p_lin, tmp):
         ok = (s["converged"][:] == 1) & (s["stable"][:] == 1)
         off = m["offset"][:]
         mh = np.abs(m["apex_height"][:])
-        labels = [x.decode() for x in s["state"][:]]
-        mlabels = [x.decode() for x in m["state"][:]]
+        labels = [(x.decode() if isinstance(x, bytes) else x) for x in s["state"][:]]
+        mlabels = [(x.decode() if isinstance(x, bytes) else x) for x in m["state"][:]]
         # every stable minimum at every point that is not flat (max |phi| >= 1e-3 rad): a
         # deformed state coexisting with the flat one
         minima_deformed = [[(mlabels[j], float(mh[j])) for j in range(off[i], off[i + 1]) if not mlabels[j].startswith("flat")] for i in range(len(pv))]

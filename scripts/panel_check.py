@@ -37,8 +37,8 @@ def load(path):
     with h5py.File(path, "r") as f:
         s = f["sweep"]
         d = {k: s[k][:] for k in s.keys() if k not in ("state", "start")}
-        d["state"] = np.array([x.decode() for x in s["state"][:]])
-        d["start"] = np.array([x.decode() for x in s["start"][:]])
+        d["state"] = np.array([(x.decode() if isinstance(x, bytes) else x) for x in s["state"][:]])
+        d["start"] = np.array([(x.decode() if isinstance(x, bytes) else x) for x in s["start"][:]])
         d["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
         d["n"] = int(f["parameters"].attrs["n"])
         d["core_radius"] = float(f["parameters"].attrs["core_radius"])

@@ -123,7 +123,7 @@ class Sweep:
         except OSError as e:
             raise InputError("%s: not an HDF5 file (%s)" % (path, e))
         with f:
-            if text(f.attrs.get("format", "")) != "nemamorph-sweep-1" or "sweep" not in f:
+            if text(f.attrs.get("format", "")) not in ("nemamorph-sweep-1", "nemamorph-sweep-2") or "sweep" not in f:
                 raise InputError("%s: not a nemamorph sweep file (format %r)" % (path, text(f.attrs.get("format", "none"))))
             s = f["sweep"]
             self.d = {k: s[k][()] for k in s.keys()}

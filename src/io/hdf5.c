@@ -56,24 +56,42 @@ PetscErrorCode NMOutputCheckWritable(MPI_Comm comm, const char *option, const ch
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The cell fields: one array per NMDensityTerms member. */
-static PetscErrorCode write_cell_terms(PetscViewer viewer, const NMProfile *prof)
+/* The nodal fields of a state group (n + 1 each). */
+static const NMDatasetInfo node_fields[] = {
+    {"r", NM_UNITS_LENGTH, "Radius of every node, from r[0] = Delta (the core radius) to r[n] = 1."},
+    {"zeta", NM_UNITS_LENGTH, "Height of the membrane at every node, zeta = 0 at the edge r = 1."},
+    {"phi", NM_UNITS_ANGLE, "Tangent angle of the meridian at every node, phi = atan(dzeta/dr)."},
+    {"psi", NM_UNITS_ANGLE, "Angle of the director from the meridian direction at every node (0 aster, pi/2 vortex)."},
+};
+
+/* The cell fields: r_mid, then one array per NMDensityTerms member. */
+static const struct {
+  NMDatasetInfo info;
+  size_t        offset;
+} cell_fields[] = {
+    {{"H", NM_UNITS_CURVATURE, "Mean curvature at the cell midpoints."}, offsetof(NMDensityTerms, mean_curvature)},
+    {{"K", NM_UNITS_GAUSSIAN, "Gaussian curvature at the cell midpoints."}, offsetof(NMDensityTerms, gaussian_curvature)},
+    {{"bending", NM_UNITS_ENERGY_DENSITY, "Bending energy per unit area kB H^2 at the cell midpoints."}, offsetof(NMDensityTerms, bending)},
+    {{"tension", NM_UNITS_ENERGY_DENSITY, "Tension energy per unit area sigma at the cell midpoints."}, offsetof(NMDensityTerms, tension)},
+    {{"splay", NM_UNITS_ENERGY_DENSITY, "Splay energy per unit area k1 S^2 at the cell midpoints."}, offsetof(NMDensityTerms, splay)},
+    {{"twist", NM_UNITS_ENERGY_DENSITY, "Twist energy per unit area k2 T^2 at the cell midpoints."}, offsetof(NMDensityTerms, twist)},
+    {{"bend", NM_UNITS_ENERGY_DENSITY, "Bend energy per unit area k3 B^2 at the cell midpoints."}, offsetof(NMDensityTerms, bend)},
+    {{"energy_density", NM_UNITS_ENERGY_DENSITY, "Total energy per unit area f (the sum of the five terms) at the cell midpoints."}, offsetof(NMDensityTerms, total)},
+};
+
+static const NMDatasetInfo r_mid_info = {"r_mid", NM_UNITS_LENGTH, "Radius of every cell midpoint, where the cell fields are evaluated."};
+
+static PetscErrorCode write_cell_terms(PetscViewer viewer, const char *group, const NMProfile *prof)
 {
   const PetscInt n = prof->n;
   PetscReal     *buf;
-  const struct {
-    const char *name;
-    size_t      offset;
-  } fields[] = {
-      {"H", offsetof(NMDensityTerms, mean_curvature)}, {"K", offsetof(NMDensityTerms, gaussian_curvature)}, {"bending", offsetof(NMDensityTerms, bending)}, {"tension", offsetof(NMDensityTerms, tension)},
-      {"splay", offsetof(NMDensityTerms, splay)},      {"twist", offsetof(NMDensityTerms, twist)},          {"bend", offsetof(NMDensityTerms, bend)},       {"energy_density", offsetof(NMDensityTerms, total)},
-  };
 
   PetscFunctionBeginUser;
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &r_mid_info, prof->r_mid, n, 1));
   PetscCall(PetscMalloc1(n, &buf));
-  for (size_t f = 0; f < sizeof(fields) / sizeof(fields[0]); f++) {
-    for (PetscInt i = 0; i < n; i++) buf[i] = *(const double *)((const char *)&prof->terms[i] + fields[f].offset);
-    PetscCall(NMViewerHDF5WriteReals(viewer, fields[f].name, buf, n, 1));
+  for (size_t f = 0; f < sizeof(cell_fields) / sizeof(cell_fields[0]); f++) {
+    for (PetscInt i = 0; i < n; i++) buf[i] = *(const double *)((const char *)&prof->terms[i] + cell_fields[f].offset);
+    PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &cell_fields[f].info, buf, n, 1));
   }
   PetscCall(PetscFree(buf));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -81,19 +99,14 @@ static PetscErrorCode write_cell_terms(PetscViewer viewer, const NMProfile *prof
 
 static PetscErrorCode write_state(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
 {
-  const PetscInt n    = prof->n;
-  PetscInt       its  = m->iterations;
-  PetscInt       conv = m->converged, gauge = m->gauge_limited;
+  const PetscInt   n    = prof->n;
+  PetscInt         its  = m->iterations;
+  PetscInt         conv = m->converged, gauge = m->gauge_limited;
+  const PetscReal *nodal[] = {prof->r, prof->zeta, prof->phi, prof->psi};
 
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof->r, n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "zeta", prof->zeta, n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof->phi, n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof->psi, n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "r_mid", prof->r_mid, n, 1));
-  PetscCall(write_cell_terms(viewer, prof));
-  PetscCall(PetscViewerHDF5PopGroup(viewer));
+  for (size_t f = 0; f < sizeof(node_fields) / sizeof(node_fields[0]); f++) PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &node_fields[f], nodal[f], n + 1, 1));
+  PetscCall(write_cell_terms(viewer, group, prof));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "energy", m->energy));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "apex_height", m->apex_height));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "psi_center", m->psi_center));
@@ -101,9 +114,9 @@ static PetscErrorCode write_state(PetscViewer viewer, const char *group, const N
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "phi_core", m->phi_core));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "max_abs_phi", m->max_abs_phi));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "core_energy", prof->core_energy));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "state", PETSC_STRING, m->state));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "start", PETSC_STRING, m->start));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "tao_reason", PETSC_STRING, TaoConvergedReasons[m->reason]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "state", m->state));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "start", m->start));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "tao_reason", TaoConvergedReasons[m->reason]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "converged", PETSC_INT, &conv));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "gauge_limited", PETSC_INT, &gauge));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "iterations", PETSC_INT, &its));
@@ -112,32 +125,27 @@ static PetscErrorCode write_state(PetscViewer viewer, const char *group, const N
 
 /*
   NMParamsWriteHDF5 - the scene as attributes of /parameters, with every option of the
-  run (rank 0's viewer). Shared by the solve, stability and sweep files.
+  run (rank 0's viewer). Shared by the solve, stability and sweep files; a sweep flags
+  the stored parameters it varies in varying[NM_PARAM_NSTORED] (NULL: none), which are
+  left out (its file says where they are).
 */
-PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p)
+PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p, const PetscBool *varying)
 {
   const char *g = "/parameters";
   PetscInt    n = p->n;
   char       *options;
 
   PetscFunctionBeginUser;
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "kB", p->moduli.kB));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "sigma", p->moduli.sigma));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k1", p->moduli.k1));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k2", p->moduli.k2));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "k3", p->moduli.k3));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "core_radius", p->core_radius));
+  for (int v = 0; v < NM_PARAM_NSTORED; v++)
+    if (!varying || !varying[v]) PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, NMParamNames[v], NMParamsGetValue(p, (NMParamName)v)));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "n", PETSC_INT, &n));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "grid", PETSC_STRING, NMGridTypes[p->grid]));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_slope", PETSC_STRING, NMSlopeBCs[p->bc_slope]));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "slope", p->slope));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "bc_phase", PETSC_STRING, NMPhaseBCs[p->bc_phase]));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "phase_edge", p->phase_edge));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "phase_mode", PETSC_STRING, NMPhaseModes[p->phase_mode]));
-  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "phase", p->phase));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, g, "grid", NMGridTypes[p->grid]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, g, "bc_slope", NMSlopeBCs[p->bc_slope]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, g, "bc_phase", NMPhaseBCs[p->bc_phase]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, g, "phase_mode", NMPhaseModes[p->phase_mode]));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, g, "gauge_margin", p->gauge_margin));
   PetscCall(PetscOptionsGetAll(NULL, &options));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, g, "options", PETSC_STRING, options));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, g, "options", options));
   PetscCall(PetscFree(options));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -152,17 +160,20 @@ static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetQuadrature(prob, &quadrature));
   PetscCall(NMProblemGetFEOrder(prob, &fe_order));
-  PetscCall(NMParamsWriteHDF5(viewer, p));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "quadrature", PETSC_STRING, NMQuadratureTypes[quadrature]));
+  PetscCall(NMParamsWriteHDF5(viewer, p, NULL));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "quadrature", NMQuadratureTypes[quadrature]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "fe_order", PETSC_INT, &fe_order));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "tao_type", PETSC_STRING, tao_type));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "tao_type", tao_type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* One profile per written state; computed collectively, written by rank 0. */
+/* One profile per written state; computed collectively, written by rank 0. The
+   answer /state is a hard link to /minima/0 when it is the lowest minimum (it is
+   written as a group of its own only when there is no minimum: a failed solve). */
 static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, PetscViewer viewer, PetscMPIInt rank, PetscErrorCode *werr, int *werrno)
 {
-  const NMMinimum *best = NMSolveResultAnswer(res);
+  const NMMinimum *best      = NMSolveResultAnswer(res);
+  const PetscBool  is_linked = (PetscBool)(best && res->nminima > 0 && best == &res->minima[0]);
   char             group[64];
 
   PetscFunctionBeginUser;
@@ -171,7 +182,7 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     const NMMinimum *m      = k < 0 ? best : (saddle ? &res->saddles[k - res->nminima] : &res->minima[k]);
     NMProfile        prof;
 
-    if (!m) continue;
+    if (!m || (k < 0 && is_linked)) continue;
     PetscCall(NMProfileCompute(prob, m->X, &prof));
     if (k < 0) PetscCall(PetscStrncpy(group, "/state", sizeof(group)));
     else if (saddle) PetscCall(PetscSNPrintf(group, sizeof(group), "/saddles/%" PetscInt_FMT, k - res->nminima));
@@ -182,6 +193,7 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     }
     PetscCall(NMProfileDestroy(&prof));
   }
+  if (rank == 0 && is_linked) NM_WRITE(werr, werrno, NMViewerHDF5Link(viewer, "/minima/0", "/state"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -197,7 +209,7 @@ static PetscErrorCode write_richardson(PetscViewer viewer, const NMRichardson *r
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_trusted", PETSC_INT, &trusted));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_order", PETSC_INT, &order));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_n_2n", PETSC_INT, &n_fine));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/state", "richardson_remark", PETSC_STRING, r->remark));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/state", "richardson_remark", r->remark));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -210,7 +222,7 @@ static PetscErrorCode write_header(PetscViewer viewer, NMProblem prob, const NMS
   PetscCall(write_parameters(viewer, prob, res->tao_type));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nminima", PETSC_INT, &nminima));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nsaddles", PETSC_INT, &nsaddles));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-solve-1"));
+  PetscCall(NMViewerHDF5WriteRunAttributes(viewer, "nemamorph-solve-2"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -244,6 +256,19 @@ PetscErrorCode NMSolveWriteHDF5(NMProblem prob, const NMSolveResult *res, const 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The spectrum's datasets of /stability. */
+static const NMDatasetInfo spectrum_fields[] = {
+    {"eigenvalues", NM_UNITS_EIGENVALUE, "Eigenvalues lambda of H v = lambda M v (the energy's Hessian over the lumped area mass), ascending."},
+    {"residuals", NM_UNITS_RATIO, "Relative residual of every eigenpair as SLEPc reports it."},
+    {"blocks", NM_UNITS_INDEX, "Block of every eigenpair: 0 shape (phi), 1 director (psi), 2 mixed."},
+};
+
+/* The modes' datasets of /stability/modes/K. */
+static const NMDatasetInfo mode_fields[] = {
+    {"phi", "rad (per unit amplitude of the mode, normalized as SLEPc returns it)", "The mode's phi component at every node (zero at fixed unknowns)."},
+    {"psi", "rad (per unit amplitude of the mode, normalized as SLEPc returns it)", "The mode's psi component at every node (zero at fixed unknowns)."},
+};
+
 /* The stability file's parameters, state and spectrum (rank 0). */
 static PetscErrorCode write_spectrum(PetscViewer viewer, NMProblem prob, const NMProfile *prof, const NMSpectrum *spec)
 {
@@ -253,22 +278,20 @@ static PetscErrorCode write_spectrum(PetscViewer viewer, NMProblem prob, const N
 
   PetscFunctionBeginUser;
   PetscCall(write_parameters(viewer, prob, "none"));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-stability-1"));
-  PetscCall(PetscViewerHDF5PushGroup(viewer, "/stability"));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "r", prof->r, prof->n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", prof->phi, prof->n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", prof->psi, prof->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteRunAttributes(viewer, "nemamorph-stability-2"));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &node_fields[0], prof->r, prof->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &node_fields[2], prof->phi, prof->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &node_fields[3], prof->psi, prof->n + 1, 1));
   if (nconv > 0) {
-    PetscCall(NMViewerHDF5WriteReals(viewer, "eigenvalues", spec->eigenvalues, nconv, 1));
-    PetscCall(NMViewerHDF5WriteReals(viewer, "residuals", spec->residuals, nconv, 1));
+    PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &spectrum_fields[0], spec->eigenvalues, nconv, 1));
+    PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &spectrum_fields[1], spec->residuals, nconv, 1));
     PetscCall(PetscMalloc1(nconv, &blocks));
     for (PetscInt k = 0; k < nconv; k++) blocks[k] = (PetscReal)spec->blocks[k];
-    PetscCall(NMViewerHDF5WriteReals(viewer, "blocks", blocks, nconv, 1)); /* 0 shape, 1 director, 2 mixed */
+    PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/stability", &spectrum_fields[2], blocks, nconv, 1));
     PetscCall(PetscFree(blocks));
   }
-  PetscCall(PetscViewerHDF5PopGroup(viewer));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "nconv", PETSC_INT, &nconv));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "verdict", PETSC_STRING, NMVerdicts[spec->verdict]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/stability", "verdict", NMVerdicts[spec->verdict]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/stability", "converged", PETSC_INT, &converged));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "lambda_min", spec->lambda_min));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, "/stability", "coupling_norm", spec->coupling_norm));
@@ -282,12 +305,10 @@ static PetscErrorCode write_mode(PetscViewer viewer, PetscInt k, const NMProfile
 
   PetscFunctionBeginUser;
   PetscCall(PetscSNPrintf(group, sizeof(group), "/stability/modes/%" PetscInt_FMT, k));
-  PetscCall(PetscViewerHDF5PushGroup(viewer, group));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", mode->phi, mode->n + 1, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", mode->psi, mode->n + 1, 1));
-  PetscCall(PetscViewerHDF5PopGroup(viewer));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &mode_fields[0], mode->phi, mode->n + 1, 1));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &mode_fields[1], mode->psi, mode->n + 1, 1));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda", spec->eigenvalues[k]));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "block", PETSC_STRING, NMBlocks[spec->blocks[k]]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "block", NMBlocks[spec->blocks[k]]));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

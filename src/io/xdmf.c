@@ -146,21 +146,31 @@ static PetscErrorCode write_quads(PetscViewer viewer, const char *name, const NM
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The datasets of the surface file; every node field has one row per node (i, j) at i * ntheta + j. */
+static const NMDatasetInfo surface_info[] = {
+    {"geometry", NM_UNITS_LENGTH, "Position (x, y, z) = (r cos theta, r sin theta, zeta) of every node of the surface of revolution."},
+    {"connectivity", NM_UNITS_INDEX, "The four nodes (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) of every quadrilateral, as row indices of /geometry."},
+    {"K", NM_UNITS_GAUSSIAN, "Gaussian curvature at every node (the two neighbouring cells' values averaged, ends copied)."},
+    {"H", NM_UNITS_CURVATURE, "Mean curvature at every node (the two neighbouring cells' values averaged, ends copied)."},
+    {"zeta", NM_UNITS_LENGTH, "Height of the membrane at every node."},
+    {"phi", NM_UNITS_ANGLE, "Tangent angle phi of the meridian at every node."},
+    {"psi", NM_UNITS_ANGLE, "Angle psi of the director from the meridian direction at every node."},
+    {"director", NM_UNITS_RATIO, "Unit director n = cos(psi) e_s + sin(psi) e_theta at every node, as (x, y, z) components."},
+};
+
 static PetscErrorCode write_surface_data(PetscViewer viewer, const NMSurface *s, const NMMinimum *m)
 {
-  PetscInt nr = s->nr, nt = s->nt;
+  PetscInt         nr = s->nr, nt = s->nt;
+  const PetscReal *fields[] = {s->K, s->H, s->zeta, s->phi, s->psi};
 
   PetscFunctionBeginUser;
-  PetscCall(NMViewerHDF5WriteReals(viewer, "geometry", s->xyz, 3 * s->nnodes, 3));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/", &surface_info[0], s->xyz, 3 * s->nnodes, 3));
   PetscCall(write_quads(viewer, "connectivity", s));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "K", s->K, s->nnodes, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "H", s->H, s->nnodes, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "zeta", s->zeta, s->nnodes, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "phi", s->phi, s->nnodes, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "psi", s->psi, s->nnodes, 1));
-  PetscCall(NMViewerHDF5WriteReals(viewer, "director", s->director, 3 * s->nnodes, 3));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "format", PETSC_STRING, "nemamorph-surface-1"));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "state", PETSC_STRING, m->state));
+  PetscCall(NMViewerHDF5Describe(viewer, "/connectivity", surface_info[1].units, surface_info[1].description));
+  for (size_t f = 0; f < sizeof(fields) / sizeof(fields[0]); f++) PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/", &surface_info[2 + f], fields[f], s->nnodes, 1));
+  PetscCall(NMViewerHDF5WriteDescribedReals(viewer, "/", &surface_info[7], s->director, 3 * s->nnodes, 3));
+  PetscCall(NMViewerHDF5WriteRunAttributes(viewer, "nemamorph-surface-2"));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/", "state", m->state));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "energy", PETSC_REAL, &m->energy));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "nr", PETSC_INT, &nr));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", "ntheta", PETSC_INT, &nt));

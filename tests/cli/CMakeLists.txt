@@ -13,6 +13,7 @@ endif()
 
 add_test(NAME cli_bad_input COMMAND ${NM_PYTHON} ${_cli}/bad_input.py ${NM_EXE} "${_cli_mpiexec}")
 add_test(NAME cli_hdf5_readback COMMAND ${NM_PYTHON} ${_cli}/hdf5_readback.py ${NM_EXE})
+add_test(NAME cli_hdf5_meta COMMAND ${NM_PYTHON} ${_cli}/hdf5_meta.py ${NM_EXE} "${_cli_mpiexec}")
 add_test(NAME cli_tao_test_derivatives COMMAND ${NM_PYTHON} ${_cli}/tao_test_derivatives.py ${NM_EXE})
 add_test(NAME cli_help COMMAND sh ${_cli}/help.sh ${NM_EXE})
 add_test(NAME cli_json COMMAND ${NM_PYTHON} ${_cli}/json_summary.py ${NM_EXE})
@@ -21,7 +22,7 @@ add_test(NAME cli_unused_options COMMAND ${NM_PYTHON} ${_cli}/unused_options.py 
 add_test(NAME cli_help_defaults COMMAND ${NM_PYTHON} ${_cli}/help_defaults.py ${NM_EXE})
 add_test(NAME cli_release_files COMMAND ${NM_PYTHON} ${_cli}/release_files.py ${NM_EXE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME cli_yaml_options COMMAND ${NM_PYTHON} ${_cli}/yaml_options.py ${NM_EXE} ${PROJECT_SOURCE_DIR})
-set(_cli_tests cli_bad_input cli_hdf5_readback cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options)
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_hdf5_meta cli_tao_test_derivatives cli_help cli_json cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options)
 
 if(NM_MPIEXEC)
   add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})

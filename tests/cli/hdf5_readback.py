@@ -239,7 +239,7 @@ def solve_and_check(chk, d, key, args, start_phase, grid="log", quadrature="gaus
         for a in ["nminima", "format"]:
             chk.check(a in f.attrs, tag + "root attribute %s" % a)
         if "format" in f.attrs:
-            chk.check(text(f.attrs["format"]) == "nemamorph-solve-1", tag + "format attribute is nemamorph-solve-1 (docs/output.md): %r" % f.attrs["format"])
+            chk.check(text(f.attrs["format"]) == "nemamorph-solve-2", tag + "format attribute is nemamorph-solve-2 (docs/output.md): %r" % f.attrs["format"])
         pg = f.get("parameters")
         if not chk.check(isinstance(pg, h5py.Group), tag + "group /parameters exists"):
             return

@@ -81,7 +81,7 @@ with TempDir("nm-colors-") as tmp:
 
     path = os.path.join(tmp, "bump.h5")
     with h5py.File(path, "w") as f:
-        f.attrs["format"] = "nemamorph-solve-1"
+        f.attrs["format"] = "nemamorph-solve-2"
         f.attrs["nminima"] = 1
         p = f.create_group("parameters")
         for k, v in dict(kB=0.1, sigma=0.1, k1=0.5, k2=0.1, k3=0.4, core_radius=delta, slope=0.0, phase_edge=0.0,

@@ -35,7 +35,7 @@ def main():
         k1 = s["sweep/k1"]
         chk.check(abs(k1[0] - 0.03) < 1e-15 and abs(k1[-1] - 0.8) < 1e-15 and len(k1) == 8, "k1 runs over [0.03, 0.8] in 8 points")
         chk.check(all(s["sweep/axis0"] == k1), "axis0 is k1")
-        labels = [x.decode() for x in s["sweep/state"]]
+        labels = [(x.decode() if isinstance(x, bytes) else x) for x in s["sweep/state"]]
         chk.check(any(l.startswith("flat") for l in labels) and any(l.startswith("conical") for l in labels), "the line holds flat and conical states: %s" % labels)
         for i, v in enumerate(k1):
             rc, so, se = run([EXE, "solve"] + SCENE + FAST + ["-k1", repr(float(v)), "-summary_format", "json"])

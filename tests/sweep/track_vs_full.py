@@ -33,7 +33,7 @@ def lowest(path):
         s = f["sweep"]
         keys = list(zip(s["k1"][:].round(12), s["k3"][:].round(12)))
         ok = (s["converged"][:] == 1) & (s["stable"][:] == 1)
-        return {k: (e, bool(g), lab.decode()) for k, e, g, lab in zip(keys, s["energy"][:], ok, s["state"][:])}
+        return {k: (e, bool(g), lab.decode() if isinstance(lab, bytes) else lab) for k, e, g, lab in zip(keys, s["energy"][:], ok, s["state"][:])}
 
 
 def differing(ref, cand):

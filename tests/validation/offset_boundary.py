@@ -83,10 +83,10 @@ def main():
             k1 = f["sweep/k1"][:]
             h = np.abs(f["sweep/apex_height"][:])
             good = (f["sweep/converged"][:] == 1) & (f["sweep/stable"][:] == 1)
-            labels = [x.decode() for x in f["sweep/state"][:]]
+            labels = [(x.decode() if isinstance(x, bytes) else x) for x in f["sweep/state"][:]]
             off = f["minima/offset"][:]
             mh = np.abs(f["minima/apex_height"][:])
-            mlab = [x.decode() for x in f["minima/state"][:]]
+            mlab = [(x.decode() if isinstance(x, bytes) else x) for x in f["minima/state"][:]]
     chk.check(bool(good.all()), "every answer is a converged stable minimum: %s" % labels)
     below, above = k1 < k1s, k1 > k1s
     chk.check(below.sum() == 4 and above.sum() == 4, "4 points on each side of k1* = %.8f: %s" % (k1s, k1))
