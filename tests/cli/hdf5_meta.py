@@ -97,7 +97,10 @@ def check_root(chk, f, tag, fmt, argv, t0, t1, nranks, want):
         chk.check(t0 - datetime.timedelta(seconds=1) <= when <= t1 + datetime.timedelta(seconds=1), "%s: date %s within the run (%s .. %s)" % (tag, f.attrs["date"], t0, t1))
     except ValueError:
         chk.check(False, "%s: date %r is ISO 8601 UTC (YYYY-MM-DDThh:mm:ssZ)" % (tag, f.attrs["date"]))
-    words = shlex.split(f.attrs["command_line"])
+    try:
+        words = shlex.split(f.attrs["command_line"])
+    except ValueError as e:  # an unquoted quote
+        words = ["(%s)" % e]
     chk.check(words[1:] == argv[1:] and os.path.basename(words[0]) == os.path.basename(argv[0]), "%s: command_line %r splits into the arguments %r" % (tag, f.attrs["command_line"], argv))
     chk.check(int(f.attrs["mpi_ranks"]) == nranks, "%s: mpi_ranks %r == %d" % (tag, f.attrs["mpi_ranks"], nranks))
 
