@@ -315,6 +315,22 @@ def dispositions(ignored):
     return set_them
 
 
+def writing(out):
+    """The temporary files of out that hold data (the check's probe is empty)."""
+    return [t for t in glob.glob(out + ".tmp-*") if os.path.exists(t) and os.path.getsize(t) > 0]
+
+
+def wait_for_write(p, out, timeout=60):
+    """Wait until p writes out's temporary file (or ends): its name, or None."""
+    t0 = time.time()
+    while time.time() - t0 < timeout and p.poll() is None:
+        tmps = writing(out)
+        if tmps:
+            return tmps[0]
+        time.sleep(0.001)
+    return None
+
+
 def class12_ignored():
     """A signal ignored from the start stays ignored: the run goes on, writes its file
     whole and leaves no temporary (it used to remove the temporary and fail at the rename)."""
@@ -325,12 +341,9 @@ def class12_ignored():
                 f.write("old\n")
             print("+ %s -output %s, %s ignored, sent while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
             p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, preexec_fn=dispositions(True))
-            t0, sent = time.time(), False
-            while time.time() - t0 < 60 and p.poll() is None and not sent:
-                if any(os.path.exists(t) and os.path.getsize(t) > 0 for t in glob.glob(out + ".tmp-*")):
-                    p.send_signal(sig)
-                    sent = True
-                time.sleep(0.001)
+            sent = wait_for_write(p, out) is not None
+            if sent:
+                p.send_signal(sig)
             se = p.communicate(timeout=120)[1].decode("utf-8", "replace")
             chk.check(sent, "%s ignored: sent while the temporary file was written" % sig.name)
             chk.check(p.returncode == 0 and not se.strip(), "%s ignored: the run goes on and succeeds (rc %s): %s" % (sig.name, p.returncode, se[-300:]))
@@ -349,14 +362,10 @@ def class12(top):
                     f.write("old\n")
                 print("+ %s -output %s, %s while it writes" % (" ".join(SLOW), out, sig.name), flush=True)
                 p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, preexec_fn=dispositions(False))
-                t0, seen = time.time(), False
-                while time.time() - t0 < 60 and p.poll() is None:
-                    tmps = [t for t in glob.glob(out + ".tmp-*") if os.path.exists(t) and os.path.getsize(t) > 0]  # the check's probe is empty
-                    if tmps:
-                        p.send_signal(signal.SIGSTOP)  # hold it in the write, then make sure it is still there
-                        seen = os.path.exists(tmps[0])
-                        break
-                    time.sleep(0.001)
+                tmp, seen = wait_for_write(p, out), False
+                if tmp:
+                    p.send_signal(signal.SIGSTOP)  # hold it in the write, then make sure it is still there
+                    seen = os.path.exists(tmp)
                 p.send_signal(sig)
                 p.send_signal(signal.SIGCONT)
                 se = p.communicate(timeout=60)[1].decode("utf-8", "replace")
@@ -403,9 +412,7 @@ def class1_rename(top):
                 f.write("old\n")
             print("+ %s -output %s, the target made a %s during the solve" % (" ".join(SLOW), out, kind), flush=True)
             p = subprocess.Popen([EXE] + SLOW + ["-output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-            t0 = time.time()  # wait for the write (the check's empty probe is long gone) and hold it there
-            while time.time() - t0 < 60 and p.poll() is None and not any(os.path.exists(t) and os.path.getsize(t) > 0 for t in glob.glob(out + ".tmp-*")):
-                time.sleep(0.001)
+            wait_for_write(p, out)  # and hold it there
             p.send_signal(signal.SIGSTOP)
             chk.check(p.poll() is None and glob.glob(out + ".tmp-*"), "target made a %s after the check: caught while writing" % kind)
             os.remove(out)

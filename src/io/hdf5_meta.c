@@ -12,17 +12,6 @@
 #include "nemamorph/private/io.h"
 #include "nemamorph/version.h"
 
-/* HDF5 calls return a negative value on failure. */
-#define NM_H5(call)                                                                                                                                                                                                                                      \
-  do {                                                                                                                                                                                                                                                   \
-    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                               \
-  } while (0)
-#define NM_H5R(var, call)                                                                                                                                                                                                                                \
-  do {                                                                                                                                                                                                                                                   \
-    (var) = (call);                                                                                                                                                                                                                                      \
-    if ((var) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                                \
-  } while (0)
-
 /* The object at the absolute `path`: a dataset that exists, else a group (created when
    absent, as PetscViewerHDF5WriteAttribute() does). Close it with H5Oclose(). */
 static PetscErrorCode open_object(PetscViewer viewer, const char *path, hid_t *obj)

@@ -18,17 +18,6 @@
 
 #define NM_SWEEP_STRLEN 64
 
-/* HDF5 calls return a negative value on failure. */
-#define NM_H5(call)                                                                                                                                                                                                                                      \
-  do {                                                                                                                                                                                                                                                   \
-    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                               \
-  } while (0)
-#define NM_H5R(var, call)                                                                                                                                                                                                                                \
-  do {                                                                                                                                                                                                                                                   \
-    (var) = (call);                                                                                                                                                                                                                                      \
-    if ((var) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                                \
-  } while (0)
-
 /* The absolute path group/name of a dataset. */
 static PetscErrorCode dataset_path(const char *group, const char *name, char *path, size_t len)
 {

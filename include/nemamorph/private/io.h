@@ -15,6 +15,18 @@ PETSC_EXTERN PetscErrorCode NMDiscretizationJson(NMProblem, NMJson *);
 
 PETSC_EXTERN PetscErrorCode NMSpectrumJson(const NMSpectrum *, NMJson *);
 
+/* HDF5 calls return a negative value on failure: NM_H5(call) raises a PETSc error
+   naming the call, NM_H5R(var, call) keeps its result (an identifier) in var. */
+#define NM_H5(call)                                                                                                                                                                                                                                      \
+  do {                                                                                                                                                                                                                                                   \
+    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                               \
+  } while (0)
+#define NM_H5R(var, call)                                                                                                                                                                                                                                \
+  do {                                                                                                                                                                                                                                                   \
+    (var) = (call);                                                                                                                                                                                                                                      \
+    if ((var) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call %s failed", #call);                                                                                                                                                                \
+  } while (0)
+
 /* The pieces every HDF5 writer (solve, stability, surface, sweep) is built of, on
    rank 0's PETSC_COMM_SELF viewer. */
 PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteReals(PetscViewer, const char *name, const PetscReal *values, PetscInt count, PetscInt bs);
