@@ -11,29 +11,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "modes_amplitudes.h"
 #include "nemamorph/model.h"
-
-/* the amplitudes of test_modes_fd2d.py and their t-derivatives (d = 0, 1, 2) */
-static double Uc(double t, int d)
-{
-  const double e = exp(0.7 * t), p = 1.0 + 0.3 * t, dp = 0.3;
-  if (d == 0) return p * e;
-  if (d == 1) return (dp + 0.7 * p) * e;
-  return (2 * 0.7 * dp + 0.49 * p) * e;
-}
-static double Us(double t, int d)
-{
-  const double c = cos(t), s = sin(t);
-  return 0.4 * (d == 0 ? s : (d == 1 ? c : -s));
-}
-static double Bc(double t, int d)
-{
-  return d == 0 ? 0.5 + 0.2 * sin(2 * t) : 0.4 * cos(2 * t);
-}
-static double Bs(double t, int d)
-{
-  return d == 0 ? 0.3 * cos(t) : -0.3 * sin(t);
-}
 
 int main(int argc, char **argv)
 {

@@ -10,6 +10,7 @@
    slopes), the cell map and the core's removal. */
 #include <slepcsys.h>
 
+#include "modes_amplitudes.h"
 #include "nemamorph/model.h"
 #include "nemamorph/stability.h"
 #include "nm_test.h"
@@ -29,27 +30,6 @@ static void state(double t, double base[4])
   base[1] = r * zrr / (1 + zr * zr);
   base[2] = PSI0 + C_PSI * r * r;
   base[3] = 2 * C_PSI * r * r;
-}
-
-/* the amplitudes of tests/modes_form.c and their t-derivatives (d = 0, 1, 2) */
-static double Uc(double t, int d)
-{
-  const double e = exp(0.7 * t), p = 1.0 + 0.3 * t, dp = 0.3;
-  if (d == 0) return p * e;
-  if (d == 1) return (dp + 0.7 * p) * e;
-  return (2 * 0.7 * dp + 0.49 * p) * e;
-}
-static double Us(double t, int d)
-{
-  return 0.4 * (d == 0 ? sin(t) : (d == 1 ? cos(t) : -sin(t)));
-}
-static double Bc(double t, int d)
-{
-  return d == 0 ? 0.5 + 0.2 * sin(2 * t) : 0.4 * cos(2 * t);
-}
-static double Bs(double t, int d)
-{
-  return d == 0 ? 0.3 * cos(t) : -0.3 * sin(t);
 }
 
 /* int_{ln Delta}^0 z^T K z dt at the exact state */
