@@ -15,6 +15,6 @@ PETSC_EXTERN const NMMinimum *NMSolveResultAnswer(const NMSolveResult *);
 PETSC_EXTERN PetscErrorCode   NMSpectrumView(MPI_Comm, const NMSpectrum *);
 PETSC_EXTERN PetscErrorCode   NMSolveWriteHDF5(NMProblem, const NMSolveResult *, const char *path);
 PETSC_EXTERN PetscErrorCode   NMSolveWriteXDMF(NMProblem, const NMSolveResult *, const char *xmf_path, const char *h5_path);
-PETSC_EXTERN PetscErrorCode   NMSpectrumWriteHDF5(NMProblem, Vec, const NMSpectrum *, const char *path);
+PETSC_EXTERN PetscErrorCode   NMSpectrumWriteHDF5(NMProblem, Vec, const NMSpectrum *, const NMModeSpectrum *, const char *path);
 
 #endif

@@ -167,12 +167,12 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCall(NMSpectrumView(comm, &spec));
     if (modes_set) PetscCall(modes_view(comm, &ms));
   }
+  if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, modes_set ? &ms : NULL, output));
   if (modes_set) {
     modes_converged = ms.converged;
     PetscCall(NMModeSpectrumDestroy(&ms));
   }
   PetscCall(PetscFree(modes));
-  if (write_output) PetscCall(NMSpectrumWriteHDF5(prob, X, &spec, output));
   PetscCall(PetscLogStagePop());
   spectrum_converged = spec.converged;
   PetscCall(NMSpectrumDestroy(&spec));

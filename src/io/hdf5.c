@@ -312,13 +312,54 @@ static PetscErrorCode write_mode(PetscViewer viewer, PetscInt k, const NMProfile
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The eigenvalues of a block of an angular mode, /angular_modes/m<M>_<block>/eigenvalues. */
+static const NMDatasetInfo angular_mode_eigenvalues = {
+    "eigenvalues", NM_UNITS_EIGENVALUE,
+    "Lowest eigenvalues of this block of angular mode m, ascending, the zero modes removed (H v = lambda M v, M the lumped mass of docs/stability.md); each double (cos and sin copy) listed once when multiplicity is 2."};
+
+/* One block of the angular modes (rank 0): its eigenvalues and attributes. */
+static PetscErrorCode write_angular_block(PetscViewer viewer, const NMModeBlock *blk)
+{
+  char group[64];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscSNPrintf(group, sizeof(group), "/angular_modes/m%" PetscInt_FMT "_%s", blk->m, NMBlocks[blk->block]));
+  if (blk->nconv > 0) PetscCall(NMViewerHDF5WriteDescribedReals(viewer, group, &angular_mode_eigenvalues, blk->eigenvalues, blk->nconv, 1));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "m", blk->m));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "block", NMBlocks[blk->block]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "verdict", NMVerdicts[blk->verdict]));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "multiplicity", blk->multiplicity));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "zero_modes", blk->zero_modes));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "missed_below", blk->below_count));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "nconv", blk->nconv));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "converged", blk->converged));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "cos_sin_coupled", blk->cos_sin_coupled));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "shape_director_coupling", blk->coupling));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The angular modes of -stability_modes (rank 0): /angular_modes with the verdict over
+   every m and one group per m and block (docs/output.md). */
+static PetscErrorCode write_angular_modes(PetscViewer viewer, const NMModeSpectrum *ms)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/angular_modes", "core_model", NMCoreModels[ms->core]));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/angular_modes", "modes_state", ms->solved ? "solved" : "flat"));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/angular_modes", "verdict", NMVerdicts[ms->verdict]));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/angular_modes", "converged", ms->converged));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/angular_modes", "nblocks", ms->nblocks));
+  for (PetscInt b = 0; b < ms->nblocks; b++) PetscCall(write_angular_block(viewer, &ms->blocks[b]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMSpectrumWriteHDF5 - write a spectrum (eigenvalues, blocks, residuals, and each
-  mode's phi and psi on the nodes) and the state's node radii to `path`, atomically.
+  mode's phi and psi on the nodes), the state's node radii and, when `ms` is not NULL,
+  the angular modes (-stability_modes) to `path`, atomically.
 
   Collective.
 */
-PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const char *path)
+PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec, const NMModeSpectrum *ms, const char *path)
 {
   PetscViewer    viewer = NULL;
   PetscMPIInt    rank;
@@ -336,6 +377,7 @@ PetscErrorCode NMSpectrumWriteHDF5(NMProblem prob, Vec X, const NMSpectrum *spec
   if (rank == 0) {
     NM_WRITE(&werr, &werrno, PetscViewerHDF5Open(PETSC_COMM_SELF, af.tmp, FILE_MODE_WRITE, &viewer));
     NM_WRITE(&werr, &werrno, write_spectrum(viewer, prob, &prof, spec));
+    if (ms) NM_WRITE(&werr, &werrno, write_angular_modes(viewer, ms));
   }
   for (PetscInt k = 0; k < spec->nconv; k++) {
     NMProfile mode;
