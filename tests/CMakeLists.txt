@@ -107,6 +107,9 @@ set_tests_properties(stability_check stability_check_2ranks PROPERTIES LABELS "u
 
 add_test(NAME threshold COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold.py ${NM_EXE})
 set_tests_properties(threshold PROPERTIES LABELS "stability" TIMEOUT 300)
+# threshold -stability_modes: a critical value per angular mode (issue 13, item 4)
+add_test(NAME threshold_modes COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_threshold_modes.py ${NM_EXE})
+set_tests_properties(threshold_modes PROPERTIES LABELS "stability" TIMEOUT 120)
 
 add_test(NAME analytic_cli COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_analytic_cli.py ${NM_EXE})
 set_tests_properties(analytic_cli PROPERTIES LABELS "cli" TIMEOUT 60)

@@ -81,6 +81,11 @@ typedef struct {
   PetscReal    time;      /* seconds: assembly and solves of every mode */
 } NMModeSpectrum;
 
+/* The flat state's lowest shape eigenvalue of angular mode m, and where it crosses zero
+   over a parameter range (threshold -stability_modes; src/stability/threshold.c). */
+PETSC_EXTERN PetscErrorCode NMFlatModeShapeEigenvalue(MPI_Comm, const NMParams *, PetscInt, NMCoreModel, PetscReal *);
+PETSC_EXTERN PetscErrorCode NMThresholdFindMode(MPI_Comm, const NMParams *, NMParamName, const PetscReal range[2], PetscReal tol, PetscInt m, NMCoreModel, PetscReal *critical, NMThresholdStatus *status);
+
 PETSC_EXTERN PetscErrorCode NMModesFromOptions(MPI_Comm, PetscBool *, PetscInt *, PetscInt **, NMCoreModel *);
 PETSC_EXTERN PetscErrorCode NMModeSpectrumCompute(NMProblem, Vec, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMModeSpectrum *);
 PETSC_EXTERN PetscErrorCode NMModeSpectrumDestroy(NMModeSpectrum *);

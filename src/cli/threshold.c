@@ -1,6 +1,7 @@
 /* nemamorph threshold: where the flat state's lowest shape eigenvalue crosses zero as
-   one parameter varies, for one or several core radii, beside SI eq:43; or a scan of
-   that eigenvalue along a parameter line. */
+   one parameter varies, for one or several core radii, beside SI eq:43, and with
+   -stability_modes for every angular mode m; or a scan of that eigenvalue along a
+   parameter line. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,9 @@ typedef struct {
   char            scan[256];
   PetscBool       do_scan, strict, richardson;
   NMSummaryFormat format;
+  PetscBool       modes_set; /* -stability_modes: a search per angular mode m as well */
+  PetscInt        nmodes, *modes;
+  NMCoreModel     core;
 } NMThresholdOptions;
 
 static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, NMThresholdOptions *opt)
@@ -55,6 +59,9 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCall(NMOptionCommandHelp("-solve_richardson", NM_CMD_THRESHOLD, &text));
   PetscCall(PetscOptionsBool("-solve_richardson", text, "", opt->richardson, &opt->richardson, NULL));
   PetscOptionsEnd();
+  PetscCall(NMModesFromOptions(comm, &opt->modes_set, &opt->nmodes, &opt->modes, &opt->core));
+  PetscCheck(!opt->modes_set || (!opt->do_scan && !opt->richardson), comm, PETSC_ERR_USER_INPUT, "Option -stability_modes searches a critical value per angular mode; it does not combine with %s",
+             opt->do_scan ? "-threshold_scan" : "-solve_richardson");
   PetscCheck(!opt->richardson || !opt->do_scan, comm, PETSC_ERR_USER_INPUT, "Option -solve_richardson extrapolates critical values; it does not apply to -threshold_scan");
   if (opt->richardson) PetscCall(NMRichardsonCheckParams(comm, params, 2));
   PetscCheck(!set_range || nrange == 2, comm, PETSC_ERR_USER_INPUT, "Option -threshold_range needs two values a,b");
@@ -63,6 +70,7 @@ static PetscErrorCode threshold_options(MPI_Comm comm, const NMParams *params, N
   PetscCall(NMParamsCheckInterval(comm, "-threshold_range", opt->param, opt->range));
   PetscCheck(!PetscIsInfOrNanReal(opt->tol) && opt->tol > 0.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_tol must be > 0 (got %g)", (double)opt->tol);
   if (opt->nradii == 0) opt->nradii = 1;
+  PetscCheck(!opt->modes_set || opt->nradii == 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes searches at one core radius; give -threshold_core_radii one value (got %" PetscInt_FMT ") or use -core_radius", opt->nradii);
   for (PetscInt k = 0; k < opt->nradii; k++) PetscCheck(opt->radii[k] > 0.0 && opt->radii[k] < 1.0, comm, PETSC_ERR_USER_INPUT, "Option -threshold_core_radii: each core radius must lie in (0, 1) (got %.17g)", (double)opt->radii[k]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -81,6 +89,24 @@ static PetscReal extrapolate(const PetscReal *radii, const PetscReal *values, Pe
   if (m < 2) return NAN;
   const PetscReal slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
   return (sy - slope * sx) / m;
+}
+
+/* -stability_modes: what the mode spectrum needs, refused before any search (the other
+   conditions of the flat state are NMModeSpectrumCompute's). */
+static PetscErrorCode check_modes(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
+{
+  NMProblem prob;
+  PetscInt  order, highest = 0;
+
+  PetscFunctionBeginUser;
+  if (!opt->modes_set) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(NMProblemCreate(comm, params, &prob));
+  PetscCall(NMProblemGetFEOrder(prob, &order));
+  PetscCall(NMProblemDestroy(&prob));
+  for (PetscInt k = 0; k < opt->nmodes; k++) highest = PetscMax(highest, opt->modes[k]);
+  PetscCheck(order == 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes is implemented for -fe_order 1 only (got -fe_order %" PetscInt_FMT ")", order);
+  PetscCheck(highest == 0 || params->grid == NM_GRID_LOG, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 need -grid log (got -grid %s)", NMGridTypes[params->grid]);
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* One line of the human table for a core radius whose search did not converge. */
@@ -123,10 +149,69 @@ static PetscErrorCode threshold_richardson(MPI_Comm comm, const NMParams *params
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -stability_modes: the critical value of every angular mode m (at the first core
+   radius), and the one met first going from range[0] to range[1]. */
+typedef struct {
+  PetscReal         *critical;
+  NMThresholdStatus *status;
+  PetscInt           first;     /* index into the modes of the lowest critical value; -1 when none crossed */
+  PetscBool          converged; /* every search ended converged or with no crossing */
+} NMThresholdModes;
+
+static PetscErrorCode threshold_modes(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, NMThresholdModes *tm)
+{
+  NMParams p    = *params;
+  p.core_radius = opt->radii[0];
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc2(opt->nmodes, &tm->critical, opt->nmodes, &tm->status));
+  tm->first     = -1;
+  tm->converged = PETSC_TRUE;
+  for (PetscInt k = 0; k < opt->nmodes; k++) {
+    PetscCall(NMThresholdFindMode(comm, &p, opt->param, opt->range, opt->tol, opt->modes[k], opt->core, &tm->critical[k], &tm->status[k]));
+    if (tm->status[k] != NM_THRESHOLD_CONVERGED && tm->status[k] != NM_THRESHOLD_NO_CROSSING) tm->converged = PETSC_FALSE;
+    if (tm->status[k] == NM_THRESHOLD_CONVERGED && (tm->first < 0 || tm->critical[k] < tm->critical[tm->first])) tm->first = k;
+    if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] mode m = %" PetscInt_FMT " done\n", k + 1, opt->nmodes, opt->modes[k]));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static void threshold_modes_json(const NMThresholdOptions *opt, const NMThresholdModes *tm, NMJson *js)
+{
+  nm_json_string(js, "core_model", NMCoreModels[opt->core]);
+  nm_json_open(js, "critical_by_mode", '[');
+  for (PetscInt k = 0; k < opt->nmodes; k++) {
+    nm_json_open(js, NULL, '{');
+    nm_json_int(js, "m", (long)opt->modes[k]);
+    nm_json_real(js, "critical_value", tm->critical[k]);
+    nm_json_string(js, "status", NMThresholdStatuses[tm->status[k]]);
+    nm_json_close(js, '}');
+  }
+  nm_json_close(js, ']');
+  if (tm->first >= 0) nm_json_int(js, "first_mode", (long)opt->modes[tm->first]);
+  else nm_json_real(js, "first_mode", NAN);
+  nm_json_real(js, "first_critical_value", tm->first >= 0 ? tm->critical[tm->first] : NAN);
+  nm_json_bool(js, "modes_converged", tm->converged);
+}
+
+static PetscErrorCode threshold_modes_view(MPI_Comm comm, const NMThresholdOptions *opt, const NMThresholdModes *tm)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(comm, "  angular modes (core model %s, core radius %g): where the shape block of mode m crosses zero\n", NMCoreModels[opt->core], (double)opt->radii[0]));
+  PetscCall(PetscPrintf(comm, "    %4s  critical %-12s\n", "m", NMParamNames[opt->param]));
+  for (PetscInt k = 0; k < opt->nmodes; k++) {
+    if (tm->status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "    %4" PetscInt_FMT "  %s\n", opt->modes[k], status_phrase(tm->status[k])));
+    else PetscCall(PetscPrintf(comm, "    %4" PetscInt_FMT "  %.10f\n", opt->modes[k], (double)tm->critical[k]));
+  }
+  if (tm->first >= 0) PetscCall(PetscPrintf(comm, "  first crossing from %s = %g: m = %" PetscInt_FMT " at %.10f\n", NMParamNames[opt->param], (double)opt->range[0], opt->modes[tm->first], (double)tm->critical[tm->first]));
+  else PetscCall(PetscPrintf(comm, "  no angular mode crosses zero in this range\n"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The JSON summary, on rank 0; the discretization's keys from a problem of the scene,
    made on every rank (NMProblemCreate is collective). */
-static PetscErrorCode threshold_json(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, const PetscReal *critical, const NMThresholdStatus *status, const NMThresholdRichardson *rich, PetscReal analytic, PetscReal extrapolated,
-                                     PetscBool converged)
+static PetscErrorCode threshold_json(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, const PetscReal *critical, const NMThresholdStatus *status, const NMThresholdRichardson *rich, const NMThresholdModes *tm, PetscReal analytic,
+                                     PetscReal extrapolated, PetscBool converged)
 {
   NMProblem   prob;
   PetscMPIInt rank;
@@ -173,10 +258,38 @@ static PetscErrorCode threshold_json(MPI_Comm comm, const NMParams *params, cons
       nm_json_close(&js, ']');
       nm_json_real(&js, "extrapolated_value", extrapolated);
     }
+    if (opt->modes_set) threshold_modes_json(opt, tm, &js);
     PetscCall(NMParamsJson(params, &js));
     nm_json_end(&js);
   }
   PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The human report of a threshold search. */
+static PetscErrorCode threshold_view(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt, const PetscReal *critical, const NMThresholdStatus *status, const NMThresholdRichardson *rich, PetscReal analytic, PetscReal extrapolated,
+                                     PetscBool converged)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase,
+                        NMGridTypes[params->grid], params->n));
+  PetscCall(PetscPrintf(comm, "  core_radius   critical %-12s\n", NMParamNames[opt->param]));
+  for (PetscInt k = 0; k < opt->nradii; k++) {
+    if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %s\n", (double)opt->radii[k], status_phrase(status[k])));
+    else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f\n", (double)opt->radii[k], (double)critical[k]));
+  }
+  if (opt->richardson) {
+    PetscCall(PetscPrintf(comm, "  Richardson in the grid (order %" PetscInt_FMT "): critical %s on 2n = %" PetscInt_FMT " cells, extrapolated, error estimate of the 2n value\n", rich->order, NMParamNames[opt->param], 2 * params->n));
+    for (PetscInt k = 0; k < opt->nradii; k++) {
+      if (rich->status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  2n: %s\n", (double)opt->radii[k], status_phrase(rich->status[k])));
+      else if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  not extrapolated: no critical value on n cells\n", (double)opt->radii[k], (double)rich->critical[k]));
+      else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  %.10f  %+.3e\n", (double)opt->radii[k], (double)rich->critical[k], (double)rich->extrapolated[k], (double)rich->estimate[k]));
+    }
+  }
+  if (opt->nradii > 1 && converged) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
+  else if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  not extrapolated to Delta -> 0: some core radius has no critical value\n"));
+  if (PetscIsInfOrNanReal(analytic)) PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): no crossing in this range\n"));
+  else PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): %.10f\n", (double)analytic));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -185,6 +298,7 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
   PetscReal             critical[NM_MAX_RADII], extrapolated;
   NMThresholdStatus     status[NM_MAX_RADII];
   NMThresholdRichardson rich;
+  NMThresholdModes      tm       = {NULL, NULL, -1, PETSC_TRUE};
   const PetscReal       analytic = NMThresholdAnalytic(params, opt->param, opt->range);
 
   PetscFunctionBeginUser;
@@ -198,30 +312,13 @@ static PetscErrorCode run_threshold(MPI_Comm comm, const NMParams *params, const
     if (opt->format == NM_SUMMARY_HUMAN) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "  [%" PetscInt_FMT "/%" PetscInt_FMT "] core radius %g done\n", k + 1, opt->nradii, (double)opt->radii[k]));
   }
   if (opt->richardson) PetscCall(threshold_richardson(comm, params, opt, critical, status, &rich, converged));
+  if (opt->modes_set) PetscCall(threshold_modes(comm, params, opt, &tm));
   extrapolated = *converged ? extrapolate(opt->radii, critical, opt->nradii) : NAN; /* from every radius or none */
-  if (opt->format == NM_SUMMARY_JSON) {
-    PetscCall(threshold_json(comm, params, opt, critical, status, &rich, analytic, extrapolated, *converged));
-    PetscFunctionReturn(PETSC_SUCCESS);
-  }
-  PetscCall(PetscPrintf(comm, "nemamorph threshold: %s in [%g, %g] where the flat state (psi = %g) loses shape stability; grid %s, n %" PetscInt_FMT "\n", NMParamNames[opt->param], (double)opt->range[0], (double)opt->range[1], (double)params->phase,
-                        NMGridTypes[params->grid], params->n));
-  PetscCall(PetscPrintf(comm, "  core_radius   critical %-12s\n", NMParamNames[opt->param]));
-  for (PetscInt k = 0; k < opt->nradii; k++) {
-    if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %s\n", (double)opt->radii[k], status_phrase(status[k])));
-    else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f\n", (double)opt->radii[k], (double)critical[k]));
-  }
-  if (opt->richardson) {
-    PetscCall(PetscPrintf(comm, "  Richardson in the grid (order %" PetscInt_FMT "): critical %s on 2n = %" PetscInt_FMT " cells, extrapolated, error estimate of the 2n value\n", rich.order, NMParamNames[opt->param], 2 * params->n));
-    for (PetscInt k = 0; k < opt->nradii; k++) {
-      if (rich.status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  2n: %s\n", (double)opt->radii[k], status_phrase(rich.status[k])));
-      else if (status[k] != NM_THRESHOLD_CONVERGED) PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  not extrapolated: no critical value on n cells\n", (double)opt->radii[k], (double)rich.critical[k]));
-      else PetscCall(PetscPrintf(comm, "  %-12.3g  %.10f  %.10f  %+.3e\n", (double)opt->radii[k], (double)rich.critical[k], (double)rich.extrapolated[k], (double)rich.estimate[k]));
-    }
-  }
-  if (opt->nradii > 1 && *converged) PetscCall(PetscPrintf(comm, "  extrapolated to Delta -> 0 (least squares in 1/ln(1/Delta)^2): %.10f\n", (double)extrapolated));
-  else if (opt->nradii > 1) PetscCall(PetscPrintf(comm, "  not extrapolated to Delta -> 0: some core radius has no critical value\n"));
-  if (PetscIsInfOrNanReal(analytic)) PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): no crossing in this range\n"));
-  else PetscCall(PetscPrintf(comm, "  SI eq:43 (Delta -> 0): %.10f\n", (double)analytic));
+  if (opt->format == NM_SUMMARY_JSON) PetscCall(threshold_json(comm, params, opt, critical, status, &rich, &tm, analytic, extrapolated, *converged));
+  else PetscCall(threshold_view(comm, params, opt, critical, status, &rich, analytic, extrapolated, *converged));
+  if (opt->modes_set && opt->format == NM_SUMMARY_HUMAN) PetscCall(threshold_modes_view(comm, opt, &tm));
+  if (!tm.converged) *converged = PETSC_FALSE; /* for -strict */
+  PetscCall(PetscFree2(tm.critical, tm.status));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -336,10 +433,13 @@ PetscErrorCode NMCommandThreshold(MPI_Comm comm)
     NMProblem prob;
     PetscCall(NMProblemCreate(comm, &params, &prob));
     PetscCall(NMProblemDestroy(&prob));
+    PetscCall(PetscFree(opt.modes));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
+  PetscCall(check_modes(comm, &params, &opt));
   if (opt.do_scan) PetscCall(run_scan(comm, &params, &opt, &converged));
   else PetscCall(run_threshold(comm, &params, &opt, &converged));
-  PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: %s (see the report)", opt.do_scan ? "an eigen-solve of the scan did not converge" : "a critical value was not found");
+  PetscCall(PetscFree(opt.modes));
+  PetscCheck(!opt.strict || converged, comm, PETSC_ERR_NOT_CONVERGED, "Option -strict: %s (see the report)", opt.do_scan ? "an eigen-solve of the scan did not converge" : "a critical value was not found (or a mode's search failed)");
   PetscFunctionReturn(PETSC_SUCCESS);
 }

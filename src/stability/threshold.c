@@ -1,6 +1,7 @@
 /* Where the flat state's lowest shape eigenvalue crosses zero as one parameter
-   varies: a bracketing root finder (Brent) on lambda_shape(p), and the SI eq:43
-   prediction beside it. */
+   varies: a bracketing root finder (Brent) on lambda_shape(p), for the axisymmetric
+   spectrum or for one angular mode m (-stability_modes), and the SI eq:43 prediction
+   beside it. */
 #include "nemamorph/analytic.h"
 #include "nemamorph/private/stabilityimpl.h"
 
@@ -31,14 +32,50 @@ PetscErrorCode NMFlatShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscReal
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, NMParamName which, PetscReal value, PetscReal *lambda)
+/*
+  NMFlatModeShapeEigenvalue - the lowest eigenvalue of the shape block of angular mode m
+  of the flat state phi = 0, psi = p->phase (NMModeSpectrumCompute: at m = 0 the spectrum
+  of NMFlatShapeEigenvalue from the 2-D density); NaN when that block's eigen-solve did
+  not converge. Collective.
+*/
+PetscErrorCode NMFlatModeShapeEigenvalue(MPI_Comm comm, const NMParams *p, PetscInt m, NMCoreModel core, PetscReal *lambda)
+{
+  /* nev 6, -stability_nev's default: with 1 or 2 the pencil solve of a block can miss its
+     lowest eigenvalue and report the block unconverged (m = 1 at -kB 0.1 -sigma 0.1 -k1 1
+     -k2 0.1 -k3 0.4 -n 200: nothing found, one eigenvalue missed below) */
+  NMStabilityOptions opt = {6, 0.0, 1e-12, PETSC_TRUE, "threshold_"}; /* -threshold_eps_type, -threshold_st_type */
+  NMProblem          prob;
+  NMModeSpectrum     ms;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemCreate(comm, p, &prob));
+  PetscCall(NMModeSpectrumCompute(prob, NULL, &opt, 1, &m, core, &ms));
+  *lambda = NAN;
+  for (PetscInt b = 0; b < ms.nblocks; b++) {
+    const NMModeBlock *blk = &ms.blocks[b];
+    if (blk->block == NM_BLOCK_SHAPE && blk->converged && blk->nconv > 0) *lambda = blk->eigenvalues[0];
+  }
+  PetscCall(NMModeSpectrumDestroy(&ms));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* What the search finds the zero of: the axisymmetric shape block (mode < 0) or the
+   shape block of angular mode `mode`. */
+typedef struct {
+  PetscInt    mode;
+  NMCoreModel core;
+} NMThresholdTarget;
+
+static PetscErrorCode shape_eigenvalue_at(MPI_Comm comm, const NMParams *base, NMParamName which, const NMThresholdTarget *target, PetscReal value, PetscReal *lambda)
 {
   NMParams p = *base;
 
   PetscFunctionBeginUser;
   PetscCall(NMParamsSetValue(&p, which, value));
   PetscCall(NMParamsValidate(comm, &p));
-  PetscCall(NMFlatShapeEigenvalue(comm, &p, lambda));
+  if (target->mode < 0) PetscCall(NMFlatShapeEigenvalue(comm, &p, lambda));
+  else PetscCall(NMFlatModeShapeEigenvalue(comm, &p, target->mode, target->core, lambda));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -47,15 +84,8 @@ const char *const NMThresholdStatuses[] = {"converged", "no_crossing", "eigen_no
 /* Brent iterations before the search is reported as not converged. */
 #define NM_THRESHOLD_MAX_IT 200
 
-/*
-  NMThresholdFind - the value of parameter `which` in [range[0], range[1]] where the
-  flat state's lowest shape eigenvalue is zero, to `tol` (Brent's method). *status says
-  whether it was found: no_crossing when the eigenvalue has the same sign at both ends,
-  eigen_not_converged when an eigen-solve failed (the search stops there),
-  max_iterations when Brent did not meet tol; *critical is NaN unless converged.
-  Collective.
-*/
-PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status)
+/* Brent's method on the target's eigenvalue over [range[0], range[1]] (NMThresholdFind). */
+static PetscErrorCode threshold_brent(MPI_Comm comm, const NMParams *base, NMParamName which, const NMThresholdTarget *target, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status)
 {
   PetscReal a = range[0], b = range[1], fa, fb, c, fc, d, e;
 
@@ -63,9 +93,9 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
   PetscCall(NMInitializePackage());
   *critical = NAN;
   *status   = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
-  PetscCall(shape_eigenvalue_at(comm, base, which, a, &fa));
+  PetscCall(shape_eigenvalue_at(comm, base, which, target, a, &fa));
   if (PetscIsNanReal(fa)) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+  PetscCall(shape_eigenvalue_at(comm, base, which, target, b, &fb));
   if (PetscIsNanReal(fb)) PetscFunctionReturn(PETSC_SUCCESS);
   *status = NM_THRESHOLD_NO_CROSSING;
   if (fa * fb > 0.0) PetscFunctionReturn(PETSC_SUCCESS);
@@ -91,12 +121,45 @@ PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName 
     } else d = m, e = m;
     a = b, fa = fb;
     b += PetscAbsReal(d) > t ? d : (m > 0 ? t : -t);
-    PetscCall(shape_eigenvalue_at(comm, base, which, b, &fb));
+    PetscCall(shape_eigenvalue_at(comm, base, which, target, b, &fb));
     if (PetscIsNanReal(fb)) {
       *status = NM_THRESHOLD_EIGEN_NOT_CONVERGED;
       break;
     }
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMThresholdFind - the value of parameter `which` in [range[0], range[1]] where the
+  flat state's lowest shape eigenvalue is zero, to `tol` (Brent's method). *status says
+  whether it was found: no_crossing when the eigenvalue has the same sign at both ends,
+  eigen_not_converged when an eigen-solve failed (the search stops there),
+  max_iterations when Brent did not meet tol; *critical is NaN unless converged.
+  Collective.
+*/
+PetscErrorCode NMThresholdFind(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscReal *critical, NMThresholdStatus *status)
+{
+  const NMThresholdTarget target = {-1, NM_CORE_PROJECTED};
+
+  PetscFunctionBeginUser;
+  PetscCall(threshold_brent(comm, base, which, &target, range, tol, critical, status));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMThresholdFindMode - NMThresholdFind() for the shape block of angular mode m of the
+  flat state (NMFlatModeShapeEigenvalue, core model `core`): where mode m loses (or
+  gains) stability. m >= 1 needs the flat state's conditions of NMModeSpectrumCompute
+  (log grid, a zero edge slope, the edge phase equal to -phase). Collective.
+*/
+PetscErrorCode NMThresholdFindMode(MPI_Comm comm, const NMParams *base, NMParamName which, const PetscReal range[2], PetscReal tol, PetscInt m, NMCoreModel core, PetscReal *critical, NMThresholdStatus *status)
+{
+  const NMThresholdTarget target = {m, core};
+
+  PetscFunctionBeginUser;
+  PetscCheck(m >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "NMThresholdFindMode: m = %" PetscInt_FMT " < 0", m);
+  PetscCall(threshold_brent(comm, base, which, &target, range, tol, critical, status));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

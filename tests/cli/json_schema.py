@@ -64,7 +64,8 @@ OPTIONAL = {
     "solve richardson": {"energy_4n", "observed_order", "field_change_4n", "iterations_4n"},
     "* parameters": {"slope", "phase_edge", "phase"},
     "stability": {"core_model", "modes_state", "modes_verdict", "modes_converged", "modes_time", "modes"},
-    "threshold": {"richardson_order", "status_2n", "critical_2n", "critical_extrapolated", "critical_error_estimate", "by_core_radius", "extrapolated_value"},
+    "threshold": {"richardson_order", "status_2n", "critical_2n", "critical_extrapolated", "critical_error_estimate", "by_core_radius", "extrapolated_value",
+                  "core_model", "critical_by_mode", "first_mode", "first_critical_value", "modes_converged"},
     "threshold by_core_radius[]": {"critical_2n", "critical_extrapolated", "critical_error_estimate"},
     "analytic": {"biological_estimate"},
 }
@@ -87,6 +88,7 @@ def scenes(tmp):
         ("threshold", "threshold", THRESHOLD + N + ["-fe_order", "2"], "threshold", lambda d: d["converged"] and d["fe_order"] == 2),
         ("threshold radii richardson", "threshold", THRESHOLD + N + ["-threshold_core_radii", "1e-2,1e-4", "-solve_richardson", "-threshold_tol", "1e-12"], "threshold",
          lambda d: len(d["by_core_radius"]) == 2),
+        ("threshold modes", "threshold", THRESHOLD + N + ["-stability_modes", "0:2"], "threshold", lambda d: len(d["critical_by_mode"]) == 3 and d["modes_converged"]),
         ("threshold scan", "threshold", THRESHOLD + N + ["-threshold_scan", "k1:0:1:3", "-quadrature", "midpoint"], "threshold-scan",
          lambda d: len(d["values"]) == 3 and d["quadrature"] == "midpoint"),
         ("analytic bio", "analytic", ["-bio_kB", "1", "-bio_sigma", "1", "-bio_k", "1", "-bio_h", "1", "-bio_R", "10"], "analytic", lambda d: "biological_estimate" in d),
