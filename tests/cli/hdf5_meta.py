@@ -3,7 +3,8 @@ docs/sweep.md).
 
 Usage: hdf5_meta.py NM_EXE [MPIEXEC]
 
-Writes a solve file (with the XDMF surface file), a stability file and a sweep file
+Writes a solve file (with the XDMF surface file), a stability file (with the angular
+modes of -stability_modes 0,1) and a sweep file
 over k1 (k2, k3 set on the command line), on 1 rank and, with MPIEXEC, the solve and
 the sweep again on 2 ranks, and checks in each:
   - every dataset (reached through every link) has non-empty string attributes
@@ -135,7 +136,7 @@ def solve_case(chk, d, prefix, nranks, want):
 def stability_case(chk, d, want):
     tag = "stability"
     out = os.path.join(d, "st.h5")
-    args = ["stability", "-n", "40", "-output", out]
+    args = ["stability", "-n", "40", "-stability_modes", "0,1", "-output", out]
     ok, t0, t1 = timed_run(chk, [EXE], args, d, tag)
     if not ok:
         return
@@ -143,6 +144,7 @@ def stability_case(chk, d, want):
         check_root(chk, f, tag, "nemamorph-stability-2", [EXE] + args, t0, t1, 1, want)
         n = check_objects(chk, f, tag)
         chk.check("stability/modes/0/phi" in f and n >= 8, "%s: spectrum and modes written (%d datasets)" % (tag, n))
+        chk.check("angular_modes/m1_shape/eigenvalues" in f, "%s: the angular modes of -stability_modes written (/angular_modes)" % tag)
 
 
 def sweep_case(chk, d, prefix, nranks, want):
