@@ -39,7 +39,9 @@ typedef struct {
   NMSweepStarts    starts;
   PetscInt         branches; /* track: continue at most this many lowest minima of a neighbour (0: all) */
   PetscBool        flat_stability;
-  NMStabilityCheck check; /* -sweep_check: how every solved state's stability is decided */
+  NMStabilityCheck check;                             /* -sweep_check: how every solved state's stability is decided */
+  PetscBool        store_fields;                      /* -sweep_store_fields: keep every answer's state, /fields/K of the file */
+  char             initial_state[PETSC_MAX_PATH_LEN]; /* -sweep_initial_state FILE.h5[:GROUP] ("": none) */
 } NMSweepSpec;
 
 /* The values stored per point: the scene's stored parameters, value v being
@@ -72,6 +74,12 @@ typedef struct {
   char      start[64]; /* the start, "forward" or "backward" (continuation) */
 } NMSweepState;
 
+/* The kept state of a point's answer (-sweep_store_fields, NMSweepRecord.fields): a
+   head of NM_SWEEP_FIELD_HEAD reals, the summary numbers of its NMMinimum that a
+   NMSweepState lacks, then its 2 (n + 1) nodal values (phi, psi per node, the DMDA
+   layout). */
+enum { NM_SWEEP_FIELD_REASON, NM_SWEEP_FIELD_ITERATIONS, NM_SWEEP_FIELD_GAUGE_LIMITED, NM_SWEEP_FIELD_PHI_CORE, NM_SWEEP_FIELD_MAX_ABS_PHI, NM_SWEEP_FIELD_HEAD };
+
 /* The result of one point: the answer (lowest stable converged state; else the
    lowest saddle; else the lowest failed solve), every distinct stable minimum found
    (lowest energy first), the flat state's lowest shape eigenvalue (NaN when not
@@ -83,6 +91,7 @@ typedef struct {
   PetscReal     lambda_min_shape, solve_time;
   PetscInt      nminima;
   NMSweepState *minima;
+  PetscReal    *fields; /* -sweep_store_fields: the answer's state (NM_SWEEP_FIELD_HEAD + 2 (n + 1) reals); NULL when not kept */
 } NMSweepRecord;
 
 /* How a sweep runs and where it writes (-sweep_output and the journal options). */
@@ -108,9 +117,12 @@ PETSC_EXTERN PetscErrorCode NMSweepAnalyticValues(const NMParams *, PetscBool de
 
 /* Solve the points [first, first + count) of the grid (one segment of a row) in order
    with continuation, on PETSC_COMM_SELF; `poll` (may be NULL) is called after every
-   solve so that a caller can serve messages. records[] get count entries. */
+   solve so that a caller can serve messages. records[] get count entries. `seed`
+   (NULL: none; -sweep_initial_state) is a state of 2 (n + 1) nodal values that the
+   first point is continued from, as the others from their neighbour. */
+#define NM_SWEEP_SEED_START "initial state" /* the start label of a solve from the seed */
 typedef PetscErrorCode (*NMSweepPoll)(void *ctx, PetscBool point_done);
-PETSC_EXTERN PetscErrorCode NMSweepSolveSegment(NMSolver, const NMSweepSpec *, const NMSweepGrid *, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx);
+PETSC_EXTERN PetscErrorCode NMSweepSolveSegment(NMSolver, const NMSweepSpec *, const NMSweepGrid *, PetscInt first, PetscInt count, const PetscScalar *seed, NMSweepRecord *records, NMSweepPoll poll, void *ctx);
 PETSC_EXTERN PetscErrorCode NMSweepRecordReset(NMSweepRecord *);
 
 /* The journal: one JSON line per finished point (docs/sweep.md). */

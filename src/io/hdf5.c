@@ -97,7 +97,12 @@ static PetscErrorCode write_cell_terms(PetscViewer viewer, const char *group, co
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_state(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
+/*
+  NMStateWriteHDF5 - a state group: the nodal and cell fields of prof and the summary
+  of m as attributes (docs/output.md "Each state group holds"); rank 0's viewer. The
+  solve file's states and a sweep file's /fields/K (src/sweep/sweep_hdf5.c).
+*/
+PetscErrorCode NMStateWriteHDF5(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
 {
   const PetscInt   n    = prof->n;
   PetscInt         its  = m->iterations;
@@ -188,7 +193,7 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     else if (saddle) PetscCall(PetscSNPrintf(group, sizeof(group), "/saddles/%" PetscInt_FMT, k - res->nminima));
     else PetscCall(PetscSNPrintf(group, sizeof(group), "/minima/%" PetscInt_FMT, k));
     if (rank == 0) {
-      NM_WRITE(werr, werrno, write_state(viewer, group, &prof, m));
+      NM_WRITE(werr, werrno, NMStateWriteHDF5(viewer, group, &prof, m));
       if (k >= 0) NM_WRITE(werr, werrno, NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m->lambda_min));
     }
     PetscCall(NMProfileDestroy(&prof));

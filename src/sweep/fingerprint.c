@@ -8,7 +8,7 @@
 /* Options that change no result: left out of the fingerprint. */
 static PetscBool option_ignored(const char *name)
 {
-  static const char *const exact[]  = {"sweep_output", "sweep_journal", "sweep_resume", "sweep_overwrite", "sweep_quiet", "summary_format", "help", "h", "info", "history", "version", NULL};
+  static const char *const exact[]  = {"sweep_output", "sweep_journal", "sweep_resume", "sweep_overwrite", "sweep_quiet", "sweep_store_fields", "summary_format", "help", "h", "info", "history", "version", NULL};
   static const char *const prefix[] = {"log_", "malloc", "options_", "tao_monitor", "tao_view", "tao_converged_reason", "memory_", "check_pointer", NULL};
 
   for (const char *const *e = exact; *e; e++)

@@ -61,7 +61,7 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
 {
   const char *text;
   PetscInt    nrange = 2, nrange2 = 2;
-  PetscBool   set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches;
+  PetscBool   set_param, set_range, set_points, set_param2, set_range2, set_points2, set_step, set_sum, set_branches, set_store_fields, set_initial_state;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -121,6 +121,10 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
   PetscCall(PetscOptionsBool("-sweep_flat_stability", text, "", s->flat_stability, &s->flat_stability, NULL));
   PetscCall(NMOptionHelp("-sweep_check", &text));
   PetscCall(PetscOptionsEnum("-sweep_check", text, "", NMStabilityChecks, (PetscEnum)s->check, (PetscEnum *)&s->check, NULL));
+  PetscCall(NMOptionHelp("-sweep_store_fields", &text));
+  PetscCall(PetscOptionsBool("-sweep_store_fields", text, "", s->store_fields, &s->store_fields, &set_store_fields));
+  PetscCall(NMOptionHelp("-sweep_initial_state", &text));
+  PetscCall(PetscOptionsString("-sweep_initial_state", text, "", s->initial_state, s->initial_state, sizeof(s->initial_state), &set_initial_state));
   PetscOptionsEnd();
 
   const PetscBool line = (PetscBool)(s->space == NM_SWEEP_LINE), ratio = (PetscBool)(s->space == NM_SWEEP_RATIO);
@@ -129,6 +133,9 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
      (-sweep_starts, -sweep_reverse, ..., -tao_*), as the numeric panel's options file
      it reuses carries them (scripts/figures.sh); its journal options are refused
      (src/cli/sweep.c) */
+  PetscCall(check_requires(comm, "-sweep_store_fields", set_store_fields, (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC), "-sweep_solve numeric (an analytic sweep solves no state)"));
+  PetscCall(check_requires(comm, "-sweep_initial_state", set_initial_state, (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC), "-sweep_solve numeric (an analytic sweep solves no state)"));
+  PetscCheck(!set_initial_state || s->initial_state[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_initial_state needs a file FILE.h5 or FILE.h5:GROUP");
   PetscCall(check_requires(comm, "-sweep_param", set_param, line, "-sweep_space line (ratio sweeps k1/(k1+k3) and -sweep_param2)"));
   PetscCall(check_requires(comm, "-sweep_range", set_range, (PetscBool)(line || ratio), "-sweep_space line or ratio"));
   PetscCall(check_requires(comm, "-sweep_points", set_points, (PetscBool)(line || ratio), "-sweep_space line or ratio"));

@@ -13,6 +13,7 @@
    continue it back there, where it came from). */
 typedef struct {
   NMSweepState info;
+  NMMinimum    summary; /* the solve's NMMinimum, its X left out (NULL) */
   PetscScalar *x;
   PetscBool    forward;
 } Candidate;
@@ -45,6 +46,8 @@ static PetscErrorCode candidate_from(const NMMinimum *m, PetscInt size, Candidat
   c->info.stable      = (PetscBool)(m->converged && m->stable);
   PetscCall(PetscStrncpy(c->info.state, m->state, sizeof(c->info.state)));
   PetscCall(PetscStrncpy(c->info.start, m->start, sizeof(c->info.start)));
+  c->summary   = *m;
+  c->summary.X = NULL;
   PetscCall(PetscMalloc1(size, &c->x));
   PetscCall(VecGetArrayRead(m->X, &x));
   PetscCall(PetscArraycpy(c->x, x, size));
@@ -333,7 +336,22 @@ static int compare_state_energy(const void *a, const void *b)
   return (ea > eb) - (ea < eb);
 }
 
-static PetscErrorCode fill_record(const NMSweepGrid *grid, PetscInt index, const Point *pt, NMSweepRecord *rec)
+/* -sweep_store_fields: the answer's summary numbers and nodal values (NMSweepRecord.fields). */
+static PetscErrorCode keep_fields(const Candidate *best, PetscInt size, NMSweepRecord *rec)
+{
+  PetscFunctionBeginUser;
+  if (!best || !best->x) PetscFunctionReturn(PETSC_SUCCESS); /* an error or no answer: no state */
+  PetscCall(PetscMalloc1(NM_SWEEP_FIELD_HEAD + size, &rec->fields));
+  rec->fields[NM_SWEEP_FIELD_REASON]        = (PetscReal)best->summary.reason;
+  rec->fields[NM_SWEEP_FIELD_ITERATIONS]    = (PetscReal)best->summary.iterations;
+  rec->fields[NM_SWEEP_FIELD_GAUGE_LIMITED] = (PetscReal)best->summary.gauge_limited;
+  rec->fields[NM_SWEEP_FIELD_PHI_CORE]      = best->summary.phi_core;
+  rec->fields[NM_SWEEP_FIELD_MAX_ABS_PHI]   = best->summary.max_abs_phi;
+  PetscCall(PetscArraycpy(rec->fields + NM_SWEEP_FIELD_HEAD, best->x, size));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode fill_record(const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt index, const Point *pt, PetscInt size, NMSweepRecord *rec)
 {
   const Candidate *best = answer(pt);
   PetscInt         row  = 0;
@@ -357,16 +375,18 @@ static PetscErrorCode fill_record(const NMSweepGrid *grid, PetscInt index, const
   PetscCall(PetscMalloc1(PetscMax(pt->nmin, 1), &rec->minima));
   for (PetscInt k = 0; k < pt->nmin; k++) rec->minima[k] = pt->min[k].info;
   qsort(rec->minima, (size_t)pt->nmin, sizeof(NMSweepState), compare_state_energy);
+  if (spec->store_fields) PetscCall(keep_fields(best, size, rec));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
-  NMSweepRecordReset - free a record's minima and zero it.
+  NMSweepRecordReset - free a record's minima and fields and zero it.
 */
 PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
 {
   PetscFunctionBeginUser;
   PetscCall(PetscFree(rec->minima));
+  PetscCall(PetscFree(rec->fields));
   PetscCall(PetscMemzero(rec, sizeof(*rec)));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -380,12 +400,14 @@ PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
   Forward, point by point: the multi-start (every point with -sweep_starts full; the
   first point, and any point whose forward continuation ends on no stable minimum,
   with first), and from the second point on a solve from the previous point's
-  answer. Backward, from the second-to-last point down: a solve from the next point's
+  answer. With a seed (-sweep_initial_state) the first point is continued from the
+  seed as the others from their neighbour (its multi-start then runs only with full,
+  or where that continuation ends on no stable minimum). Backward, from the second-to-last point down: a solve from the next point's
   final answer, kept when lower. The answer of a point is its lowest stable minimum;
   every distinct one found is recorded. Nothing depends on the rank or on other
   segments, so the results are the same for any number of ranks.
 */
-PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt first, PetscInt count, NMSweepRecord *records, NMSweepPoll poll, void *ctx)
+PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt first, PetscInt count, const PetscScalar *seed, NMSweepRecord *records, NMSweepPoll poll, void *ctx)
 {
   Point         *pts;
   const PetscInt size = 2 * (grid->params[first].n + 1);
@@ -406,16 +428,19 @@ PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, con
 
     PetscCall(PetscTime(&t0));
     PetscCall(flat_eigenvalue(spec, p, &pt->lambda_shape));
-    if (i == 0 || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+    if ((i == 0 && !seed) || spec->starts == NM_SWEEP_STARTS_FULL) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     if (i > 0 && spec->starts == NM_SWEEP_STARTS_TRACK) {
       PetscCall(continue_branches(solver, spec, p, &pts[i - 1], "forward", pt, size));
       PetscCall(seed_flat_at_crossing(solver, spec, p, &pts[i - 1], pt, size));
       if (pt->nmin == 0) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
-    } else if (i > 0) {
-      const PetscScalar *prev = continuation_state(&pts[i - 1]);
-      index                   = -1;
-      if (prev) PetscCall(solve_guarded(solver, p, prev, "forward", PETSC_FALSE, pt, size, &index));
-      if (index < 0 && spec->starts == NM_SWEEP_STARTS_FIRST) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
+    } else if (i > 0 || seed) {
+      /* the first point continues from the seed as the others from their neighbour
+         (track: the seed is its one branch, left along its unstable mode on a saddle) */
+      const PetscBool    track = (PetscBool)(spec->starts == NM_SWEEP_STARTS_TRACK);
+      const PetscScalar *prev  = i == 0 ? seed : continuation_state(&pts[i - 1]);
+      index                    = -1;
+      if (prev) PetscCall(solve_guarded(solver, p, prev, i == 0 ? NM_SWEEP_SEED_START : "forward", track, pt, size, &index));
+      if (spec->starts != NM_SWEEP_STARTS_FULL && (track ? pt->nmin == 0 : index < 0)) PetscCall(solve_guarded(solver, p, NULL, NULL, PETSC_FALSE, pt, size, &index));
     }
     pt->best = lowest(pt);
     PetscCall(PetscTime(&t1));
@@ -444,7 +469,7 @@ PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, con
     if (poll) PetscCall(poll(ctx, PETSC_FALSE));
   }
   for (PetscInt i = 0; i < count; i++) {
-    PetscCall(fill_record(grid, first + i, &pts[i], &records[i]));
+    PetscCall(fill_record(spec, grid, first + i, &pts[i], size, &records[i]));
     for (PetscInt k = 0; k < pts[i].nmin; k++) PetscCall(PetscFree(pts[i].min[k].x));
     PetscCall(PetscFree(pts[i].min));
     PetscCall(PetscFree(pts[i].fallback.x));

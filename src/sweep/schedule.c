@@ -2,14 +2,66 @@
    on the number of ranks"): rows are handed out dynamically, longest first; every
    rank other than 0 starts with two rows and asks for one more each time it returns
    one, as journal text; rank 0 solves rows too and serves the others between its
-   points. Every row is solved on PETSC_COMM_SELF. */
+   points. Every row is solved on PETSC_COMM_SELF. With -sweep_store_fields, the
+   answers' states of a row follow its text as a second message of reals
+   (TAG_FIELDS), which the journal does not keep. */
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "nemamorph/private/sweepimpl.h"
 
-enum { TAG_TICK = 101, TAG_RESULT = 102, TAG_ASSIGN = 103 };
+enum { TAG_TICK = 101, TAG_RESULT = 102, TAG_ASSIGN = 103, TAG_FIELDS = 104 };
+
+/* The reals of one point in a row's fields message: a flag (1: the point has a
+   state), then NMSweepRecord.fields (NM_SWEEP_FIELD_HEAD + 2 (n + 1) reals). */
+static PetscInt fields_stride(const NMSweepGrid *grid, PetscInt first)
+{
+  return 1 + NM_SWEEP_FIELD_HEAD + 2 * (grid->params[first].n + 1);
+}
+
+/* The fields of a row's records into one buffer of count strides (PetscFree it). */
+static PetscErrorCode pack_fields(const NMSweepRecord *recs, PetscInt count, PetscInt stride, PetscReal **buf)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscCalloc1(count * stride, buf));
+  for (PetscInt i = 0; i < count; i++) {
+    if (!recs[i].fields) continue;
+    (*buf)[i * stride] = 1.0;
+    PetscCall(PetscArraycpy(*buf + i * stride + 1, recs[i].fields, stride - 1));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Rank 0: the fields of row `row` from its buffer into the records kept. */
+static PetscErrorCode unpack_fields(NMSweepRunCtx *run, PetscInt row, const PetscReal *buf)
+{
+  const PetscInt first = run->grid->row_start[row], count = run->grid->row_start[row + 1] - first, stride = fields_stride(run->grid, first);
+
+  PetscFunctionBeginUser;
+  for (PetscInt i = 0; i < count; i++) {
+    NMSweepRecord *rec = &run->records[first + i];
+    PetscCall(PetscFree(rec->fields));
+    if (buf[i * stride] != 1.0) continue;
+    PetscCall(PetscMalloc1(stride - 1, &rec->fields));
+    PetscCall(PetscArraycpy(rec->fields, buf + i * stride + 1, stride - 1));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Rank 0: the fields message that follows the text of row `row` from `source`. */
+static PetscErrorCode receive_fields(NMSweepRunCtx *run, PetscMPIInt source, PetscInt row)
+{
+  const PetscInt first = run->grid->row_start[row], count = run->grid->row_start[row + 1] - first, stride = fields_stride(run->grid, first);
+  PetscReal     *buf;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscMalloc1(count * stride, &buf));
+  PetscCallMPI(MPI_Recv(buf, (PetscMPIInt)(count * stride), MPIU_REAL, source, TAG_FIELDS, run->comm, MPI_STATUS_IGNORE));
+  PetscCall(unpack_fields(run, row, buf));
+  PetscCall(PetscFree(buf));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 static PetscErrorCode send_assign(NMSweepRunCtx *run, PetscMPIInt dest)
 {
@@ -49,6 +101,7 @@ static PetscErrorCode serve(NMSweepRunCtx *run, PetscBool *any)
       PetscCall(NMSweepRecordParse(text, &rec, &ok));
       PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Rank %d sent an unreadable row", (int)st.MPI_SOURCE);
       PetscCall(NMSweepAcceptRow(run, text, (size_t)count, rec.row));
+      if (run->spec->store_fields) PetscCall(receive_fields(run, st.MPI_SOURCE, rec.row));
       PetscCall(NMSweepRecordReset(&rec));
       PetscCall(PetscFree(text));
       run->inflight[st.MPI_SOURCE] = 0;
@@ -106,8 +159,9 @@ static PetscErrorCode poll_worker(void *ctx, PetscBool point_done)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Solve one row and return its records as journal text. */
-static PetscErrorCode solve_row(NMSweepRunCtx *run, PetscInt row, NMSweepPoll poll, char **text, size_t *len)
+/* Solve one row and return its records as journal text, and with
+   -sweep_store_fields their fields (pack_fields(); else *fields is NULL). */
+static PetscErrorCode solve_row(NMSweepRunCtx *run, PetscInt row, NMSweepPoll poll, char **text, size_t *len, PetscReal **fields)
 {
   const PetscInt first = run->grid->row_start[row], count = run->grid->row_start[row + 1] - first;
   NMSweepRecord *recs;
@@ -115,7 +169,9 @@ static PetscErrorCode solve_row(NMSweepRunCtx *run, PetscInt row, NMSweepPoll po
 
   PetscFunctionBeginUser;
   PetscCall(PetscCalloc1(count, &recs));
-  PetscCall(NMSweepSolveSegment(run->solver, run->spec, run->grid, first, count, recs, poll, run));
+  PetscCall(NMSweepSolveSegment(run->solver, run->spec, run->grid, first, count, run->seed, recs, poll, run));
+  *fields = NULL;
+  if (run->spec->store_fields) PetscCall(pack_fields(recs, count, fields_stride(run->grid, first), fields));
   char **lines;
   PetscCall(PetscMalloc1(count, &lines));
   for (PetscInt i = 0; i < count; i++) {
@@ -150,9 +206,12 @@ PetscErrorCode NMSweepRootLoop(NMSweepRunCtx *run)
     const PetscInt row = run->pending[run->next++];
     char          *text;
     size_t         len;
-    PetscCall(solve_row(run, row, poll_root, &text, &len));
+    PetscReal     *fields;
+    PetscCall(solve_row(run, row, poll_root, &text, &len, &fields));
     run->inflight[0] = 0;
     PetscCall(NMSweepAcceptRow(run, text, len, row));
+    if (fields) PetscCall(unpack_fields(run, row, fields));
+    PetscCall(PetscFree(fields));
     PetscCall(PetscFree(text));
     PetscCall(NMSweepProgress(run, PETSC_FALSE));
   }
@@ -196,12 +255,19 @@ PetscErrorCode NMSweepWorkerLoop(NMSweepRunCtx *run)
     const PetscInt row = queue[0];
     char          *text;
     size_t         len;
+    PetscReal     *fields;
     MPI_Request    req;
     queue[0] = queue[1];
     nqueue--;
-    PetscCall(solve_row(run, row, poll_worker, &text, &len));
+    PetscCall(solve_row(run, row, poll_worker, &text, &len, &fields));
     PetscCallMPI(MPI_Isend(text, (int)len, MPI_CHAR, 0, TAG_RESULT, run->comm, &req));
     PetscCall(keep_send(run, text, req));
+    if (fields) {
+      /* after the text: rank 0 receives it right after the text (messages of one sender do not overtake) */
+      const PetscInt first = run->grid->row_start[row], count = run->grid->row_start[row + 1] - first;
+      PetscCallMPI(MPI_Isend(fields, (PetscMPIInt)(count * fields_stride(run->grid, first)), MPIU_REAL, 0, TAG_FIELDS, run->comm, &req));
+      PetscCall(keep_send(run, (char *)fields, req));
+    }
     outstanding++;
     for (;;) {
       int flag, v;

@@ -50,6 +50,7 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   run.journal_path = ro->journal;
   PetscCall(PetscTime(&run.t_start));
   run.t_last = run.t_start;
+  PetscCall(NMSweepInitialStateLoad(comm, spec, grid, &run.seed));
   PetscCall(NMSweepRelevantOptions(&options));
   PetscCall(NMSweepFingerprint(spec, grid, options, fp));
   PetscCall(PetscCalloc1(grid->nrows, &row_done));
@@ -106,6 +107,7 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
   PetscCall(PetscFree(run.pending));
   PetscCall(PetscFree(run.inflight));
   PetscCall(PetscFree(row_done));
+  PetscCall(PetscFree(run.seed));
   PetscCall(NMSolverDestroy(&run.solver));
   PetscCallMPI(MPI_Comm_free(&run.comm));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -270,7 +270,7 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMSweepGrid *gr
    per-point dataset of /sweep. */
 static PetscErrorCode write_scales(hid_t file, const NMSweepGrid *grid)
 {
-  static const char *const per_point[] = {"row", "pos", "energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", "nminima", "lambda_min_shape", "solve_time"};
+  static const char *const per_point[] = {"row", "pos", "energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", "nminima", "lambda_min_shape", "solve_time", "has_fields"};
   hid_t                    scale[2], dset;
   htri_t                   exists;
 
@@ -386,6 +386,69 @@ static PetscErrorCode write_records(PetscViewer viewer, const NMSweepGrid *grid,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -sweep_store_fields: the answer of point k as the state group /fields/k, the
+   datasets and attributes of a solve file's /state (NMStateWriteHDF5), its profile
+   computed from the kept nodal values on a problem of the point's scene. */
+static PetscErrorCode write_point_fields(PetscViewer viewer, const NMParams *p, const NMSweepRecord *rec)
+{
+  const PetscReal *head = rec->fields;
+  NMProblem        prob;
+  NMProfile        prof;
+  NMMinimum        m;
+  DM               da;
+  Vec              X;
+  PetscScalar     *x;
+  PetscInt         size, stable = rec->best.stable;
+  char             group[64];
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemCreate(PETSC_COMM_SELF, p, &prob));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &X));
+  PetscCall(VecGetLocalSize(X, &size));
+  PetscCall(VecGetArray(X, &x));
+  PetscCall(PetscArraycpy(x, head + NM_SWEEP_FIELD_HEAD, size));
+  PetscCall(VecRestoreArray(X, &x));
+  PetscCall(NMProfileCompute(prob, X, &prof));
+  PetscCall(PetscMemzero(&m, sizeof(m)));
+  PetscCall(PetscStrncpy(m.state, rec->best.state, sizeof(m.state)));
+  PetscCall(PetscStrncpy(m.start, rec->best.start, sizeof(m.start)));
+  m.energy        = rec->best.energy;
+  m.apex_height   = rec->best.apex_height;
+  m.psi_center    = rec->best.psi_center;
+  m.psi_edge      = rec->best.psi_edge;
+  m.lambda_min    = rec->best.lambda_min;
+  m.converged     = rec->best.converged;
+  m.phi_core      = head[NM_SWEEP_FIELD_PHI_CORE];
+  m.max_abs_phi   = head[NM_SWEEP_FIELD_MAX_ABS_PHI];
+  m.reason        = (TaoConvergedReason)head[NM_SWEEP_FIELD_REASON];
+  m.iterations    = (PetscInt)head[NM_SWEEP_FIELD_ITERATIONS];
+  m.gauge_limited = (PetscBool)(head[NM_SWEEP_FIELD_GAUGE_LIMITED] != 0.0);
+  PetscCall(PetscSNPrintf(group, sizeof(group), "/fields/%" PetscInt_FMT, rec->index));
+  PetscCall(NMStateWriteHDF5(viewer, group, &prof, &m));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m.lambda_min));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "stable", PETSC_INT, &stable));
+  PetscCall(NMProfileDestroy(&prof));
+  PetscCall(VecDestroy(&X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -sweep_store_fields: /sweep/has_fields and a group /fields/k for every point that has them. */
+static PetscErrorCode write_fields(PetscViewer viewer, const NMSweepGrid *grid, const NMSweepRecord *rec, int64_t *ibuf)
+{
+  const PetscInt np = grid->npoints;
+  NMDatasetInfo  info;
+
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < np; k++) ibuf[k] = rec[k].fields != NULL;
+  info = (NMDatasetInfo){"has_fields", NM_UNITS_FLAG, "Whether the answer's state of every point is the group /fields/<point> (-sweep_store_fields; not for points resumed from the journal, nor for a solve that failed with an error)."};
+  PetscCall(write_ints(viewer, "/sweep", &info, ibuf, np));
+  for (PetscInt k = 0; k < np; k++)
+    if (rec[k].fields) PetscCall(write_point_fields(viewer, &grid->params[k], &rec[k]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, const NMSweepGrid *grid, const NMParams *base, const NMSweepRecord *rec)
 {
   const PetscInt       np   = grid->npoints;
@@ -402,6 +465,7 @@ static PetscErrorCode write_file(PetscViewer viewer, const NMSweepSpec *spec, co
   PetscCall(PetscMalloc3(np + 1, &buf, PetscMax(np, grid->nrows) + 1, &ibuf, PetscMax(np, nmin) + 1, &states));
   PetscCall(write_grid(viewer, spec, grid, buf, ibuf));
   if (rec) PetscCall(write_records(viewer, grid, rec, nmin, buf, ibuf, states)); /* an analytic sweep: no answers, no minima */
+  if (rec && spec->store_fields) PetscCall(write_fields(viewer, grid, rec, ibuf));
   PetscCall(PetscFree3(buf, ibuf, states));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -81,6 +81,9 @@ static const NMOptionInfo options[] = {
     {"-sweep_check", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE,
      "Stability check of every solved state: inertia (Sylvester's count of the eigenvalues below -stability_marginal_tol; lambda_min computed for unstable states only, NaN for minima) or spectrum (SLEPc's lowest eigenvalue of every state, "
      "recorded)"},
+    {"-sweep_store_fields", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Keep every point's answer as a state group /fields/K of the sweep file (the datasets of a solve file's /state)"},
+    {"-sweep_initial_state", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE,
+     "FILE.h5[:GROUP]: continue every row's first point from this stored state, as the others from their neighbour (a sweep file's /fields/K; default group /state)"},
     /* sweep: output, journal and progress (src/cli/sweep.c) */
     {"-sweep_output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "HDF5 file of the sweep (written atomically at the end)"},
     {"-sweep_journal", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SWEEP, PETSC_FALSE, "Journal of finished points, one JSON line each (default: the output name + .journal)"},

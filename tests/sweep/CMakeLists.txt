@@ -2,9 +2,11 @@
 # same file on 1 and 2 ranks, a sweep killed with SIGKILL and resumed, the plot script
 # headless (every panel layout of docs/figures.md), the analytic sweep against closed
 # forms worked by hand, one-line errors for bad options, and the journal's lock and
-# checksums (raced and damaged journals refused, issue 14 classes 5, 6, 11). The parent defines NM_EXE (the
-# executable, possibly a generator expression), NM_PYTHON (/usr/bin/python3: h5py, numpy,
-# matplotlib) and NM_MPIEXEC (mpiexec, may be empty or NOTFOUND).
+# checksums (raced and damaged journals refused, issue 14 classes 5, 6, 11), and the answers'
+# states kept per point (-sweep_store_fields) and a sweep continued from one
+# (-sweep_initial_state). The parent defines NM_EXE (the executable, possibly a generator
+# expression), NM_PYTHON (/usr/bin/python3: h5py, numpy, matplotlib) and NM_MPIEXEC
+# (mpiexec, may be empty or NOTFOUND).
 
 set(_sweep ${CMAKE_CURRENT_SOURCE_DIR})
 set(_sweep_plot ${CMAKE_CURRENT_SOURCE_DIR}/../../scripts/plot_phase.py)
@@ -21,7 +23,8 @@ add_test(NAME sweep_bad_input COMMAND ${NM_PYTHON} ${_sweep}/bad_input.py ${NM_E
 add_test(NAME sweep_analytic COMMAND ${NM_PYTHON} ${_sweep}/analytic_sweep.py ${NM_EXE} "${_sweep_mpiexec}")
 add_test(NAME sweep_journal_hardening COMMAND ${NM_PYTHON} ${_sweep}/journal_hardening.py ${NM_EXE})
 add_test(NAME sweep_check COMMAND ${NM_PYTHON} ${_sweep}/check_inertia.py ${NM_EXE})
-set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening sweep_check)
+add_test(NAME sweep_store_fields COMMAND ${NM_PYTHON} ${_sweep}/store_fields.py ${NM_EXE} "${_sweep_mpiexec}")
+set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening sweep_check sweep_store_fields)
 
 if(NM_MPIEXEC)
   add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})

@@ -37,6 +37,10 @@ PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteIntAttribute(PetscViewer, const cha
    parameters (NMParamName < NM_PARAM_NSTORED) a sweep varies, which are left out. */
 PETSC_EXTERN PetscErrorCode NMParamsWriteHDF5(PetscViewer, const NMParams *, const PetscBool *varying);
 
+/* A state group (the nodal and cell fields, the summary as attributes): the solve
+   file's /state, /minima/k, /saddles/k and a sweep file's /fields/K. */
+PETSC_EXTERN PetscErrorCode NMStateWriteHDF5(PetscViewer, const char *group, const NMProfile *, const NMMinimum *);
+
 /* Self-description (src/io/hdf5_meta.c): every string attribute variable-length UTF-8,
    every dataset with the attributes `units` and `description`, the run's root attributes.
    HDF5 1.10 writes no variable-length dataset through the MPI-IO driver of a

@@ -2,7 +2,7 @@
    rank, and the pieces NMSweepRun() is made of, one file each: the fingerprint of the
    options (fingerprint.c), the progress lines (progress.c), the journal and resume
    (journal.c), the checked journal lines (record.c), the rows handed out over the
-   ranks (schedule.c). Not installed. */
+   ranks (schedule.c), the stored state a sweep starts from (initial_state.c). Not installed. */
 #ifndef NEMAMORPH_PRIVATE_SWEEPIMPL_H
 #define NEMAMORPH_PRIVATE_SWEEPIMPL_H
 
@@ -18,6 +18,7 @@ typedef struct {
   const NMSweepSpec *spec;
   const NMSweepGrid *grid;
   NMSolver           solver; /* on PETSC_COMM_SELF, its options read once for the whole run */
+  PetscScalar       *seed;   /* -sweep_initial_state: every row's first point is also continued from it (NULL: none) */
   /* rank 0 */
   NMSweepRecord *records;
   FILE          *journal; /* its descriptor holds the journal's write lock (fcntl) */
@@ -59,6 +60,9 @@ PETSC_INTERN int            NMSweepJsonGetString(const struct json_t *obj, const
 PETSC_INTERN PetscErrorCode NMSweepJournalOpen(NMSweepRunCtx *, const NMSweepRunOptions *, const char *fingerprint, const char *options, PetscInt *row_done, int *err, char *msg, size_t msglen);
 PETSC_INTERN PetscErrorCode NMSweepAcceptRow(NMSweepRunCtx *, const char *text, size_t len, PetscInt row);
 PETSC_INTERN PetscErrorCode NMSweepJournalClose(NMSweepRunCtx *, PetscBool complete);
+
+/* initial_state.c: the state of -sweep_initial_state, read by rank 0, on every rank */
+PETSC_INTERN PetscErrorCode NMSweepInitialStateLoad(MPI_Comm, const NMSweepSpec *, const NMSweepGrid *, PetscScalar **seed);
 
 /* schedule.c: the rows over the ranks */
 PETSC_INTERN PetscErrorCode NMSweepScheduleRows(NMSweepRunCtx *, const PetscInt *row_done);
