@@ -89,12 +89,13 @@ def check_fields(chk, d, f):
 
 
 def same_fields(chk, a, b, tag):
-    for k in a["fields"].keys():
+    ka, kb = sorted(a["fields"].keys()) if "fields" in a else [], sorted(b["fields"].keys()) if "fields" in b else []
+    chk.check(ka == kb and list(a["sweep/has_fields"][()]) == list(b["sweep/has_fields"][()]), "%s: the same /fields groups (%s vs %s) and has_fields" % (tag, ka, kb))
+    for k in sorted(set(ka) & set(kb)):
         da, aa = group_contents(a["fields/" + k])
         db, ab = group_contents(b["fields/" + k])
         chk.check(sorted(da) == sorted(db) and all(np.array_equal(da[n], db[n], equal_nan=True) for n in da), "%s: /fields/%s datasets identical" % (tag, k))
         chk.check(sorted(aa) == sorted(ab) and all(np.array_equal(aa[n], ab[n], equal_nan=True) if not isinstance(aa[n], (str, bytes)) else aa[n] == ab[n] for n in aa), "%s: /fields/%s attributes identical" % (tag, k))
-    chk.check(sorted(a["fields"].keys()) == sorted(b["fields"].keys()), "%s: the same /fields groups" % tag)
 
 
 def main():
