@@ -402,8 +402,9 @@ PetscErrorCode NMSweepRecordReset(NMSweepRecord *rec)
   with first), and from the second point on a solve from the previous point's
   answer. With a seed (-sweep_initial_state) the first point is continued from the
   seed as the others from their neighbour (its multi-start then runs only with full,
-  or where that continuation ends on no stable minimum). Backward, from the second-to-last point down: a solve from the next point's
-  final answer, kept when lower. The answer of a point is its lowest stable minimum;
+  or where that continuation ends on no stable minimum). Backward, from the
+  second-to-last point down: a solve from the next point's final answer, kept when
+  lower. The answer of a point is its lowest stable minimum;
   every distinct one found is recorded. Nothing depends on the rank or on other
   segments, so the results are the same for any number of ranks.
 */
