@@ -61,6 +61,21 @@ typedef struct {
   NMRichardson richardson; /* computed only by NMSolverSolveRichardson */
 } NMSolveResult;
 
+/* A state read back from a file (NMStoredStateLoad, nemamorph/io.h): the nodal phi
+   and psi at the stored node radii r, on every rank. NMStoredStateFill() puts it on a
+   problem's nodes (copied when the nodes are the same, else interpolated linearly) with
+   the problem's boundary conditions imposed; as the solver's initial state
+   (NMSolverSetInitialState, -initial_state) it is a start of its own. */
+typedef struct {
+  char       name[64]; /* the start's name: "file:/minima/0" */
+  PetscInt   count;    /* nodes (0: none) */
+  PetscReal *r, *phi, *psi;
+} NMStoredState;
+
+PETSC_EXTERN PetscErrorCode NMStoredStateFill(NMProblem, const NMStoredState *, Vec);
+PETSC_EXTERN PetscErrorCode NMStoredStateCopy(const NMStoredState *, NMStoredState *);
+PETSC_EXTERN PetscErrorCode NMStoredStateDestroy(NMStoredState *);
+
 /* The solver: the TAO objects of its two roles (primary, polish), the solve and
    stability options and the starts, read once (NMSolverSetFromOptions), and the
    multi-start (docs/architecture.md). */
@@ -75,6 +90,7 @@ PETSC_EXTERN PetscErrorCode NMSolverView(NMSolver, PetscViewer);
 PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOptions *);
 PETSC_EXTERN PetscErrorCode NMSolverSetStabilityCheck(NMSolver, NMStabilityCheck);
 PETSC_EXTERN PetscErrorCode NMSolverSetProgress(NMSolver, PetscBool);
+PETSC_EXTERN PetscErrorCode NMSolverSetInitialState(NMSolver, const NMStoredState *);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolverSolveRichardson(NMSolver, NMProblem, PetscInt, NMSolveResult *);

@@ -10,6 +10,8 @@ PetscErrorCode NMCommandThreshold(MPI_Comm);
 PetscErrorCode NMCommandAnalytic(MPI_Comm);
 PetscErrorCode NMCommandSweep(MPI_Comm);
 
+PetscErrorCode NMInitialStateLoad(NMProblem, const char *, NMStoredState *);
+
 int            NMCheckArguments(int, char **);
 int            NMVersionOption(int, char **);
 PetscErrorCode NMCheckOptionValues(MPI_Comm);

@@ -11,6 +11,8 @@ typedef struct {
   PetscBool       write_xdmf;
   PetscBool       strict, quiet;
   PetscBool       richardson, observed_order;
+  char            initial_state[PETSC_MAX_PATH_LEN];
+  PetscBool       from_file;
 } NMSolveOptions;
 
 static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
@@ -31,12 +33,15 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscCall(PetscOptionsBool("-solve_richardson", text, "", opt->richardson, &opt->richardson, NULL));
   PetscCall(NMOptionCommandHelp("-solve_richardson_observed_order", NM_CMD_SOLVE, &text));
   PetscCall(PetscOptionsBool("-solve_richardson_observed_order", text, "", opt->observed_order, &opt->observed_order, NULL));
+  PetscCall(NMOptionCommandHelp("-initial_state", NM_CMD_SOLVE, &text));
+  PetscCall(PetscOptionsString("-initial_state", text, "", opt->initial_state, opt->initial_state, sizeof(opt->initial_state), &opt->from_file));
   PetscCall(NMOptionHelp("-quiet", &text));
   PetscCall(PetscOptionsBool("-quiet", text, "", opt->quiet, &opt->quiet, NULL));
   PetscCall(NMOptionHelp("-output_xdmf", &text));
   PetscCall(PetscOptionsString("-output_xdmf", text, "", opt->output_xdmf, opt->output_xdmf, sizeof(opt->output_xdmf), &opt->write_xdmf));
   PetscOptionsEnd();
   PetscCheck(!opt->write_output || opt->output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
+  PetscCheck(!opt->from_file || opt->initial_state[0], comm, PETSC_ERR_USER_INPUT, "Option -initial_state needs a file name (FILE.h5 or FILE.h5:/minima/0)");
   PetscCheck(!opt->write_xdmf || opt->output_xdmf[0], comm, PETSC_ERR_USER_INPUT, "Option -output_xdmf needs a file name");
   PetscCheck(!opt->observed_order || opt->richardson, comm, PETSC_ERR_USER_INPUT, "Option -solve_richardson_observed_order needs -solve_richardson");
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -81,6 +86,12 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMSolverSetFromOptions(solver));
   PetscCall(NMSolverSetUp(solver, prob));
   PetscCall(NMSolverSetProgress(solver, (PetscBool)!opt.quiet));
+  if (opt.from_file && !help) { /* the stored state: the only start, or the first with -starts */
+    NMStoredState st;
+    PetscCall(NMInitialStateLoad(prob, opt.initial_state, &st));
+    PetscCall(NMSolverSetInitialState(solver, &st));
+    PetscCall(NMStoredStateDestroy(&st));
+  }
   PetscCall(PetscLogStagePop());
   if (!help) {
     PetscCall(PetscLogStagePush(NM_STAGE_STARTS)); /* the saddle check inside is the Stability stage */

@@ -1,11 +1,36 @@
 /* nemamorph stability: the Hessian spectrum of the flat state (or of a state solved
-   in the same run), its blocks and the verdict. */
+   in the same run, or of a stored state), its blocks and the verdict. */
 #include "commands.h"
 #include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/sysimpl.h"
 
-typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED } NMStabilityState;
-static const char *const NMStabilityStates[] = {"flat", "solved", "NMStabilityState", "NM_STABILITY_", NULL};
+typedef enum { NM_STABILITY_FLAT, NM_STABILITY_SOLVED, NM_STABILITY_FILE } NMStabilityState;
+static const char *const NMStabilityStates[] = {"flat", "solved", "file", "NMStabilityState", "NM_STABILITY_", NULL};
+
+/* -stability_state against -initial_state: file is the default with a stored state and
+   needs one; flat takes none. */
+static PetscErrorCode check_state_choice(MPI_Comm comm, PetscBool state_set, PetscBool from_file, const char *initial_state, NMStabilityState *which)
+{
+  PetscFunctionBeginUser;
+  if (from_file && !state_set) *which = NM_STABILITY_FILE;
+  PetscCheck(!from_file || initial_state[0], comm, PETSC_ERR_USER_INPUT, "Option -initial_state needs a file name (FILE.h5 or FILE.h5:/minima/0)");
+  PetscCheck(*which != NM_STABILITY_FILE || from_file, comm, PETSC_ERR_USER_INPUT, "Option -stability_state file needs -initial_state FILE.h5[:PATH]");
+  PetscCheck(*which != NM_STABILITY_FLAT || !from_file, comm, PETSC_ERR_USER_INPUT, "Option -initial_state is not used by -stability_state flat (give -stability_state file for the stored state, or solved to solve from it)");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The stored state st in X, with its label in state. */
+static PetscErrorCode stored_state(NMProblem prob, const NMStoredState *st, Vec X, char *state, size_t len)
+{
+  NMProfile prof;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMStoredStateFill(prob, st, X));
+  PetscCall(NMProfileCompute(prob, X, &prof));
+  PetscCall(NMLabelState(&prof, state, len));
+  PetscCall(NMProfileDestroy(&prof));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 /* The angular modes (-stability_modes): one JSON entry per m and block. */
 static void modes_json(const NMModeSpectrum *ms, NMJson *js)
@@ -79,7 +104,8 @@ static PetscErrorCode stability_json(NMProblem prob, const NMSpectrum *spec, NMS
 
 /*
   NMCommandStability - the spectrum of the flat state with uniform phase -phase, or
-  (-stability_state solved) of the answer of a multi-start solve.
+  (-stability_state solved) of the answer of a multi-start solve, or (-stability_state
+  file, the default with -initial_state) of a stored state.
 */
 PetscErrorCode NMCommandStability(MPI_Comm comm)
 {
@@ -93,7 +119,9 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   NMSpectrum         spec;
   NMSolveResult      res;
   Vec                X;
-  char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "";
+  char               state[64] = "flat", output[PETSC_MAX_PATH_LEN] = "", initial_state[PETSC_MAX_PATH_LEN] = "";
+  NMStoredState      st = {.count = 0};
+  PetscBool          state_set, from_file;
   NMModeSpectrum     ms;
   NMCoreModel        core;
   PetscInt           nmodes, *modes = NULL;
@@ -110,7 +138,9 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMModesFromOptions(comm, &modes_set, &nmodes, &modes, &core));
   PetscOptionsBegin(comm, NULL, "nemamorph stability: state and output", "");
   PetscCall(NMOptionHelp("-stability_state", &text));
-  PetscCall(PetscOptionsEnum("-stability_state", text, "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, NULL));
+  PetscCall(PetscOptionsEnum("-stability_state", text, "", NMStabilityStates, (PetscEnum)which, (PetscEnum *)&which, &state_set));
+  PetscCall(NMOptionCommandHelp("-initial_state", NM_CMD_STABILITY, &text));
+  PetscCall(PetscOptionsString("-initial_state", text, "", initial_state, initial_state, sizeof(initial_state), &from_file));
   PetscCall(NMOptionCommandHelp("-summary_format", NM_CMD_STABILITY, &text));
   PetscCall(PetscOptionsEnum("-summary_format", text, "", NMSummaryFormats, (PetscEnum)format, (PetscEnum *)&format, NULL));
   PetscCall(NMOptionCommandHelp("-output", NM_CMD_STABILITY, &text));
@@ -119,6 +149,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(PetscOptionsBool("-strict", text, "", strict, &strict, NULL));
   PetscOptionsEnd();
   PetscCheck(!write_output || output[0], comm, PETSC_ERR_USER_INPUT, "Option -output needs a file name");
+  PetscCall(check_state_choice(comm, state_set, from_file, initial_state, &which));
   if (write_output) PetscCall(NMOutputCheckWritable(comm, "-output", output));
   PetscCall(NMProblemCreate(comm, &params, &prob));
   PetscCall(PetscOptionsHasHelp(NULL, &help));
@@ -127,6 +158,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
     PetscCall(NMSolverSetFromOptions(solver));
     PetscCall(NMSolverSetUp(solver, prob));
   }
+  if (from_file && !help) PetscCall(NMInitialStateLoad(prob, initial_state, &st));
+  if (solver && st.count) PetscCall(NMSolverSetInitialState(solver, &st)); /* solved: the solve starts from it */
   PetscCall(PetscLogStagePop());
   if (help) {
     PetscCall(PetscFree(modes));
@@ -137,7 +170,10 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(NMProblemGetDM(prob, &da));
   PetscCall(DMCreateGlobalVector(da, &X));
   if (which == NM_STABILITY_FLAT) PetscCall(NMFlatState(prob, params.phase, X));
-  else {
+  else if (which == NM_STABILITY_FILE) {
+    PetscCall(stored_state(prob, &st, X, state, sizeof(state)));
+    solved = PETSC_TRUE; /* the modes of this state, not of the flat one */
+  } else {
     const NMMinimum *m;
     PetscCall(PetscLogStagePush(NM_STAGE_STARTS));
     PetscCall(NMSolverSolve(solver, prob, &res));
@@ -162,6 +198,7 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   else {
     PetscCall(PetscPrintf(comm, "nemamorph stability: %s state (%s); kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g; grid %s, n %" PetscInt_FMT "\n", NMStabilityStates[which], state, (double)params.moduli.kB, (double)params.moduli.sigma,
                           (double)params.moduli.k1, (double)params.moduli.k2, (double)params.moduli.k3, (double)params.core_radius, NMGridTypes[params.grid], params.n));
+    if (which == NM_STABILITY_FILE) PetscCall(PetscPrintf(comm, "  stored state %s of %s, as stored (interpolated when its nodes differ), with the scene's boundary conditions\n", st.name, initial_state));
     if (which == NM_STABILITY_FLAT) PetscCall(PetscPrintf(comm, "  flat state phi = 0, psi = %g (%s)\n", (double)params.phase, params.phase_mode == NM_PHASE_PRESCRIBED ? "prescribed: no director unknowns" : "director unknowns free"));
     if (!state_converged) PetscCall(PetscPrintf(comm, "  NOT CONVERGED: no start of the solve converged; this is the spectrum of the lowest failed start, not of a stationary state\n"));
     PetscCall(NMSpectrumView(comm, &spec));
@@ -176,7 +213,8 @@ PetscErrorCode NMCommandStability(MPI_Comm comm)
   PetscCall(PetscLogStagePop());
   spectrum_converged = spec.converged;
   PetscCall(NMSpectrumDestroy(&spec));
-  if (solved) PetscCall(NMSolveResultDestroy(&res));
+  if (which == NM_STABILITY_SOLVED) PetscCall(NMSolveResultDestroy(&res));
+  PetscCall(NMStoredStateDestroy(&st));
   PetscCall(VecDestroy(&X));
   PetscCall(NMSolverDestroy(&solver));
   PetscCall(NMProblemDestroy(&prob));

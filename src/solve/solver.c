@@ -163,6 +163,21 @@ PetscErrorCode NMSolverSetProgress(NMSolver solver, PetscBool progress)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMSolverSetInitialState - solve from the stored state st (copied; NULL or no nodes:
+  none): the first start of NMSolverSolve(), and the only one unless -starts is given
+  (then the starts of -starts follow it). Its name is the start's name.
+
+  Not collective.
+*/
+PetscErrorCode NMSolverSetInitialState(NMSolver solver, const NMStoredState *st)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMStoredStateDestroy(&solver->starts.stored));
+  if (st) PetscCall(NMStoredStateCopy(st, &solver->starts.stored));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMSolverGetStabilityOptions - the -stability_* options the solver read. Not collective. */
 PetscErrorCode NMSolverGetStabilityOptions(NMSolver solver, NMStabilityOptions *opt)
 {
@@ -177,6 +192,7 @@ PetscErrorCode NMSolverDestroy(NMSolver *solver)
   PetscFunctionBeginUser;
   if (!*solver) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(NMSolverResetTao(*solver));
+  PetscCall(NMStoredStateDestroy(&(*solver)->starts.stored));
   PetscCall(PetscFree(*solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

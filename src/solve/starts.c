@@ -1,5 +1,6 @@
 /* The documented set of starting states of a multi-start solve: tangent-angle
-   profiles (flat, cone, dome, pointy, inverted) crossed with uniform phases. */
+   profiles (flat, cone, dome, pointy, inverted) crossed with uniform phases; and a
+   stored state (-initial_state) put on the problem's nodes. */
 #include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/solveimpl.h"
 
@@ -24,8 +25,119 @@ static PetscReal start_phi(NMStartShape shape, PetscReal s, PetscReal a)
   return 0.0;
 }
 
+/* Relative tolerance of "the same radius" between a stored node and a problem's node:
+   a few roundings, so that a state stored by the same discretization is copied exactly. */
+#define NM_STORED_RADIUS_RTOL (16 * PETSC_MACHINE_EPSILON)
+
+static PetscBool same_radius(PetscReal a, PetscReal b)
+{
+  return (PetscBool)(PetscAbsReal(a - b) <= NM_STORED_RADIUS_RTOL * PetscMax(PetscAbsReal(a), PetscAbsReal(b)));
+}
+
+/* Whether the stored nodes are the problem's nodes (same n, grid, core radius and element order). */
+static PetscBool same_nodes(const NMStoredState *st, const PetscReal *r, PetscInt nodes)
+{
+  if (st->count != nodes) return PETSC_FALSE;
+  for (PetscInt i = 0; i < nodes; i++)
+    if (!same_radius(st->r[i], r[i])) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
+/* The grid coordinate of a radius: ln r on the log grid, r on the uniform one. */
+static PetscReal grid_coordinate(NMGridType grid, PetscReal r)
+{
+  return grid == NM_GRID_LOG ? PetscLogReal(r) : r;
+}
+
+/* The stored values f (phi or psi) at the radius r, linear in the grid coordinate between
+   the two stored nodes around r, clamped to the end values outside the stored nodes. */
+static PetscReal interpolate_stored(const NMStoredState *st, NMGridType grid, const PetscReal *f, PetscReal r)
+{
+  const PetscReal t  = grid_coordinate(grid, r);
+  PetscInt        lo = 0, hi = st->count - 1;
+  PetscReal       t0, t1;
+
+  if (r <= st->r[0]) return f[0];
+  if (r >= st->r[hi]) return f[hi];
+  while (hi - lo > 1) { /* st->r[lo] < r < st->r[hi] */
+    const PetscInt mid = (lo + hi) / 2;
+    if (st->r[mid] <= r) lo = mid;
+    else hi = mid;
+  }
+  t0 = grid_coordinate(grid, st->r[lo]);
+  t1 = grid_coordinate(grid, st->r[hi]);
+  return f[lo] + (f[hi] - f[lo]) * (t - t0) / (t1 - t0);
+}
+
 /*
-  NMStartFill - the start (shape, sign, phase) as a state in X, projected into the bounds.
+  NMStoredStateFill - the stored state st on the nodes of prob in X: phi and psi copied
+  when the stored node radii are the problem's (to rounding), else interpolated linearly
+  in ln r (log grid) or r (uniform grid) of the problem's grid, clamped at the ends; then
+  projected into the bounds, which sets the problem's boundary conditions (a clamped
+  slope, a fixed edge phase, a prescribed phase) and the gauge. A stored state of another
+  core radius (another domain) is refused.
+
+  Collective on prob.
+*/
+PetscErrorCode NMStoredStateFill(NMProblem prob, const NMStoredState *st, Vec X)
+{
+  const NMParams  *p;
+  const PetscReal *r;
+  NMNode          *x;
+  PetscInt         xs, xm;
+  PetscBool        copy;
+  MPI_Comm         comm;
+  DM               da;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetComm(prob, &comm));
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMProblemGetRadii(prob, &r));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCheck(st->count >= 2, comm, PETSC_ERR_USER_INPUT, "Option -initial_state: the stored state %s has %" PetscInt_FMT " nodes (at least 2 needed)", st->name, st->count);
+  PetscCheck(same_radius(st->r[0], r[0]), comm, PETSC_ERR_USER_INPUT, "Option -initial_state: the stored state %s has the core radius %.17g, the scene %.17g (another domain: set -core_radius to the stored one)", st->name, (double)st->r[0],
+             (double)r[0]);
+  PetscCheck(same_radius(st->r[st->count - 1], r[p->n]), comm, PETSC_ERR_USER_INPUT, "Option -initial_state: the stored state %s ends at r = %.17g, not at the membrane's edge r = %.17g", st->name, (double)st->r[st->count - 1], (double)r[p->n]);
+  copy = same_nodes(st, r, p->n + 1);
+  PetscCall(PetscInfo(NULL, "nemamorph: -initial_state %s: %" PetscInt_FMT " stored nodes %s the %" PetscInt_FMT " nodes of the scene\n", st->name, st->count, copy ? "copied to" : "interpolated linearly to", p->n + 1));
+  PetscCall(DMDAGetCorners(da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    x[i].phi = copy ? st->phi[i] : interpolate_stored(st, p->grid, st->phi, r[i]);
+    x[i].psi = copy ? st->psi[i] : interpolate_stored(st, p->grid, st->psi, r[i]);
+  }
+  PetscCall(DMDAVecRestoreArray(da, X, &x));
+  PetscCall(NMProblemProject(prob, X));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMStoredStateCopy - a copy of a stored state (free with NMStoredStateDestroy()). Not collective. */
+PetscErrorCode NMStoredStateCopy(const NMStoredState *from, NMStoredState *to)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscMemzero(to, sizeof(*to)));
+  PetscCall(PetscStrncpy(to->name, from->name, sizeof(to->name)));
+  if (from->count <= 0) PetscFunctionReturn(PETSC_SUCCESS);
+  to->count = from->count;
+  PetscCall(PetscMalloc3(to->count, &to->r, to->count, &to->phi, to->count, &to->psi));
+  PetscCall(PetscArraycpy(to->r, from->r, to->count));
+  PetscCall(PetscArraycpy(to->phi, from->phi, to->count));
+  PetscCall(PetscArraycpy(to->psi, from->psi, to->count));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMStoredStateDestroy - free the arrays of a stored state (count 0 after). Not collective. */
+PetscErrorCode NMStoredStateDestroy(NMStoredState *st)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFree3(st->r, st->phi, st->psi));
+  st->count = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/*
+  NMStartFill - the start (shape, sign, phase; or a stored state) as a state in X,
+  projected into the bounds.
 */
 PetscErrorCode NMStartFill(NMProblem prob, const NMStart *start, Vec X)
 {
@@ -36,6 +148,10 @@ PetscErrorCode NMStartFill(NMProblem prob, const NMStart *start, Vec X)
   DM               da;
 
   PetscFunctionBeginUser;
+  if (start->stored) {
+    PetscCall(NMStoredStateFill(prob, start->stored, X));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetRadii(prob, &r));
   PetscCall(NMProblemGetDM(prob, &da));
@@ -51,10 +167,14 @@ PetscErrorCode NMStartFill(NMProblem prob, const NMStart *start, Vec X)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* "cone+/0.8" and the like. */
+/* "cone+/0.8" and the like; a stored state's name ("file:/minima/0"). */
 PetscErrorCode NMStartName(const NMStart *start, char *name, size_t len)
 {
   PetscFunctionBeginUser;
+  if (start->stored) {
+    PetscCall(PetscStrncpy(name, start->stored->name, len));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
   PetscCall(PetscSNPrintf(name, len, "%s%s/psi=%.3g", NMStartShapes[start->shape], start->shape == NM_START_FLAT ? "" : (start->sign > 0 ? "+" : "-"), (double)start->phase));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -116,15 +236,18 @@ PetscErrorCode NMStartOptionsFromOptions(MPI_Comm comm, NMStartOptions *opt)
                (double)(PETSC_PI / 2));
   PetscCall(PetscArraycpy(opt->shapes, shapes, nshapes));
   PetscCall(PetscArraycpy(opt->phases, phases, nphases));
-  opt->nshapes   = nshapes;
-  opt->nphases   = nphases;
-  opt->amplitude = amplitude;
+  opt->nshapes    = nshapes;
+  opt->nphases    = nphases;
+  opt->amplitude  = amplitude;
+  opt->shapes_set = set_shapes;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /*
   NMStartListCreate - the starts of a multi-start solve of the scene p from the start
-  options. With the reflection symmetry only apex-up starts are made. Free with PetscFree().
+  options. With the reflection symmetry only apex-up starts are made. With a stored
+  initial state (NMSolverSetInitialState) it is the first start, and the only one
+  unless -starts was given. Free with PetscFree().
 */
 PetscErrorCode NMStartListCreate(const NMStartOptions *opt, const NMParams *p, NMStart **starts, PetscInt *nstarts)
 {
@@ -141,7 +264,15 @@ PetscErrorCode NMStartListCreate(const NMStartOptions *opt, const NMParams *p, N
     nphases   = 1;
     phases[0] = p->phase;
   }
-  PetscCall(PetscMalloc1(2 * nshapes * nphases, starts));
+  PetscCall(PetscMalloc1(2 * nshapes * nphases + 1, starts));
+  if (opt->stored.count > 0) {
+    PetscCall(PetscMemzero(&(*starts)[count], sizeof(NMStart)));
+    (*starts)[count++].stored = &opt->stored;
+    if (!opt->shapes_set) {
+      *nstarts = count;
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  }
   for (PetscInt a = 0; a < nshapes; a++)
     for (PetscInt b = 0; b < nphases; b++)
       for (PetscInt sign = 1; sign >= -1; sign -= 2) {
@@ -150,6 +281,7 @@ PetscErrorCode NMStartListCreate(const NMStartOptions *opt, const NMParams *p, N
         (*starts)[count].sign      = (PetscReal)sign;
         (*starts)[count].phase     = phases[b];
         (*starts)[count].amplitude = amplitude;
+        (*starts)[count].stored    = NULL;
         count++;
       }
   *nstarts = count;

@@ -21,6 +21,7 @@ static const NMOptionInfo options[] = {
     {"-output", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE, NULL},
     {"-output_xdmf", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "Write the answer's surface as XDMF (+ .surface.h5) for ParaView"},
     {"-strict", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE, NULL},
+    {"-initial_state", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_SOLVE | NM_CMD_STABILITY, PETSC_FALSE, NULL},
     {"-quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "No progress on stderr (one line per start once the solve has run longer than a second)"},
     /* discretization (src/problem/problem.c) */
     {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the element integrals: gauss (k + 1 Gauss-Legendre points for -fe_order k) or midpoint (one point; -fe_order 1 only)"},
@@ -46,7 +47,8 @@ static const NMOptionInfo options[] = {
     {"-core_model", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE,
      "Core r < Delta of the modes: projected (a disc in projection with the linearized-bending cap matched in height and slope; at m = 0 the cap of model.md) or intrinsic (a core of fixed in-surface radius: adds the ring the annulus gains when the "
      "surface near the core tilts)"},
-    {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE, "State whose Hessian is analysed: flat (phi = 0, psi = -phase) or solved (the answer of a multi-start solve)"},
+    {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE,
+     "State whose Hessian is analysed: flat (phi = 0, psi = -phase), solved (the answer of a multi-start solve; with -initial_state, of the solve from it) or file (the state of -initial_state as stored; its default when -initial_state is given)"},
     /* threshold */
     {"-threshold_param", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Parameter varied: k1, k2, k3, kB, sigma, phase or core_radius"},
     {"-threshold_range", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_THRESHOLD, PETSC_FALSE, "Bracket a,b of the parameter"},
@@ -127,6 +129,8 @@ static const struct {
     {"-strict", NM_CMD_SOLVE, "Exit with a non-zero status when the answer is not a converged minimum (after printing and writing it)"},
     {"-solve_richardson", NM_CMD_SOLVE, "Solve the answer again on 2n cells from its interpolation and report energy_2n, energy_extrapolated (Richardson, order 2k for -fe_order k) and the error estimate of energy_2n"},
     {"-solve_richardson", NM_CMD_THRESHOLD, "Find each critical value on 2n cells too and report critical_2n, critical_extrapolated (Richardson, order 2k for -fe_order k) and the error estimate of critical_2n"},
+    {"-initial_state", NM_CMD_SOLVE, "Start from the state stored in FILE.h5[:PATH] (default PATH /state; /minima/K, /saddles/K, ...), interpolated linearly to other nodes: the only start unless -starts is given, then the first"},
+    {"-initial_state", NM_CMD_STABILITY, "The spectrum of the state stored in FILE.h5[:PATH] (default PATH /state; /minima/K, /saddles/K, ...), interpolated linearly to other nodes; with -stability_state solved, the solve starts from it"},
     {"-strict", NM_CMD_THRESHOLD, "Exit with a non-zero status when a critical value was not found (no crossing in the range, an eigen-solve or Brent not converged) or a scan point's eigen-solve did not converge (after printing)"},
 };
 

@@ -9,10 +9,12 @@
 typedef enum { NM_START_FLAT, NM_START_CONE, NM_START_DOME, NM_START_POINTY, NM_START_INVERTED } NMStartShape;
 PETSC_EXTERN const char *const NMStartShapes[];
 
-/* One start: a tangent-angle profile with its sign and amplitude, and a uniform phase. */
+/* One start: a tangent-angle profile with its sign and amplitude, and a uniform phase;
+   or (stored not NULL) a stored state (-initial_state). */
 typedef struct {
-  NMStartShape shape;
-  PetscReal    sign, amplitude, phase;
+  NMStartShape         shape;
+  PetscReal            sign, amplitude, phase;
+  const NMStoredState *stored;
 } NMStart;
 
 /* The start options (-starts, -start_phases, -start_amplitude); the list of a scene
@@ -20,9 +22,11 @@ typedef struct {
    phases than NM_MAX_START_LIST is refused (NMStartOptionsFromOptions). */
 #define NM_MAX_START_LIST 16
 typedef struct {
-  NMStartShape shapes[NM_MAX_START_LIST];
-  PetscReal    phases[NM_MAX_START_LIST], amplitude;
-  PetscInt     nshapes, nphases;
+  NMStartShape  shapes[NM_MAX_START_LIST];
+  PetscReal     phases[NM_MAX_START_LIST], amplitude;
+  PetscInt      nshapes, nphases;
+  PetscBool     shapes_set; /* -starts was given */
+  NMStoredState stored;     /* the initial state (count 0: none; NMSolverSetInitialState) */
 } NMStartOptions;
 
 PETSC_INTERN PetscErrorCode NMStartOptionsSetDefaults(NMStartOptions *);
