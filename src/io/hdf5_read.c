@@ -150,7 +150,7 @@ static void check_values(const NMStoredState *st, const char *fname, const char 
   for (int f = 0; f < 3; f++)
     for (PetscInt i = 0; i < st->count; i++)
       if (PetscIsInfOrNanReal(fields[f][i])) {
-        (void)PetscSNPrintf(msg, len, "the dataset %s/%s of %s holds %g at index %" PetscInt_FMT " (a state must be finite)", path, names[f], fname, (double)fields[f][i], i);
+        (void)PetscSNPrintf(msg, len, "the dataset %s/%s of %s holds %s at index %" PetscInt_FMT " (a state must be finite)", path, names[f], fname, PetscIsNanReal(fields[f][i]) ? "NaN" : "an infinity", i);
         return;
       }
   for (PetscInt i = 1; i < st->count; i++)

@@ -25,7 +25,9 @@ add_test(NAME cli_release_files COMMAND ${NM_PYTHON} ${_cli}/release_files.py ${
 add_test(NAME cli_yaml_options COMMAND ${NM_PYTHON} ${_cli}/yaml_options.py ${NM_EXE} ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_feedback COMMAND ${NM_PYTHON} ${_cli}/feedback.py ${NM_EXE})
 add_test(NAME cli_eps_prefix COMMAND ${NM_PYTHON} ${_cli}/eps_prefix.py ${NM_EXE})
-set(_cli_tests cli_bad_input cli_hdf5_readback cli_hdf5_meta cli_tao_test_derivatives cli_help cli_json cli_json_schema cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options cli_feedback cli_eps_prefix)
+# -initial_state round-trips: solve and stability from a stored state, on 1 and 2 ranks
+add_test(NAME cli_restart COMMAND ${NM_PYTHON} ${_cli}/restart.py ${NM_EXE} "${_cli_mpiexec}")
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_hdf5_meta cli_tao_test_derivatives cli_help cli_json cli_json_schema cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options cli_feedback cli_eps_prefix cli_restart)
 
 if(NM_MPIEXEC)
   add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})
