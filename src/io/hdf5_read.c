@@ -44,17 +44,17 @@ static PetscBool read_string_attribute(hid_t obj, const char *name, char *buf, s
   buf[0] = 0;
   if (H5Aexists(obj, name) <= 0 || (attr = H5Aopen(obj, name, H5P_DEFAULT)) < 0) return PETSC_FALSE;
   if ((type = H5Aget_type(attr)) >= 0) {
-    /* HDF5 converts no strings between character sets: read in the stored one */
-    if (H5Tget_class(type) == H5T_STRING && (mem = H5Tcopy(H5T_C_S1)) >= 0 && H5Tset_cset(mem, H5Tget_cset(type)) >= 0) {
+    /* read in the stored type itself: HDF5 converts no strings between character sets */
+    if (H5Tget_class(type) == H5T_STRING && (mem = H5Tcopy(type)) >= 0) {
       if (H5Tis_variable_str(type) > 0) {
         char *value = NULL;
-        if (H5Tset_size(mem, H5T_VARIABLE) >= 0 && H5Aread(attr, mem, &value) >= 0 && value) {
+        if (H5Aread(attr, mem, &value) >= 0 && value) {
           ok = (PetscBool)(PetscStrncpy(buf, value, len) == PETSC_SUCCESS);
           H5free_memory(value);
         }
       } else if (H5Tget_size(type) < len) {
         memset(buf, 0, len);
-        ok = (PetscBool)(H5Tset_size(mem, H5Tget_size(type)) >= 0 && H5Aread(attr, mem, buf) >= 0);
+        ok = (PetscBool)(H5Aread(attr, mem, buf) >= 0);
       }
       H5Tclose(mem);
     }
