@@ -17,7 +17,8 @@ the flat vortex). From its -output file:
      numpy's piecewise-linear interpolation in ln r (log grid) or r (uniform grid,
      fe_order 2) where they are not; the scene's boundary conditions are imposed on it;
   5. each bad input is one line "nemamorph: error: ..." naming the option, exit 1;
-  6. 2 ranks give what 1 gives.
+  6. 2 ranks give what 1 gives;
+  7. a stability file's /stability and a -1 file (fixed-length strings) serve as 1 does.
 The expected values come from other runs (the first solve, a direct solve, a
 stability of the solved state) or from numpy, never from the run under test.
 """
@@ -128,6 +129,23 @@ def interpolated(chk, d):
                 chk.check(err <= 1e-13, "%s: %s is numpy's linear interpolation (max difference %.3g)" % (what, f, err))
 
 
+def other_files(chk, d, first):
+    """1 from a stability file's /stability group, and from a file of the -1 layout
+    (fixed-length strings): the state group is what counts, not the file's kind."""
+    s0 = os.path.join(d, "s0.h5")  # interpolated(): stability -n 100 of a.h5 as stored
+    old = os.path.join(d, "old.h5")
+    src = stored_fields(os.path.join(d, "a.h5"), "state")
+    with h5py.File(old, "w") as f:
+        f.attrs.create("format", np.bytes_("nemamorph-solve-1"))  # fixed-length, as -1 files had
+        g = f.create_group("minima/0")
+        g["r"], g["phi"], g["psi"] = src["r"], src["phi"], src["psi"]
+    for spec in [s0 + ":/stability", old + ":/minima/0"]:
+        js = solve(chk, ["-n", "100", "-initial_state", spec])
+        if js:
+            ok = js["converged"] and js["iterations"] <= 2 and rel_diff(js["energy"], first["energy"]) <= 1e-12
+            chk.check(ok, "solve from %s: converged in %d <= 2 iterations to %r (stored %r)" % (spec, js["iterations"], js["energy"], first["energy"]))
+
+
 def boundary_conditions(chk, d):
     """4: the new scene's boundary conditions hold on the stored state."""
     a = os.path.join(d, "a.h5")
@@ -144,10 +162,10 @@ def boundary_conditions(chk, d):
         chk.check(np.all(got["psi"] == 0.3) and np.array_equal(got["phi"], src["phi"]), "prescribed phase: psi = 0.3 everywhere, phi as stored")
 
 
-def bad_file(d, name, r, phi, psi):
+def bad_file(d, name, r, phi, psi, fmt="nemamorph-solve-2"):
     path = os.path.join(d, name)
     with h5py.File(path, "w") as f:
-        f.attrs["format"] = "nemamorph-solve-2"
+        f.attrs["format"] = fmt
         g = f.create_group("state")
         g["r"], g["phi"], g["psi"] = r, phi, psi
     return path
@@ -166,6 +184,7 @@ def errors(chk, d, nranks=1):
              ("solve", ["-initial_state", a + ":/minima/9"], "no group /minima/9"),
              ("solve", ["-initial_state", sweep], "no group /state"),
              ("solve", ["-initial_state", os.path.join(d, "a.json")], "not an HDF5 file"),
+             ("solve", ["-initial_state", bad_file(d, "journal.h5", r, r, r, "nemamorph-journal-1")], "the format nemamorph-journal-1, which holds no state"),
              ("solve", ["-initial_state", bad_file(d, "len.h5", r, np.zeros(10), np.zeros(11))], "lengths 11, 10, 11"),
              ("solve", ["-initial_state", bad_file(d, "nan.h5", r, nan, np.zeros(11))], "holds NaN at index 4"),
              ("solve", ["-initial_state", a, "-core_radius", "0.02"], "core radius"),
@@ -211,6 +230,7 @@ def main():
         round_trips(chk, d, first)
         spectra(chk, d, first)
         interpolated(chk, d)
+        other_files(chk, d, first)
         boundary_conditions(chk, d)
         errors(chk, d)
         if MPIEXEC:
