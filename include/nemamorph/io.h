@@ -18,6 +18,6 @@ PETSC_EXTERN PetscErrorCode   NMSolveWriteHDF5(NMProblem, const NMSolveResult *,
 PETSC_EXTERN PetscErrorCode   NMSolveWriteXDMF(NMProblem, const NMSolveResult *, const char *xmf_path, const char *h5_path);
 PETSC_EXTERN PetscErrorCode   NMSpectrumWriteHDF5(NMProblem, Vec, const NMSpectrum *, const NMModeSpectrum *, const char *path);
 /* A state read back from such a file (src/io/hdf5_read.c): spec is FILE.h5[:PATH]. */
-PETSC_EXTERN PetscErrorCode NMStoredStateLoad(MPI_Comm, const char *spec, NMStoredState *);
+PETSC_EXTERN PetscErrorCode NMStoredStateLoad(MPI_Comm, const char *option, const char *spec, NMStoredState *);
 
 #endif

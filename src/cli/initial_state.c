@@ -17,7 +17,7 @@ PetscErrorCode NMInitialStateLoad(NMProblem prob, const char *spec, NMStoredStat
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetComm(prob, &comm));
   PetscCheck(spec[0], comm, PETSC_ERR_USER_INPUT, "Option -initial_state needs a file name (FILE.h5 or FILE.h5:/minima/0)");
-  PetscCall(NMStoredStateLoad(comm, spec, st));
+  PetscCall(NMStoredStateLoad(comm, "-initial_state", spec, st));
   PetscCall(NMProblemGetDM(prob, &da));
   PetscCall(DMCreateGlobalVector(da, &X));
   PetscCall(NMStoredStateFill(prob, st, X));

@@ -217,12 +217,13 @@ static PetscErrorCode read_on_rank0(const char *spec, NMStoredRead *rd)
   wrote: the group PATH (default /state, the answer of a solve; /minima/K, /saddles/K,
   /stability, or any group with the same datasets) must hold r, phi and psi of equal
   lengths, finite, with increasing r. The root attribute format must be a solve,
-  stability or sweep format. Each problem stops the run with one line naming
-  -initial_state. Put it on a problem with NMStoredStateFill().
+  stability or sweep format. Each problem stops the run with one line naming the
+  option that gave spec (-initial_state, -sweep_initial_state). Put it on a problem with
+  NMStoredStateFill().
 
   Collective; rank 0 reads the file. Free with NMStoredStateDestroy().
 */
-PetscErrorCode NMStoredStateLoad(MPI_Comm comm, const char *spec, NMStoredState *st)
+PetscErrorCode NMStoredStateLoad(MPI_Comm comm, const char *option, const char *spec, NMStoredState *st)
 {
   NMStoredRead rd;
   PetscMPIInt  rank;
@@ -234,7 +235,7 @@ PetscErrorCode NMStoredStateLoad(MPI_Comm comm, const char *spec, NMStoredState 
   if (rank == 0) PetscCall(read_on_rank0(spec, &rd));
   PetscCallMPI(MPI_Bcast(rd.msg, (PetscMPIInt)sizeof(rd.msg), MPI_CHAR, 0, comm));
   if (rd.msg[0]) PetscCall(NMStoredStateDestroy(&rd.st));
-  PetscCheck(!rd.msg[0], comm, PETSC_ERR_USER_INPUT, "Option -initial_state %s: %s", spec, rd.msg);
+  PetscCheck(!rd.msg[0], comm, PETSC_ERR_USER_INPUT, "Option %s %s: %s", option, spec, rd.msg);
   count = rd.st.count;
   PetscCallMPI(MPI_Bcast(&count, 1, MPIU_INT, 0, comm));
   PetscCallMPI(MPI_Bcast(rd.st.name, (PetscMPIInt)sizeof(rd.st.name), MPI_CHAR, 0, comm));
