@@ -285,9 +285,32 @@ static PetscErrorCode gershgorin_bounds(Mat A, Mat B, PetscReal *lower, PetscRea
 /* Solves per block before the eigenvalues are reported as missed. */
 #define NM_MAX_TARGETS 8
 
+/* A target below every eigenvalue of (A, B) but near the lowest: from `from` (an
+   eigenvalue found, with some below it) step down, doubling the step, until Sylvester's
+   count below the target is zero, never past Gershgorin's bound `lower`. The lowest
+   eigenvalue then lies within the last step above the target, so shift-and-invert
+   converges to it at once; Gershgorin's bound itself can lie so far below (1e4 times the
+   spectrum's width for the Hermite blocks of the angular modes) that every 1/(lambda -
+   target) is alike and no pair converges. */
+static PetscErrorCode target_below_all(Mat A, Mat B, PetscReal from, PetscReal lower, PetscReal *target)
+{
+  PetscReal step  = PetscMax(1.0, PetscAbsReal(from));
+  PetscInt  below = 1;
+
+  PetscFunctionBeginUser;
+  *target = from;
+  while (below > 0 && *target > lower) {
+    *target = PetscMax(lower, *target - step);
+    step *= 2.0;
+    PetscCall(NMPencilCountBelow(A, B, *target, &below));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The lowest `nev` eigenpairs of (A, B): solve near a target, then check with a
    Sylvester count that nothing lies below the lowest found. If something does, solve
-   again from a target below the whole spectrum (Gershgorin), then further down.
+   again from a target just below the whole spectrum (target_below_all), then further
+   down.
    On return *below is the count of eigenvalues missed below the lowest found (0 when
    none) and pairs->nconv may be 0 (SLEPc converged no pair): the caller reports
    either as a spectrum that did not converge. */
@@ -307,7 +330,7 @@ static PetscErrorCode lowest_pairs(Mat A, Mat B, PetscInt nev, const char *prefi
     /* count below the lowest found, by more than its rounding error (x 100) */
     PetscCall(NMPencilCountBelow(A, B, lowest - PetscMax(1e-9 * PetscMax(1.0, PetscAbsReal(lowest)), 100 * rounding), below));
     if (*below == 0 || attempt == NM_MAX_TARGETS - 1) PetscFunctionReturn(PETSC_SUCCESS);
-    if (attempt == 0) target = lower - 1e-2 * PetscMax(1.0, PetscAbsReal(lower));
+    if (attempt == 0) PetscCall(target_below_all(A, B, lowest, lower - 1e-2 * PetscMax(1.0, PetscAbsReal(lower)), &target));
     else target = lowest - 4.0 * PetscMax(1.0, PetscAbsReal(lowest - target));
     PetscCall(pairs_destroy(pairs));
   }

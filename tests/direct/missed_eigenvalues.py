@@ -14,6 +14,12 @@ The flat aster of Fig. 2c's scene on 10 cells (lowest eigenvalue about -0.42, sh
      so the eigenvalues below stay missed: missed_below > 0, converged false, verdict
      unknown (never "stable", which the eigenvalues found would suggest), and -strict
      exits non-zero.
+  C. The angular modes m = 0..2 of the flat state of -k1 1 -k2 0.1 -k3 0.4 on 200 cells
+     with -stability_nev 1: the first solve of m = 1's shape block, near -1, finds
+     0.035 above the lowest -2.85; the retry (a target stepped down by Sylvester counts
+     to just below the spectrum: Gershgorin's bound lies so far below that SLEPc
+     converged no pair there) must find it: every block's lowest eigenvalue equals that
+     of -stability_nev 6 (to 1e-7), nothing missed.
 """
 import json
 import os
@@ -44,6 +50,18 @@ def main():
                 continue
             chk.check(rel_diff(js["lambda_min"], base["lambda_min"]) < 1e-10, "A target %s: lambda_min %r is the default run's %r" % (target, js["lambda_min"], base["lambda_min"]))
             chk.check(js["spectrum_converged"] and js["missed_below"] == 0 and js["verdict"] == "unstable", "A target %s: converged, nothing missed, unstable (%s, %s, %s)" % (target, js["spectrum_converged"], js["missed_below"], js["verdict"]))
+    modes = ["stability", "-kB", "0.1", "-sigma", "0.1", "-k1", "1", "-k2", "0.1", "-k3", "0.4", "-n", "200", "-stability_modes", "0:2", "-summary_format", "json"]
+    lowest = {}
+    for nev in ("6", "1"):
+        rc, so, se = run([EXE] + modes + ["-stability_nev", nev])
+        if not chk.check(rc == 0 and so.strip(), "C -stability_nev %s runs (%d: %s)" % (nev, rc, se.strip()[:200])):
+            continue
+        lowest[nev] = {(b["m"], b["block"]): (b["eigenvalues"][:1], b["missed_below"]) for b in json.loads(so)["modes"]}
+    if len(lowest) == 2:
+        for key, (values, missed) in lowest["6"].items():
+            got, got_missed = lowest["1"].get(key, ([], -1))
+            chk.check(missed == 0 and got_missed == 0 and got and values and rel_diff(got[0], values[0]) < 1e-7,
+                      "C m = %d %s: -stability_nev 1 finds the lowest eigenvalue %r of -stability_nev 6 (got %r, missed %r)" % (key[0], key[1], values, got, got_missed))
     top = ["-stability_st_type", "shift", "-stability_eps_largest_real"]
     js = spectrum(chk, top)
     if js is not None:
