@@ -129,7 +129,9 @@ class Mode(Record):
 class StabilityFile:
     """`nemamorph stability -output`: `attrs`, `parameters`, `stability` (a Record of
     /stability: r, phi, psi, eigenvalues, residuals, blocks; nconv, verdict, converged,
-    lambda_min, coupling_norm), `modes` (list of Mode), and as shortcuts `r`, `phi`, `psi`,
+    lambda_min, coupling_norm), `modes` (list of Mode), `angular_modes` (with
+    -stability_modes: a Record per m and block, its `eigenvalues` and attributes m, block,
+    verdict, ...; by m, then block; [] without), and as shortcuts `r`, `phi`, `psi`,
     `eigenvalues`, `residuals`, `blocks` (int: 0 shape, 1 director, 2 mixed), `verdict`,
     `converged`, `lambda_min`."""
 
@@ -141,6 +143,10 @@ class StabilityFile:
             self.parameters = attributes(f["parameters"]) if "parameters" in f else {}
             self.stability = _record(Record, f, "/stability", path, ("r", "phi", "psi"))
             self.modes = [_record(Mode, f, g, path, ("phi", "psi")) for g in _numbered(f, "stability/modes")]
+            # -stability_modes: one group per angular mode m and block (m<M>_<block>)
+            angular = f["angular_modes"] if "angular_modes" in f else {}
+            self.angular_modes = sorted((_record(Record, f, "/angular_modes/" + k, path, ("eigenvalues",)) for k in angular),
+                                        key=lambda b: (int(b.attrs["m"]), str(b.attrs["block"])))
         st = self.stability
         self.r, self.phi, self.psi = (np.asarray(st.arrays[k], dtype=float) for k in ("r", "phi", "psi"))
         empty = np.zeros(0)
@@ -160,7 +166,9 @@ class SweepFile:
     """`nemamorph sweep -sweep_output`: `attrs` (root: format, space, description, axis0,
     axis1, solve, ...), `parameters` (the base scene and options), `points` (dict of the
     /sweep datasets: one entry per point; strings as numpy str arrays), `minima` (dict of the
-    /minima datasets, {} for an analytic sweep). `space`, `kind` ("numeric", "analytic",
+    /minima datasets, {} for an analytic sweep), `fields` (with -sweep_store_fields: {K: the
+    State of point K's answer}, the points that have them; {} without). `space`, `kind`
+    ("numeric", "analytic",
     "analytic_delta0"), `npoints`, `analytic`; `rows()` and `minima_of(p)`."""
 
     def __init__(self, path):
@@ -173,6 +181,8 @@ class SweepFile:
             self.parameters = attributes(f["parameters"]) if "parameters" in f else {}
             self.points = {k: column(v) for k, v in f["sweep"].items()}
             self.minima = {k: column(v) for k, v in f["minima"].items()} if "minima" in f else {}
+            # -sweep_store_fields: the answer's state group of point K at /fields/K
+            self.fields = {int(g.rsplit("/", 1)[1]): _check_state(_record(State, f, g, path, NODE_FIELDS), path) for g in _numbered(f, "fields")}
         self.space = self.attrs.get("space")
         self.kind = self.attrs.get("solve", "numeric")
 

@@ -112,6 +112,14 @@ def stability_checks(tmp):
     names = {0: "shape", 1: "director", 2: "mixed"}
     c.check([names[b] for b in st.blocks] == [p["block"] for p in js["eigenpairs"]], "stability: blocks %s = JSON %s" % (st.blocks, [p["block"] for p in js["eigenpairs"]]))
     c.check(all(m.phi.size == 31 and m.block in names.values() for m in st.modes), "stability: every mode has n + 1 nodal values and a block")
+    # -stability_modes: the angular modes' groups against the JSON's modes
+    h5m = os.path.join(tmp, "st_modes.h5")
+    jm = nemamorph.run("stability", {"options_file": FIG2C, "n": 30, "stability_modes": "0:2", "output": h5m}, exe=EXE)
+    sm = nemamorph.read_stability(h5m)
+    got = [(int(b.m), b.block, b.eigenvalues.tolist()) for b in sm.angular_modes]
+    want = sorted((b["m"], b["block"], b["eigenvalues"]) for b in jm["modes"])
+    c.check(got == want and len(got) >= 3, "stability -stability_modes: angular_modes %s = JSON %s" % (got[:2], want[:2]))
+    c.check(st.angular_modes == [], "stability without -stability_modes: no angular modes")
 
 
 def sweep_checks(tmp):
@@ -131,6 +139,14 @@ def sweep_checks(tmp):
         ok = same(float(sw["energy"][p]), r.get("energy")) and sw["state"][p] == r.get("state") and int(sw["nminima"][p]) == len(r.get("minima", [])) == len(sw.minima_of(p)["energy"])
         c.check(ok, "point %d: energy %r, state %r, nminima %r in HDF5 = journal %r %r %r" % (p, sw["energy"][p], sw["state"][p], sw["nminima"][p], r.get("energy"), r.get("state"), len(r.get("minima", []))))
         c.check(all(sw.points[k][p] == r["values"][k] for k in r.get("values", {})), "point %d: scene values equal the journal's" % p)
+    c.check(sw.fields == {}, "sweep without -sweep_store_fields: no fields")
+    # -sweep_store_fields: each point's answer, a State like a solve file's
+    h5f = os.path.join(tmp, "sw_fields.h5")
+    nemamorph.run("sweep", {"options_file": FIG2AB, "n": 20, "sweep_step": 0.5, "sweep_output": h5f, "sweep_quiet": None, "sweep_store_fields": None}, exe=EXE)
+    sf = nemamorph.read_sweep(h5f)
+    c.check(sorted(sf.fields) == list(range(sf.npoints)), "sweep -sweep_store_fields: fields of every point (%s)" % sorted(sf.fields))
+    c.check(all(sf.fields[k].n == 20 and same(float(sf.fields[k].energy), float(sf["energy"][k])) and sf.fields[k].label == sf["state"][k] for k in sf.fields),
+            "sweep -sweep_store_fields: each point's field has n + 1 nodes and the point's energy and label")
     # the string datasets as variable-length UTF-8 read the same
     vlen = os.path.join(tmp, "sw_vlen.h5")
     shutil.copy(h5, vlen)
