@@ -19,3 +19,9 @@ set_tests_properties(fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRON
 # Richardson extrapolation in the grid (-solve_richardson) against continuum values.
 add_test(NAME richardson COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/richardson.py ${NM_EXE})
 set_tests_properties(richardson PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# The independent arclength-gauge reference solver (issue 16; docs/validation.md, "An
+# arclength reference (issue 16)"): its selftest (closed forms of overhanging shapes) and
+# Fig. 2c against model.md's 14-digit values from the Monge-gauge spectral solver.
+add_test(NAME arclength_reference COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/arclength_reference.py ${PROJECT_SOURCE_DIR}/scripts/arclength_reference.py)
+set_tests_properties(arclength_reference PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
