@@ -14,6 +14,8 @@ Checks the script against facts that do not come from it:
    docs/model.md's 14-digit values, which came from the Monge-gauge spectral solver
    (scripts/spectral_reference.py): two gauges, two discretizations, one continuum
    value. The state is a strict minimum (also with psi free), no overhang, r(edge) = 1.
+3. Fig. 3d at N = 16 from the `dome` start (no overhang): the minimum found overhangs with
+   a neck and is a strict minimum (issue 16's finding; the Monge gauge cannot reach it).
 """
 import json
 import math
@@ -54,6 +56,17 @@ def main():
             chk.check(not fin["overhang"] and fin["max_angle_deg"] < 90, "fig2c: no overhang (max angle %.3f deg)" % fin["max_angle_deg"])
             chk.check(abs(fin["edge_radius"] - 1) < 1e-13, "fig2c: r(edge) = 1 (%.16f)" % fin["edge_radius"])
             chk.check(abs(fin["psi_center"]) < 1e-15 and math.isfinite(fin["T"]), "fig2c: the aster (psi = 0 fixed)")
+        # 3. Fig. 3d at N = 16 from a start without an overhang: the gauge does not bound phi, and
+        # the minimum found overhangs (issue 16): a tangent angle beyond 90 degrees, a neck
+        # narrower than the edge, a strict minimum of the reduced problem, an embedded meridian
+        rc, so, se = run([PY, SCRIPT, "fig3d", "--json", "--modes", "16", "--starts", "dome"], cwd=tmp, timeout=60)
+        fin = json.loads(so)["final"] if rc == 0 else None
+        if chk.check(fin is not None, "fig3d exits 0 with an answer (Newton converged): %s" % (so[-300:] + se[-300:])):
+            print("fig3d N 16: F %.6f, max angle %.2f deg, neck %s, lambda_min %.3e" % (fin["energy"], fin["max_angle_deg"], fin["neck_radius"], fin["lambda_min"]))
+            chk.check(fin["overhang"] and fin["max_angle_deg"] > 100, "fig3d: the minimum overhangs (max angle %.2f deg > 100)" % fin["max_angle_deg"])
+            chk.check(fin["neck_radius"] is not None and fin["neck_radius"] < 0.9, "fig3d: a neck below the bulb (r %s < 0.9)" % fin["neck_radius"])
+            chk.check(fin["lambda_min"] > 0, "fig3d: a strict minimum of the reduced problem (lambda_min %.3e)" % fin["lambda_min"])
+            chk.check(not fin["self_intersecting"] and abs(fin["edge_radius"] - 1) < 1e-13, "fig3d: an embedded meridian ending at r = 1")
     chk.finish()
 
 
