@@ -19,8 +19,13 @@ typedef struct {
   PetscInt           unknowns;       /* TAO's unknowns (n + 1 with a prescribed phase, else 2 (n + 1)) */
   PetscInt           iterations;
   PetscReal          solve_time;
-  PetscReal          lambda_min; /* lowest Hessian eigenvalue on the free unknowns (NaN: not computed) */
-  PetscBool          stable;     /* lambda_min >= -marginal tolerance: a minimum, not a saddle */
+  PetscReal          lambda_min;       /* lowest Hessian eigenvalue on the free unknowns (NaN: not computed) */
+  PetscBool          stable;           /* lambda_min >= -marginal tolerance: a minimum, not a saddle (with -stability_modes: and no requested m unstable) */
+  PetscBool          modes_checked;    /* -stability_modes was asked for this state (NMMinimumCheckModes) */
+  NMVerdict          modes_verdict;    /* over every block of every requested m; unknown when not computed (modes_remark says why) */
+  PetscReal          modes_lambda_min; /* lowest eigenvalue over those blocks (NaN: not computed) */
+  PetscInt           modes_m_min;      /* its m (-1: not computed) */
+  char               modes_remark[64]; /* why the modes were not computed or did not converge ("" otherwise) */
   Vec                X;
 } NMMinimum;
 
@@ -51,7 +56,8 @@ typedef struct {
    tests/test_reference.py holds the scheme to). */
 #define NM_RICHARDSON_ORDER_TOL 0.2
 
-/* What `solve` found: distinct converged minima sorted by energy, and failed starts. */
+/* What `solve` found: distinct converged minima sorted by energy (with -stability_modes
+   the modes-stable ones first, NMSolverSetModes), saddles, and failed starts. */
 typedef struct {
   PetscInt     nstarts, nminima, nfailed, nsaddles;
   NMMinimum   *minima, *failed, *saddles; /* saddles: converged stationary states with a negative Hessian eigenvalue */
@@ -91,6 +97,9 @@ PETSC_EXTERN PetscErrorCode NMSolverGetStabilityOptions(NMSolver, NMStabilityOpt
 PETSC_EXTERN PetscErrorCode NMSolverSetStabilityCheck(NMSolver, NMStabilityCheck);
 PETSC_EXTERN PetscErrorCode NMSolverSetProgress(NMSolver, PetscBool);
 PETSC_EXTERN PetscErrorCode NMSolverSetInitialState(NMSolver, const NMStoredState *);
+PETSC_EXTERN PetscErrorCode NMSolverSetModes(NMSolver, PetscInt, const PetscInt[], NMCoreModel);
+PETSC_EXTERN PetscErrorCode NMModesCheckProblem(NMProblem, PetscInt, const PetscInt[]);
+PETSC_EXTERN PetscErrorCode NMMinimumCheckModes(NMProblem, const NMStabilityOptions *, PetscInt, const PetscInt[], NMCoreModel, NMMinimum *);
 PETSC_EXTERN PetscErrorCode NMSolverDestroy(NMSolver *);
 PETSC_EXTERN PetscErrorCode NMSolveResultDestroy(NMSolveResult *);
 PETSC_EXTERN PetscErrorCode NMSolverSolveRichardson(NMSolver, NMProblem, PetscInt, NMSolveResult *);

@@ -47,6 +47,23 @@ static PetscErrorCode solve_options(MPI_Comm comm, NMSolveOptions *opt)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -stability_modes (and -core_model): the angular modes of every distinct minimum. */
+static PetscErrorCode solve_modes(MPI_Comm comm, NMProblem prob, NMSolver solver)
+{
+  PetscBool   set;
+  PetscInt    nmodes, *modes = NULL;
+  NMCoreModel core;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMModesFromOptions(comm, &set, &nmodes, &modes, &core));
+  if (set) {
+    PetscCall(NMModesCheckProblem(prob, nmodes, modes));
+    PetscCall(NMSolverSetModes(solver, nmodes, modes, core));
+  }
+  PetscCall(PetscFree(modes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /*
   NMCommandSolve - read the scene, minimize from every start, print the summary and
   optionally write HDF5. With -help it lists the options and solves nothing.
@@ -86,6 +103,7 @@ PetscErrorCode NMCommandSolve(MPI_Comm comm)
   PetscCall(NMSolverSetFromOptions(solver));
   PetscCall(NMSolverSetUp(solver, prob));
   PetscCall(NMSolverSetProgress(solver, (PetscBool)!opt.quiet));
+  PetscCall(solve_modes(comm, prob, solver));
   if (opt.from_file && !help) { /* the stored state: the only start, or the first with -starts */
     NMStoredState st;
     PetscCall(NMInitialStateLoad(prob, opt.initial_state, &st));

@@ -87,6 +87,13 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_real(js, "gradient_floor", m->gradient_floor);
   nm_json_real(js, "lambda_min", m->lambda_min);
   nm_json_bool(js, "stable", m->stable);
+  if (m->modes_checked) { /* -stability_modes */
+    nm_json_string(js, "modes_verdict", NMVerdicts[m->modes_verdict]);
+    nm_json_real(js, "modes_lambda_min", m->modes_lambda_min);
+    if (m->modes_m_min >= 0) nm_json_int(js, "modes_m_min", (long)m->modes_m_min);
+    else nm_json_real(js, "modes_m_min", NAN);
+    nm_json_string(js, "modes_remark", m->modes_remark);
+  }
   nm_json_int(js, "iterations", (long)m->iterations);
   nm_json_string(js, "start", m->start);
   nm_json_real(js, "solve_time", m->solve_time);
@@ -180,6 +187,18 @@ static PetscErrorCode minimum_row(MPI_Comm comm, PetscInt k, const NMMinimum *m)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -stability_modes: the angular modes' verdict under a minimum's row. */
+static PetscErrorCode modes_row(MPI_Comm comm, const NMMinimum *m)
+{
+  PetscFunctionBeginUser;
+  if (!m->modes_checked) PetscFunctionReturn(PETSC_SUCCESS);
+  if (m->modes_m_min < 0) PetscCall(PetscPrintf(comm, "      angular modes: %s (%s)\n", NMVerdicts[m->modes_verdict], m->modes_remark));
+  else
+    PetscCall(PetscPrintf(comm, "      angular modes: %s, lowest eigenvalue %+.6e at m = %" PetscInt_FMT "%s%s%s\n", NMVerdicts[m->modes_verdict], (double)m->modes_lambda_min, m->modes_m_min,
+                          m->modes_verdict == NM_UNSTABLE ? ": NOT a stable minimum (a saddle of the full problem)" : "", m->modes_remark[0] ? "; " : "", m->modes_remark));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode richardson_human(MPI_Comm comm, const NMRichardson *r)
 {
   PetscFunctionBeginUser;
@@ -213,7 +232,10 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   PetscCall(PetscPrintf(comm, "  %" PetscInt_FMT " starts with tao %s in %.3f s: %" PetscInt_FMT " distinct minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " failed starts\n", res->nstarts, res->tao_type, (double)res->solve_time, res->nminima,
                         res->nsaddles, res->nfailed));
   PetscCall(PetscPrintf(comm, "   #            energy  apex_height  psi_center    psi_edge  state                        conv.  iter  start\n"));
-  for (PetscInt k = 0; k < res->nminima; k++) PetscCall(minimum_row(comm, k, &res->minima[k]));
+  for (PetscInt k = 0; k < res->nminima; k++) {
+    PetscCall(minimum_row(comm, k, &res->minima[k]));
+    PetscCall(modes_row(comm, &res->minima[k]));
+  }
   if (res->nsaddles) {
     PetscCall(PetscPrintf(comm, "  saddles (stationary, with a negative Hessian eigenvalue; not minima):\n"));
     for (PetscInt k = 0; k < res->nsaddles; k++) {
@@ -233,6 +255,7 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
+  if (best->modes_checked && best->modes_verdict == NM_UNSTABLE) PetscCall(PetscPrintf(comm, "warning: every minimum is unstable at a requested angular mode; the answer is the lowest of them, a saddle of the full problem\n"));
   if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
   if (res->richardson.computed) PetscCall(richardson_human(comm, &res->richardson));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -227,7 +227,8 @@ PetscErrorCode NMKeepDistinct(NMMinimum *list, PetscInt *count, NMMinimum *m, Pe
 
 /*
   NMSolverSolve - minimize from every start (-starts, -start_phases) and collect the
-  distinct converged minima, lowest energy first, the saddles and the failed starts.
+  distinct converged minima, lowest energy first (with NMSolverSetModes: those no
+  requested m destabilizes first), the saddles and the failed starts.
 
   Collective. Free with NMSolveResultDestroy().
 
@@ -286,6 +287,11 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
   qsort(res->minima, (size_t)res->nminima, sizeof(NMMinimum), compare_energy);
   qsort(res->saddles, (size_t)res->nsaddles, sizeof(NMMinimum), compare_energy);
   qsort(res->failed, (size_t)res->nfailed, sizeof(NMMinimum), compare_energy);
+  if (solver->nmodes > 0) { /* -stability_modes: the angular modes of every minimum, modes-stable ones first */
+    PetscCall(PetscLogStagePush(NM_STAGE_STABILITY));
+    PetscCall(NMCheckMinimaModes(solver, prob, res));
+    PetscCall(PetscLogStagePop());
+  }
   PetscCall(PetscFree(starts));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

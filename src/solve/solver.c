@@ -193,6 +193,7 @@ PetscErrorCode NMSolverDestroy(NMSolver *solver)
   if (!*solver) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(NMSolverResetTao(*solver));
   PetscCall(NMStoredStateDestroy(&(*solver)->starts.stored));
+  PetscCall(PetscFree((*solver)->modes));
   PetscCall(PetscFree(*solver));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

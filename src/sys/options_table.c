@@ -42,9 +42,10 @@ static const NMOptionInfo options[] = {
     /* spectra (src/stability) */
     {"-stability_nev", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Number of lowest eigenvalues to compute"},
     {"-stability_marginal_tol", NM_OPTION_REAL, NM_OPTION_COMMAND, NM_CMD_SOLVERS, PETSC_FALSE, "Eigenvalues with |lambda| below this are marginal"},
-    {"-stability_modes", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE,
-     "Angular modes m of the flat (or, with -stability_state solved, the solved) state to analyse as well, e.g. 0,1,2 or 0:8; threshold: the critical value of each m's shape block (not given: only today's axisymmetric spectrum)"},
-    {"-core_model", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY | NM_CMD_THRESHOLD, PETSC_FALSE,
+    {"-stability_modes", NM_OPTION_STRING, NM_OPTION_COMMAND, NM_CMD_STABILITY | NM_CMD_THRESHOLD | NM_CMD_SOLVE | NM_CMD_SWEEP, PETSC_FALSE,
+     "Angular modes m of the flat (or, with -stability_state solved, the solved) state to analyse as well, e.g. 0,1,2 or 0:8; threshold: the critical value of each m's shape block; solve: the modes of every distinct minimum; sweep: of "
+     "every point's answer (a state is stable only if every m is; not given: only today's axisymmetric spectrum)"},
+    {"-core_model", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY | NM_CMD_THRESHOLD | NM_CMD_SOLVE | NM_CMD_SWEEP, PETSC_FALSE,
      "Core r < Delta of the modes: projected (a disc in projection with the linearized-bending cap matched in height and slope; at m = 0 the cap of model.md) or intrinsic (a core of fixed in-surface radius: adds the ring the annulus gains when the "
      "surface near the core tilts)"},
     {"-stability_state", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_STABILITY, PETSC_FALSE,

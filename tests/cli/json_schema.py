@@ -60,7 +60,7 @@ ALIASES = {"solve saddles[]": "solve minima[]", "solve failed_starts[]": "solve 
 # when"); every other key of a PATH must be required by its schema
 OPTIONAL = {
     "solve": {"energy_2n", "energy_extrapolated", "error_estimate", "richardson"},
-    "solve minima[]": {"primary_reason"},
+    "solve minima[]": {"primary_reason", "modes_verdict", "modes_lambda_min", "modes_m_min", "modes_remark"},
     "solve richardson": {"energy_4n", "observed_order", "field_change_4n", "iterations_4n"},
     "* parameters": {"slope", "phase_edge", "phase"},
     "stability": {"core_model", "modes_state", "modes_verdict", "modes_converged", "modes_time", "modes"},
@@ -83,6 +83,8 @@ def scenes(tmp):
          lambda d: "energy_4n" in d["richardson"] and d["minima"][0]["polished"]),
         ("solve no start converges", "solve", N + ["-starts", "cone", "-start_phases", "0", "-tao_max_it", "1", "-solve_polish", "false", "-phase_mode", "prescribed", "-phase", "0.3"],
          "solve", lambda d: not d["minima"] and len(d["failed_starts"]) == 1),
+        ("solve modes", "solve", FIG2C + N + ["-starts", "cone", "-start_phases", "0", "-stability_modes", "0:1"], "solve",
+         lambda d: d["minima"] and d["minima"][0]["modes_m_min"] is not None and not d["minima"][0]["stable"]),
         ("stability flat modes", "stability", N + ["-stability_modes", "0,1"], "stability", lambda d: len(d["modes"]) >= 2),
         ("stability solved", "stability", N + ["-stability_state", "solved", "-starts", "cone", "-start_phases", "0"], "stability", lambda d: d["stability_state"] == "solved"),
         ("threshold", "threshold", THRESHOLD + N + ["-fe_order", "2"], "threshold", lambda d: d["converged"] and d["fe_order"] == 2),
@@ -248,6 +250,9 @@ def conditional_mutants(kind, d):
             mutant("energy_2n without richardson", lambda x: x.pop("richardson"))
             if "energy_4n" in d["richardson"]:
                 mutant("richardson: observed_order without energy_4n", lambda x: x["richardson"].pop("energy_4n"))
+    if kind == "solve" and d["minima"] and "modes_verdict" in d["minima"][0]:
+        mutant("minima[0]: modes_verdict without modes_lambda_min", lambda x: x["minima"][0].pop("modes_lambda_min"))
+        mutant("minima[0]: modes_m_min without modes_verdict", lambda x: x["minima"][0].pop("modes_verdict"))
     if kind == "threshold" and "richardson_order" in d and "by_core_radius" in d:
         mutant("by_core_radius[1] without critical_2n under -solve_richardson", lambda x: x["by_core_radius"][1].pop("critical_2n"))
         mutant("by_core_radius without extrapolated_value", lambda x: x.pop("extrapolated_value"))

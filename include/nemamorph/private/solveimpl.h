@@ -77,6 +77,9 @@ struct _n_NMSolver {
   PetscInt           ntao;
   NMTaoSolver       *tao[NM_MAX_TAO_SOLVERS]; /* of the bound problem and its coarse problems */
   PetscBool          progress;                /* a progress line per start on stderr (NMSolverSetProgress) */
+  PetscInt           nmodes;                  /* -stability_modes of every distinct minimum (NMSolverSetModes; 0: none) */
+  PetscInt          *modes;
+  NMCoreModel        core;
 };
 
 /* The feedback of one multi-start (feedback.c): the monitor headers and the progress
@@ -108,5 +111,6 @@ PETSC_INTERN PetscErrorCode NMReflectIntoBounds(NMProblem, Vec);
 PETSC_INTERN PetscErrorCode NMKeepDistinct(NMMinimum *, PetscInt *, NMMinimum *, PetscBool *);
 PETSC_INTERN PetscErrorCode NMClassify(NMSolver, NMProblem, NMMinimum *, Vec *);
 PETSC_INTERN PetscErrorCode NMSeparateSaddles(NMSolver, NMProblem, NMSolveResult *);
+PETSC_INTERN PetscErrorCode NMCheckMinimaModes(NMSolver, NMProblem, NMSolveResult *);
 
 #endif
