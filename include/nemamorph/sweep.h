@@ -26,6 +26,9 @@ PETSC_EXTERN const char *const NMSweepStartModes[];
 typedef enum { NM_SWEEP_SOLVE_NUMERIC, NM_SWEEP_SOLVE_ANALYTIC, NM_SWEEP_SOLVE_ANALYTIC_DELTA0 } NMSweepSolve;
 PETSC_EXTERN const char *const NMSweepSolveModes[];
 
+/* The most angular modes a sweep takes (-stability_modes). */
+#define NM_SWEEP_MAX_MODES 64
+
 /* What a sweep covers and how each point is solved (-sweep_* options). */
 typedef struct {
   NMSweepSolve     solve;
@@ -42,6 +45,9 @@ typedef struct {
   NMStabilityCheck check;                             /* -sweep_check: how every solved state's stability is decided */
   PetscBool        store_fields;                      /* -sweep_store_fields: keep every answer's state, /fields/K of the file */
   char             initial_state[PETSC_MAX_PATH_LEN]; /* -sweep_initial_state FILE.h5[:GROUP] ("": none) */
+  PetscInt         nmodes;                            /* -stability_modes: the angular modes of every answer (0: none) */
+  PetscInt         modes[NM_SWEEP_MAX_MODES];
+  NMCoreModel      core; /* -core_model */
 } NMSweepSpec;
 
 /* The values stored per point: the scene's stored parameters, value v being
@@ -91,7 +97,10 @@ typedef struct {
   PetscReal     lambda_min_shape, solve_time;
   PetscInt      nminima;
   NMSweepState *minima;
-  PetscReal    *fields; /* -sweep_store_fields: the answer's state (NM_SWEEP_FIELD_HEAD + 2 (n + 1) reals); NULL when not kept */
+  PetscReal    *fields;           /* -sweep_store_fields: the answer's state (NM_SWEEP_FIELD_HEAD + 2 (n + 1) reals); NULL when not kept */
+  PetscBool     modes;            /* -stability_modes: the answer's angular modes were asked for (best.stable then accounts for them) */
+  PetscReal     modes_lambda_min; /* lowest eigenvalue over every block of every requested m (NaN: not computed) */
+  PetscInt      modes_m_min;      /* its m (-1: not computed) */
 } NMSweepRecord;
 
 /* How a sweep runs and where it writes (-sweep_output and the journal options). */
@@ -105,6 +114,7 @@ typedef struct {
 typedef struct {
   PetscInt    npoints, nrows, resumed_points, solved_points;
   PetscInt    converged, stable, failed, errors; /* answers: converged, stable minima, not converged, solver errors */
+  PetscInt    modes_unstable;                    /* -stability_modes: answers that are axisymmetric minima but unstable at a requested m */
   PetscReal   wall_time;
   PetscMPIInt nranks;
 } NMSweepSummary;

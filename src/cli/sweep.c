@@ -102,6 +102,13 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
     nm_json_int(&js, "resumed_points", (long)sum->resumed_points);
     nm_json_int(&js, "converged", (long)sum->converged);
     nm_json_int(&js, "stable", (long)sum->stable);
+    if (spec->nmodes > 0) { /* -stability_modes */
+      nm_json_string(&js, "core_model", NMCoreModels[spec->core]);
+      nm_json_open(&js, "stability_modes", '[');
+      for (PetscInt k = 0; k < spec->nmodes; k++) nm_json_int(&js, NULL, (long)spec->modes[k]);
+      nm_json_close(&js, ']');
+      nm_json_int(&js, "modes_unstable", (long)sum->modes_unstable);
+    }
     nm_json_int(&js, "failed", (long)sum->failed);
     nm_json_int(&js, "errors", (long)sum->errors);
     nm_json_real(&js, "wall_time", sum->wall_time);
@@ -124,6 +131,8 @@ static PetscErrorCode summary(MPI_Comm comm, const NMSweepCliOptions *opt, const
                           sum->nrows, (int)sum->nranks, params->n, NMSweepStartModes[spec->starts], sum->solved_points, sum->resumed_points, (double)sum->wall_time));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  answers: %" PetscInt_FMT " stable minima, %" PetscInt_FMT " saddles, %" PetscInt_FMT " not converged; apex height in [%g, %g]\n", sum->stable, sum->converged - sum->stable, sum->failed,
                           lo <= hi ? (double)lo : NAN, lo <= hi ? (double)hi : NAN));
+    if (spec->nmodes > 0)
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "  angular modes (core model %s): %" PetscInt_FMT " answers are axisymmetric minima unstable at a requested m (counted as saddles above)\n", NMCoreModels[spec->core], sum->modes_unstable));
     if (sum->errors) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  warning: at %" PetscInt_FMT " points every solve raised a PETSc error (state \"error\"; the message is in /sweep/start)\n", sum->errors));
     for (PetscInt j = 0; j < nlabels; j++) PetscCall(PetscPrintf(PETSC_COMM_SELF, "    %6" PetscInt_FMT "  %s\n", labels[j].count, labels[j].label));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "  output %s, journal %s\n", opt->run.output, opt->run.journal));
@@ -203,7 +212,7 @@ static PetscErrorCode analytic_sweep(MPI_Comm comm, const NMSweepCliOptions *opt
 */
 /* Read every solver option (with -help: list them) on a problem of the scene, so
    that a bad one fails before any point. */
-static PetscErrorCode solve_options_view(MPI_Comm comm, const NMParams *params)
+static PetscErrorCode solve_options_view(MPI_Comm comm, const NMParams *params, const NMSweepSpec *spec)
 {
   NMProblem prob;
   NMSolver  solver;
@@ -213,6 +222,7 @@ static PetscErrorCode solve_options_view(MPI_Comm comm, const NMParams *params)
   PetscCall(NMSolverCreate(comm, &solver));
   PetscCall(NMSolverSetFromOptions(solver));
   PetscCall(NMSolverSetUp(solver, prob));
+  if (spec->nmodes > 0) PetscCall(NMModesCheckProblem(prob, spec->nmodes, spec->modes)); /* -fe_order 1, -grid log */
   PetscCall(NMSolverDestroy(&solver));
   PetscCall(NMProblemDestroy(&prob));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -241,7 +251,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   if (spec.flat_stability) PetscCall(NMSpectrumCheckEPSOptions(comm, "threshold_")); /* NMFlatShapeEigenvalue's -threshold_eps_* */
   PetscCall(PetscOptionsHasHelp(NULL, &help));
   if (help) {
-    PetscCall(solve_options_view(comm, &params));
+    PetscCall(solve_options_view(comm, &params, &spec));
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   PetscCall(NMOutputCheckWritable(comm, "-sweep_output", opt.run.output));
@@ -260,7 +270,7 @@ PetscErrorCode NMCommandSweep(MPI_Comm comm)
   }
   {
     /* the solve options are read now, once, so that a bad one fails before any point */
-    PetscCall(solve_options_view(comm, &grid.params[0]));
+    PetscCall(solve_options_view(comm, &grid.params[0], &spec));
   }
   PetscCall(NMSweepRun(comm, &spec, &grid, &params, &opt.run, &records, &sum));
   PetscCall(summary(comm, &opt, &spec, &grid, &params, records, &sum));

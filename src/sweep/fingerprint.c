@@ -86,7 +86,8 @@ unsigned long long NMSweepHash(unsigned long long h, const void *data, size_t le
 
 /*
   NMSweepFingerprint - 16 hex digits hashing the relevant options, the rows, every
-  point's values, grid and boundary conditions, and the start mode (docs/sweep.md).
+  point's values, grid and boundary conditions, the start mode and the angular modes
+  (docs/sweep.md).
 
   Not collective.
 */
@@ -107,6 +108,11 @@ PetscErrorCode NMSweepFingerprint(const NMSweepSpec *spec, const NMSweepGrid *gr
   {
     const long e[4] = {(long)spec->starts, (long)spec->flat_stability, (long)spec->reverse, (long)spec->branches};
     h               = NMSweepHash(h, e, sizeof(e));
+  }
+  { /* -stability_modes and -core_model (also among the options; here as read) */
+    const long e[2] = {(long)spec->nmodes, (long)spec->core};
+    h               = NMSweepHash(h, e, sizeof(e));
+    h               = NMSweepHash(h, spec->modes, sizeof(PetscInt) * (size_t)spec->nmodes);
   }
   snprintf(out, 17, "%016llx", h);
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -36,6 +36,21 @@ static PetscErrorCode check_real_list(MPI_Comm comm, const char *name)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -stability_modes and -core_model: the angular modes of every answer. */
+static PetscErrorCode sweep_modes(MPI_Comm comm, NMSweepSpec *s)
+{
+  PetscBool set;
+  PetscInt  nmodes, *modes;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMModesFromOptions(comm, &set, &nmodes, &modes, &s->core));
+  s->nmodes = set ? nmodes : 0;
+  PetscCheck(s->nmodes <= NM_SWEEP_MAX_MODES, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: a sweep takes at most %d angular modes (got %" PetscInt_FMT ")", NM_SWEEP_MAX_MODES, s->nmodes);
+  PetscCall(PetscArraycpy(s->modes, modes, s->nmodes));
+  PetscCall(PetscFree(modes));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode check_requires(MPI_Comm comm, const char *name, PetscBool given, PetscBool applies, const char *requirement)
 {
   PetscFunctionBeginUser;
@@ -133,6 +148,8 @@ PetscErrorCode NMSweepSpecSetFromOptions(MPI_Comm comm, const NMParams *base, NM
      (-sweep_starts, -sweep_reverse, ..., -tao_*), as the numeric panel's options file
      it reuses carries them (scripts/figures.sh); its journal options are refused
      (src/cli/sweep.c) */
+  PetscCall(sweep_modes(comm, s));
+  PetscCall(check_requires(comm, "-stability_modes", (PetscBool)(s->nmodes > 0), (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC), "-sweep_solve numeric (an analytic sweep solves no state)"));
   PetscCall(check_requires(comm, "-sweep_store_fields", set_store_fields, (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC), "-sweep_solve numeric (an analytic sweep solves no state)"));
   PetscCall(check_requires(comm, "-sweep_initial_state", set_initial_state, (PetscBool)(s->solve == NM_SWEEP_SOLVE_NUMERIC), "-sweep_solve numeric (an analytic sweep solves no state)"));
   PetscCheck(!set_initial_state || s->initial_state[0], comm, PETSC_ERR_USER_INPUT, "Option -sweep_initial_state needs a file FILE.h5 or FILE.h5:GROUP");

@@ -136,6 +136,10 @@ PetscErrorCode NMSweepRecordFormat(const NMSweepRecord *rec, char **line)
   state_json(&js, &rec->best);
   nm_json_real(&js, "lambda_min_shape", rec->lambda_min_shape);
   nm_json_real(&js, "solve_time", rec->solve_time);
+  if (rec->modes) { /* -stability_modes */
+    nm_json_real(&js, "modes_lambda_min", rec->modes_lambda_min);
+    nm_json_int(&js, "modes_m_min", (long)rec->modes_m_min);
+  }
   nm_json_open(&js, "minima", '[');
   for (PetscInt k = 0; k < rec->nminima; k++) {
     nm_json_open(&js, NULL, '{');
@@ -249,7 +253,8 @@ static int get_state(const json_t *obj, NMSweepState *s, const char *where, char
 */
 PetscErrorCode NMSweepRecordFromJson(const struct json_t *obj, NMSweepRecord *rec, char *why, size_t whylen)
 {
-  static const char *const top_keys[] = {"index", "row", "pos", "values", "energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", "lambda_min_shape", "solve_time", "minima", "check", NULL};
+  static const char *const top_keys[] = {"index",  "row",   "pos",   "values",           "energy",     "apex_height",      "psi_center",  "psi_edge", "lambda_min", "converged",
+                                         "stable", "state", "start", "lambda_min_shape", "solve_time", "modes_lambda_min", "modes_m_min", "minima",   "check",      NULL};
   const json_t            *values, *minima;
   const char              *value_keys[NM_SWEEP_NVALUES + 1];
   int                      ok;
@@ -261,6 +266,10 @@ PetscErrorCode NMSweepRecordFromJson(const struct json_t *obj, NMSweepRecord *re
   value_keys[NM_SWEEP_NVALUES] = NULL;
   ok = keys_known(obj, top_keys, "", why, whylen) && get_int(obj, "index", &rec->index, why, whylen) && get_int(obj, "row", &rec->row, why, whylen) && get_int(obj, "pos", &rec->pos, why, whylen) && get_state(obj, &rec->best, "", why, whylen) &&
        get_real(obj, "lambda_min_shape", "", &rec->lambda_min_shape, why, whylen) && get_real(obj, "solve_time", "", &rec->solve_time, why, whylen);
+  rec->modes_lambda_min = NAN;
+  rec->modes_m_min      = -1;
+  rec->modes            = (PetscBool)(json_object_get(obj, "modes_lambda_min") || json_object_get(obj, "modes_m_min")); /* -stability_modes: both */
+  if (ok && rec->modes) ok = get_real(obj, "modes_lambda_min", "", &rec->modes_lambda_min, why, whylen) && get_int(obj, "modes_m_min", &rec->modes_m_min, why, whylen);
   if (ok && (values = need(obj, "values", "", why, whylen))) {
     ok = json_is_object(values) && keys_known(values, value_keys, " in \"values\"", why, whylen);
     if (!json_is_object(values)) snprintf(why, whylen, "has \"values\" that is no object");

@@ -351,7 +351,57 @@ static PetscErrorCode keep_fields(const Candidate *best, PetscInt size, NMSweepR
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode fill_record(const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt index, const Point *pt, PetscInt size, NMSweepRecord *rec)
+/* The angular modes of the point's answer m (its X the answer's nodal values x). */
+static PetscErrorCode modes_of(NMSolver solver, const NMSweepSpec *spec, const NMParams *p, const PetscScalar *x, PetscInt size, NMMinimum *m)
+{
+  NMStabilityOptions opt;
+  NMProblem          prob;
+  PetscScalar       *a;
+  DM                 da;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMSolverGetStabilityOptions(solver, &opt));
+  PetscCall(NMProblemCreate(PETSC_COMM_SELF, p, &prob));
+  PetscCall(NMProblemGetDM(prob, &da));
+  PetscCall(DMCreateGlobalVector(da, &m->X));
+  PetscCall(VecGetArray(m->X, &a));
+  PetscCall(PetscArraycpy(a, x, size));
+  PetscCall(VecRestoreArray(m->X, &a));
+  PetscCall(NMMinimumCheckModes(prob, &opt, spec->nmodes, spec->modes, spec->core, m));
+  PetscCall(VecDestroy(&m->X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* -stability_modes: the angular modes of the answer when it is a minimum (a saddle is
+   unstable already; a failed solve is no stationary state); the answer is then stable
+   only if every requested m is. A PETSc error leaves them not computed (NaN, -1). */
+static PetscErrorCode answer_modes(NMSolver solver, const NMSweepSpec *spec, const NMParams *p, const Point *pt, PetscInt size, NMSweepRecord *rec)
+{
+  NMMinimum      m;
+  PetscErrorCode ierr;
+
+  PetscFunctionBeginUser;
+  rec->modes            = (PetscBool)(spec->nmodes > 0);
+  rec->modes_lambda_min = NAN;
+  rec->modes_m_min      = -1;
+  if (!rec->modes || pt->best < 0) PetscFunctionReturn(PETSC_SUCCESS);
+  m               = pt->min[pt->best].summary;
+  trap_message[0] = '\0';
+  PetscCall(PetscPushErrorHandler(trap_handler, NULL));
+  ierr = modes_of(solver, spec, p, pt->min[pt->best].x, size, &m);
+  PetscCall(PetscPopErrorHandler());
+  if (ierr) {
+    PetscCall(PetscInfo(NULL, "nemamorph: sweep point %" PetscInt_FMT ": the angular modes raised error %d (%s): not computed\n", rec->index, (int)ierr, trap_message));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  rec->modes_lambda_min = m.modes_lambda_min;
+  rec->modes_m_min      = m.modes_m_min;
+  if (m.modes_verdict == NM_UNSTABLE) rec->best.stable = PETSC_FALSE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode fill_record(NMSolver solver, const NMSweepSpec *spec, const NMSweepGrid *grid, PetscInt index, const Point *pt, PetscInt size, NMSweepRecord *rec)
 {
   const Candidate *best = answer(pt);
   PetscInt         row  = 0;
@@ -376,6 +426,7 @@ static PetscErrorCode fill_record(const NMSweepSpec *spec, const NMSweepGrid *gr
   for (PetscInt k = 0; k < pt->nmin; k++) rec->minima[k] = pt->min[k].info;
   qsort(rec->minima, (size_t)pt->nmin, sizeof(NMSweepState), compare_state_energy);
   if (spec->store_fields) PetscCall(keep_fields(best, size, rec));
+  PetscCall(answer_modes(solver, spec, &grid->params[index], pt, size, rec));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -470,7 +521,7 @@ PetscErrorCode NMSweepSolveSegment(NMSolver solver, const NMSweepSpec *spec, con
     if (poll) PetscCall(poll(ctx, PETSC_FALSE));
   }
   for (PetscInt i = 0; i < count; i++) {
-    PetscCall(fill_record(spec, grid, first + i, &pts[i], size, &records[i]));
+    PetscCall(fill_record(solver, spec, grid, first + i, &pts[i], size, &records[i]));
     for (PetscInt k = 0; k < pts[i].nmin; k++) PetscCall(PetscFree(pts[i].min[k].x));
     PetscCall(PetscFree(pts[i].min));
     PetscCall(PetscFree(pts[i].fallback.x));

@@ -97,6 +97,7 @@ PetscErrorCode NMSweepRun(MPI_Comm comm, const NMSweepSpec *spec, const NMSweepG
     for (PetscInt k = 0; k < grid->npoints; k++) {
       const NMSweepState *b = &run.records[k].best;
       if (b->converged && b->stable) sum->stable++;
+      if (run.records[k].modes_m_min >= 0 && !b->stable) sum->modes_unstable++; /* -stability_modes: an axisymmetric minimum some m destabilizes */
       if (b->converged) sum->converged++;
       else sum->failed++;
       if (!strcmp(b->state, "error")) sum->errors++;

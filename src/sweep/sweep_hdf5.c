@@ -93,6 +93,22 @@ static PetscErrorCode write_strings(hid_t file, const char *g, const NMDatasetIn
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* -stability_modes: the requested modes as a list "0,1,2" and the core model. */
+static PetscErrorCode write_modes_attributes(PetscViewer viewer, const NMSweepSpec *s)
+{
+  char   list[8 * NM_SWEEP_MAX_MODES] = "";
+  size_t used                         = 0;
+
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < s->nmodes; k++) {
+    PetscCall(PetscSNPrintf(list + used, sizeof(list) - used, "%s%" PetscInt_FMT, k ? "," : "", s->modes[k]));
+    PetscCall(PetscStrlen(list, &used));
+  }
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/", "stability_modes", list));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/", "core_model", NMCoreModels[s->core]));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const NMSweepGrid *grid)
 {
   PetscFunctionBeginUser;
@@ -109,6 +125,7 @@ static PetscErrorCode write_spec(PetscViewer viewer, const NMSweepSpec *s, const
     PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "flat_stability", s->flat_stability));
     PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "segment", s->segment));
     PetscCall(NMViewerHDF5WriteIntAttribute(viewer, "/", "reverse", s->reverse));
+    if (s->nmodes > 0) PetscCall(write_modes_attributes(viewer, s));
   }
   switch (s->space) {
   case NM_SWEEP_LINE:
@@ -203,7 +220,7 @@ static PetscErrorCode write_states(PetscViewer viewer, const char *g, const char
   PetscCall(write_ints(viewer, g, &info, ibuf, count));
   for (PetscInt k = 0; k < count; k++) ibuf[k] = states[k]->stable;
   info.name = "stable";
-  PetscCall(PetscSNPrintf(description, sizeof(description), "Whether %s is a minimum, not a saddle.", whose));
+  PetscCall(PetscSNPrintf(description, sizeof(description), "Whether %s is a minimum, not a saddle (with -stability_modes, of the answer: and no requested angular mode m is unstable).", whose));
   PetscCall(write_ints(viewer, g, &info, ibuf, count));
   PetscCall(PetscFree2(buf, ibuf));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -270,7 +287,8 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMSweepGrid *gr
    per-point dataset of /sweep. */
 static PetscErrorCode write_scales(hid_t file, const NMSweepGrid *grid)
 {
-  static const char *const per_point[] = {"row", "pos", "energy", "apex_height", "psi_center", "psi_edge", "lambda_min", "converged", "stable", "state", "start", "nminima", "lambda_min_shape", "solve_time", "has_fields"};
+  static const char *const per_point[] = {"row",   "pos",   "energy",  "apex_height",      "psi_center", "psi_edge",   "lambda_min",       "converged",  "stable",
+                                          "state", "start", "nminima", "lambda_min_shape", "solve_time", "has_fields", "modes_lambda_min", "modes_m_min"};
   hid_t                    scale[2], dset;
   htri_t                   exists;
 
@@ -358,6 +376,15 @@ static PetscErrorCode write_records(PetscViewer viewer, const NMSweepGrid *grid,
   for (PetscInt k = 0; k < np; k++) buf[k] = rec[k].lambda_min_shape;
   info = (NMDatasetInfo){"lambda_min_shape", NM_UNITS_EIGENVALUE, "Lowest shape eigenvalue of the flat state at every point (negative: the flat disc is unstable; NaN when not computed)."};
   PetscCall(write_reals(viewer, "/sweep", &info, buf, np));
+  if (np > 0 && rec[0].modes) { /* -stability_modes */
+    for (PetscInt k = 0; k < np; k++) buf[k] = rec[k].modes_lambda_min;
+    info = (NMDatasetInfo){"modes_lambda_min", NM_UNITS_EIGENVALUE,
+                           "Lowest eigenvalue over every block of every requested angular mode m (-stability_modes, the root's stability_modes) of the answer at every point (NaN when not computed: the answer is no minimum, or is gauge-limited)."};
+    PetscCall(write_reals(viewer, "/sweep", &info, buf, np));
+    for (PetscInt k = 0; k < np; k++) ibuf[k] = rec[k].modes_m_min;
+    info = (NMDatasetInfo){"modes_m_min", NM_UNITS_INDEX, "The angular mode m of modes_lambda_min at every point (-1 when not computed)."};
+    PetscCall(write_ints(viewer, "/sweep", &info, ibuf, np));
+  }
   for (PetscInt k = 0; k < np; k++) buf[k] = rec[k].solve_time;
   info = (NMDatasetInfo){"solve_time", NM_UNITS_SECONDS, "Wall time spent on every point, forward and backward passes."};
   PetscCall(write_reals(viewer, "/sweep", &info, buf, np));

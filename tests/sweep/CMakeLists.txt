@@ -4,7 +4,8 @@
 # forms worked by hand, one-line errors for bad options, and the journal's lock and
 # checksums (raced and damaged journals refused, issue 14 classes 5, 6, 11), and the answers'
 # states kept per point (-sweep_store_fields) and a sweep continued from one
-# (-sweep_initial_state). The parent defines NM_EXE (the executable, possibly a generator
+# (-sweep_initial_state), and -stability_modes in solve and sweep against stability's
+# solved-state modes (sweep_modes). The parent defines NM_EXE (the executable, possibly a generator
 # expression), NM_PYTHON (/usr/bin/python3: h5py, numpy, matplotlib) and NM_MPIEXEC
 # (mpiexec, may be empty or NOTFOUND).
 
@@ -24,7 +25,8 @@ add_test(NAME sweep_analytic COMMAND ${NM_PYTHON} ${_sweep}/analytic_sweep.py ${
 add_test(NAME sweep_journal_hardening COMMAND ${NM_PYTHON} ${_sweep}/journal_hardening.py ${NM_EXE})
 add_test(NAME sweep_check COMMAND ${NM_PYTHON} ${_sweep}/check_inertia.py ${NM_EXE})
 add_test(NAME sweep_store_fields COMMAND ${NM_PYTHON} ${_sweep}/store_fields.py ${NM_EXE} "${_sweep_mpiexec}")
-set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening sweep_check sweep_store_fields)
+add_test(NAME sweep_modes COMMAND ${NM_PYTHON} ${_sweep}/modes.py ${NM_EXE} "${_sweep_mpiexec}")
+set(_sweep_tests sweep_line_vs_solve sweep_kill_resume sweep_plot sweep_bad_input sweep_analytic sweep_journal_hardening sweep_check sweep_store_fields sweep_modes)
 
 if(NM_MPIEXEC)
   add_test(NAME sweep_ranks COMMAND ${NM_PYTHON} ${_sweep}/ranks_identical.py ${NM_EXE} ${NM_MPIEXEC})
