@@ -195,6 +195,11 @@ static PetscErrorCode write_states(NMProblem prob, const NMSolveResult *res, Pet
     if (rank == 0) {
       NM_WRITE(werr, werrno, NMStateWriteHDF5(viewer, group, &prof, m));
       if (k >= 0) NM_WRITE(werr, werrno, NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m->lambda_min));
+      if (k >= 0 && m->modes_checked) { /* -stability_modes: as in the JSON minima */
+        NM_WRITE(werr, werrno, NMViewerHDF5WriteStringAttribute(viewer, group, "modes_verdict", NMVerdicts[m->modes_verdict]));
+        NM_WRITE(werr, werrno, NMViewerHDF5WriteRealAttribute(viewer, group, "modes_lambda_min", m->modes_lambda_min));
+        NM_WRITE(werr, werrno, NMViewerHDF5WriteIntAttribute(viewer, group, "modes_m_min", m->modes_m_min));
+      }
     }
     PetscCall(NMProfileDestroy(&prof));
   }

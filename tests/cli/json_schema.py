@@ -68,6 +68,7 @@ OPTIONAL = {
                   "core_model", "critical_by_mode", "first_mode", "first_critical_value", "modes_converged"},
     "threshold by_core_radius[]": {"critical_2n", "critical_extrapolated", "critical_error_estimate"},
     "analytic": {"biological_estimate"},
+    "sweep": {"core_model", "stability_modes", "modes_unstable"},
 }
 
 
@@ -96,6 +97,8 @@ def scenes(tmp):
         ("analytic bio", "analytic", ["-bio_kB", "1", "-bio_sigma", "1", "-bio_k", "1", "-bio_h", "1", "-bio_R", "10"], "analytic", lambda d: "biological_estimate" in d),
         ("sweep", "sweep", N + ["-sweep_param", "k1", "-sweep_range", "0.3,0.5", "-sweep_points", "2", "-sweep_output", sw, "-sweep_quiet", "-fe_order", "2"], "sweep",
          lambda d: d["points"] == 2 and d["fe_order"] == 2),
+        ("sweep modes", "sweep", FIG2C + N + ["-sweep_param", "k1", "-sweep_range", "0.4,0.5", "-sweep_points", "2", "-sweep_output", os.path.join(tmp, "sweep_modes.h5"), "-sweep_quiet", "-starts", "cone",
+                                             "-start_phases", "0", "-stability_modes", "0:1"], "sweep", lambda d: d["modes_unstable"] == 2 and d["stable"] == 0),
         ("sweep analytic", "sweep", FIGS1 + ["-sweep_space", "simplex", "-sweep_step", "0.25", "-sweep_output", swa], "sweep-analytic", lambda d: d["points"] == 15),
     ]
 
@@ -256,6 +259,8 @@ def conditional_mutants(kind, d):
     if kind == "threshold" and "richardson_order" in d and "by_core_radius" in d:
         mutant("by_core_radius[1] without critical_2n under -solve_richardson", lambda x: x["by_core_radius"][1].pop("critical_2n"))
         mutant("by_core_radius without extrapolated_value", lambda x: x.pop("extrapolated_value"))
+    if kind == "sweep" and "stability_modes" in d:
+        mutant("sweep: stability_modes without modes_unstable", lambda x: x.pop("modes_unstable"))
     if kind == "stability" and "modes" in d:
         mutant("modes_verdict without modes", lambda x: x.pop("modes"))
     return out

@@ -9,7 +9,8 @@ Usage: modes.py NM_EXE [MPIEXEC]
   solved -stability_modes 0:2` (a separate run, its own report) to 1e-10, modes_m_min its
   m; it is negative at m = 1 (docs/stability.md phase 2: Fig. 2c's conical aster is
   unstable at m = 1 with the projected core), so stable is false and modes_verdict
-  unstable; with -core_model intrinsic (stable at m = 1..4 in the same table) stable true.
+  unstable, and -output's /minima/K carry the same; with -core_model intrinsic (stable
+  at m = 1..4 in the same table) stable true.
 - solve, Fig. 3c, -stability_modes 2: the pointy aster, the lowest axisymmetric minimum, is
   unstable at m = 2 (the table again), so the answer is the next minimum that is stable
   there, and the pointy aster stays listed after it with stable false.
@@ -61,8 +62,17 @@ def stability_lowest(chk, extra):
     return low
 
 
-def check_solve(chk):
-    d = json_run(chk, [EXE, "solve", "-quiet"] + FIG2C + MODES, "solve Fig. 2c -stability_modes 0:2")
+def check_solve(chk, tmp):
+    import h5py
+    out = os.path.join(tmp, "solve.h5")
+    d = json_run(chk, [EXE, "solve", "-quiet"] + FIG2C + MODES + ["-output", out], "solve Fig. 2c -stability_modes 0:2")
+    if d:
+        with h5py.File(out, "r") as f:
+            for k, m in enumerate(d["minima"]):
+                a = f["minima/%d" % k].attrs
+                v = a["modes_verdict"]
+                chk.check((v.decode() if isinstance(v, bytes) else v) == m["modes_verdict"] and a["modes_lambda_min"] == m["modes_lambda_min"] and a["modes_m_min"] == m["modes_m_min"],
+                          "solve -output: /minima/%d carries the JSON's modes_verdict, modes_lambda_min, modes_m_min" % k)
     lam, m = stability_lowest(chk, FIG2C + MODES)
     if d and lam is not None:
         a = d["minima"][0]
@@ -100,6 +110,8 @@ def check_sweep(chk, d):
     if s is None:
         return one
     data, attrs = read_sweep(one)
+    if not chk.check("sweep/modes_lambda_min" in data and "sweep/modes_m_min" in data, "sweep: /sweep/modes_lambda_min and modes_m_min written"):
+        return one
     lam, mm, stable = data["sweep/modes_lambda_min"], data["sweep/modes_m_min"], data["sweep/stable"]
     for k, (l, m) in enumerate(ref):
         if l is None:
@@ -154,7 +166,7 @@ def check_bad(chk, d):
 def main():
     chk = Checker("sweep_modes")
     with TempDir("nm_sweep_modes_") as d:
-        check_solve(chk)
+        check_solve(chk, d)
         check_sweep(chk, d)
         check_resume(chk, d)
         check_bad(chk, d)
