@@ -66,7 +66,7 @@ import nemamorph  # noqa: E402
 
 LABEL_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
                 "#393b79", "#637939", "#8c6d31", "#843c39", "#7b4173", "#3182bd", "#e6550d", "#31a354", "#756bb1", "#636363"]
-NUMERIC_QUANTITIES = ["apex_height", "psi_edge", "psi_center", "energy", "lambda_min", "lambda_min_shape", "nminima"]
+NUMERIC_QUANTITIES = ["apex_height", "psi_edge", "psi_center", "energy", "lambda_min", "lambda_min_shape", "nminima", "modes_lambda_min", "modes_m_min"]
 ANALYTIC_QUANTITIES = ["cone_height", "cone_slope2", "eq5_margin", "eq6_margin", "stability_margin"]
 AXIS_TEX = {"k1": r"$k_1$", "k2": r"$k_2$", "k3": r"$k_3$", "kB": r"$k_B$", "sigma": r"$\sigma$", "phase": r"prescribed phase $\psi$",
             "phase_edge": r"edge phase $\psi_R$", "core_radius": r"$\Delta/R$", "slope": r"$\zeta'(R)$", "k": r"$k$",
@@ -74,7 +74,8 @@ AXIS_TEX = {"k1": r"$k_1$", "k2": r"$k_2$", "k3": r"$k_3$", "kB": r"$k_B$", "sig
 QUANTITY_TEX = {"apex_height": r"apex height $\zeta(0)/R$", "psi_edge": r"edge phase $\psi(R)$ [rad]",
                 "psi_center": r"centre phase $\psi(0)$ [rad]", "energy": r"energy $F$ [units of $k_i$]",
                 "lambda_min": r"answer's lowest Hessian eigenvalue", "lambda_min_shape": r"flat state's lowest shape eigenvalue",
-                "nminima": "distinct minima found", "cone_height": r"cone height $m\,R$ (SI eq:m2SI; 0 where $m^2<0$)",
+                "nminima": "distinct minima found", "modes_lambda_min": r"answer's lowest eigenvalue over the requested $m$",
+                "modes_m_min": r"its angular mode $m$ (-stability_modes)", "cone_height": r"cone height $m\,R$ (SI eq:m2SI; 0 where $m^2<0$)",
                 "cone_slope2": r"$m^2$ (SI eq:m2SI)", "eq5_margin": r"$k_1 - k_1^{\rm Eq.5}$", "eq6_margin": r"$k_1 - k_1^{\rm Eq.6}$",
                 "stability_margin": "SI eq:43, LHS - RHS"}
 ANGLE_QUANTITIES = {"psi_edge", "psi_center"}
