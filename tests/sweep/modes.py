@@ -19,6 +19,9 @@ Usage: modes.py NM_EXE [MPIEXEC]
   point's scene (1e-10), /sweep/stable 0 where modes_lambda_min < 0, the root attribute
   stability_modes "0,1,2", the summary's modes_unstable the count of such points; the two
   files identical.
+- a gauge-limited minimum (kB = sigma = 0, a cone start) is no stationary point: in solve
+  modes_verdict unknown, modes_lambda_min and modes_m_min null, modes_remark saying so;
+  in a sweep NaN and -1, stable left 1.
 - resume: a journal of three one-point rows (-sweep_segment 1) cut after the first,
   resumed: the file is that of the uncut run, bit for bit (the modes come back from the
   journal for point 0 and are computed again for points 1, 2); a resume with another
@@ -41,6 +44,8 @@ SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 FIG2C = ["-options_file", os.path.join(SRC, "options", "fig2c.opts"), "-n", "60"]
 FIG3C = ["-options_file", os.path.join(SRC, "options", "fig3c.opts"), "-n", "60"]
 MODES = ["-stability_modes", "0:2"]
+# kB = sigma = 0: a cone pressing on the gauge bound (tests/validation/richardson.py)
+GAUGE = ["-kB", "0", "-sigma", "0", "-starts", "cone", "-start_phases", "0", "-n", "40"]
 K1 = [0.3, 0.4, 0.5]
 LINE = ["-sweep_param", "k1", "-sweep_range", "0.3,0.5", "-sweep_points", "3", "-sweep_quiet"]
 TOL = 1e-10
@@ -85,6 +90,11 @@ def check_solve(chk, tmp):
     if d:
         a = d["minima"][0]
         chk.check(a["modes_verdict"] == "stable" and a["stable"] is True and a["modes_lambda_min"] > 0, "solve, intrinsic core: stable (%r, %r)" % (a["modes_verdict"], a["modes_lambda_min"]))
+    d = json_run(chk, [EXE, "solve", "-quiet"] + GAUGE + MODES, "solve gauge-limited cone")
+    if d:
+        a = d["minima"][0]
+        chk.check(a["gauge_limited"] and a["modes_verdict"] == "unknown" and a["modes_lambda_min"] is None and a["modes_m_min"] is None and "gauge-limited" in a["modes_remark"],
+                  "solve, a gauge-limited minimum: modes unknown, not computed, the remark says why: %r" % {k: v for k, v in a.items() if k.startswith("modes") or k == "gauge_limited"})
     d = json_run(chk, [EXE, "solve", "-quiet"] + FIG3C + ["-stability_modes", "2"], "solve Fig. 3c -stability_modes 2")
     if d:
         mins = d["minima"]
@@ -129,6 +139,17 @@ def check_sweep(chk, d):
     return one
 
 
+def check_gauge_sweep(chk, d):
+    """A sweep whose answers are gauge-limited: modes not computed (NaN, -1), stable kept."""
+    out = os.path.join(d, "gauge.h5")
+    rc, so, se = run([EXE, "sweep"] + GAUGE + MODES + ["-sweep_param", "k1", "-sweep_range", "0.4,0.5", "-sweep_points", "2", "-sweep_quiet", "-sweep_output", out])
+    if not chk.check(rc == 0, "gauge-limited sweep exits 0: %s" % se[-500:]):
+        return
+    data, _ = read_sweep(out)
+    chk.check(np.all(np.isnan(data["sweep/modes_lambda_min"])) and list(data["sweep/modes_m_min"]) == [-1, -1] and list(data["sweep/stable"]) == [1, 1],
+              "gauge-limited answers: modes_lambda_min NaN, modes_m_min -1, stable 1: %s %s %s" % (data["sweep/modes_lambda_min"], data["sweep/modes_m_min"], data["sweep/stable"]))
+
+
 def check_resume(chk, d):
     seg = os.path.join(d, "seg.h5")
     full = os.path.join(d, "seg_full.h5")
@@ -168,6 +189,7 @@ def main():
     with TempDir("nm_sweep_modes_") as d:
         check_solve(chk, d)
         check_sweep(chk, d)
+        check_gauge_sweep(chk, d)
         check_resume(chk, d)
         check_bad(chk, d)
     chk.finish()
