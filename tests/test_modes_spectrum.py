@@ -10,9 +10,12 @@ modes"), from the command line:
    lambda_j = 2 k (m^2 + (j pi / T)^2) (free edge phase) and
    2 k (m^2 + ((j + 1/2) pi / T)^2) (fixed), T = ln(1/Delta); the computed ones converge
    to it at the scheme's order 2;
-3. zero modes per boundary condition: the uniform rotation of the director is one at
-   m = 0 exactly when k1 = k3 and every phase is free; it is removed and counted;
-   nothing else (the pinned edge height rules out tilts and translations);
+3. zero modes per boundary condition (free/clamped slope x free/fixed edge phase x
+   field/prescribed phase, aster, vortex, spiral): the uniform rotation of the director
+   is one at m = 0 exactly when k1 = k3 and every phase is free; it is removed and
+   counted; nothing else (the pinned edge height rules out tilts and translations at
+   every m); on solved states the same on a flat answer, and none on a cone (the
+   rotation costs curvature coupling there) even with k1 = k2 = k3 and a free phase;
 4. one-line errors for bad lists and unsupported combinations;
 5. the projected core leaves no free harmonic height at m >= 1;
 6. the intrinsic core only raises the shape eigenvalues (a positive term) and lifts the
@@ -99,6 +102,10 @@ def main():
             ("k1 = k3, clamped slope", planar + ["-n", "100", "-bc_slope", "clamped", "-slope", "0"], {0: 1}),
             ("k1 != k3 (aster)", FIG2C + ["-n", "100"], {}),
             ("k1 = k3, prescribed phase", planar + ["-n", "100", "-phase_mode", "prescribed"], {}),
+            ("k1 = k3, clamped slope, fixed edge phase", planar + ["-n", "100", "-bc_slope", "clamped", "-slope", "0", "-bc_phase", "fixed", "-phase_edge", "0.7"], {}),
+            ("k1 = k3, clamped slope, prescribed phase", planar + ["-n", "100", "-bc_slope", "clamped", "-slope", "0", "-phase_mode", "prescribed"], {}),
+            ("k1 = k3, aster, free phase", planar + ["-n", "100", "-phase", "0"], {0: 1}),
+            ("k1 = k3, vortex, free phase", planar + ["-n", "100", "-phase", "1.5707963267948966"], {0: 1}),
         ]
         for name, args, want in cases:
             js = stability(exe, tmp, args, "0:3")
@@ -111,6 +118,33 @@ def main():
                           "%s: m = %d %s: no zero eigenvalue left after deflation (%s)" % (name, b["m"], b["block"], b["eigenvalues"][:2]))
             if name.endswith("prescribed phase"):
                 chk.check(all(b["block"] == "shape" for b in js["modes"]), "%s: no director block" % name)
+
+        # 3b. zero modes of solved states (-stability_state solved): the rotation of the
+        # director is a rigid motion of the energy only on a flat surface. A solved flat
+        # state with k1 = k3 and every phase free keeps it (1 at m = 0); on a cone the
+        # director's coupling to the curvature (C(n, n), C(n, t)) costs energy for any
+        # rotation, so none is removed although the phase is free and k1 = k3; a fixed
+        # edge phase allows none. The mixed block of a deformed state has no separate
+        # director block: its zero modes are those of the whole block.
+        # k1 = k3 = 0.04 < kB/2: the flat state is the stable answer
+        flat_planar = ["-kB", "0.1", "-sigma", "0.1", "-k1", "0.04", "-k2", "0.2", "-k3", "0.04", "-phase", "0.7", "-stability_nev", "3"]
+        one_constant_cone = ["-kB", "0.2", "-sigma", "0", "-k1", "0.2666666666666667", "-k2", "0.2666666666666667", "-k3", "0.2666666666666667", "-n", "100", "-stability_nev", "3"]
+        solved_cases = [
+            ("solved flat, k1 = k3, free phase", flat_planar + ["-n", "100"], "flat", {0: 1}),
+            ("solved flat, k1 = k3, fixed edge phase", flat_planar + ["-n", "100", "-bc_phase", "fixed", "-phase_edge", "0.7"], "flat", {}),
+            ("solved cone, k1 = k2 = k3, free phase", one_constant_cone, "conical", {}),
+        ]
+        for name, args, kind, want in solved_cases:
+            js = stability(exe, tmp, args + ["-stability_state", "solved"], "0:2")
+            if not chk.check(js is not None, "%s runs" % name):
+                continue
+            chk.check(kind in js["state"], "%s: the answer is %s (%s)" % (name, kind, js["state"]))
+            for b in js["modes"]:
+                z = want.get(b["m"], 0) if b["block"] != "shape" else 0
+                chk.check(b["zero_modes"] == z, "%s: m = %d %s has %d zero modes (want %d)" % (name, b["m"], b["block"], b["zero_modes"], z))
+            if kind == "conical":
+                m0 = [b for b in js["modes"] if b["m"] == 0 and b["block"] != "shape"]
+                chk.check(m0 and m0[0]["eigenvalues"][0] > 1e-4, "%s: the lowest m = 0 eigenvalue %s stays (no rotation mode to remove)" % (name, m0[0]["eigenvalues"][:2] if m0 else None))
 
         # 5. the projected core: with bending alone (k1 = k2 = k3 = sigma = 0) a height
         # costs nothing only if it is harmonic on the whole disc r < 1, and the pinned
