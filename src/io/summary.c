@@ -5,6 +5,18 @@
 
 const char *const NMSummaryFormats[] = {"human", "json", "NMSummaryFormat", "NM_SUMMARY_", NULL};
 
+/* An answer within NM_NEAR_GAUGE_DEG degrees of the Monge gauge's bound pi/2 but not on
+   it (gauge_limited): on the reference scenes an interior minimum stays below 77 deg,
+   while the domed states of Fig. 3d, 4c and 4e reach 87 - 89 deg, climbing with n toward
+   a wall the gauge cannot hold; the arclength reference finds overhangs 5 - 6 % lower in
+   energy there (docs/validation.md, "An arclength reference"). */
+#define NM_NEAR_GAUGE_DEG 5.0
+
+static PetscBool near_gauge_bound(const NMMinimum *m)
+{
+  return (PetscBool)(m && !m->gauge_limited && m->max_abs_phi >= PETSC_PI / 2 - NM_NEAR_GAUGE_DEG * PETSC_PI / 180);
+}
+
 /*
   NMSummaryJsonBegin - start the JSON summary object of a command on stdout with the
   keys every summary has first: "format", the name and version of its layout
@@ -156,6 +168,7 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_real(&js, "phi_core", best ? best->phi_core : NAN);
   nm_json_real(&js, "max_abs_phi", best ? best->max_abs_phi : NAN);
   nm_json_bool(&js, "gauge_limited", best && best->gauge_limited);
+  nm_json_bool(&js, "near_gauge_bound", near_gauge_bound(best));
   nm_json_string(&js, "state", best ? best->state : "none");
   if (res->richardson.computed) PetscCall(richardson_json(&js, &res->richardson));
   PetscCall(NMDiscretizationJson(prob, &js));
@@ -257,6 +270,10 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
   if (best->modes_checked && best->modes_verdict == NM_UNSTABLE) PetscCall(PetscPrintf(comm, "warning: every minimum is unstable at a requested angular mode; the answer is the lowest of them, a saddle of the full problem\n"));
   if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
+  if (near_gauge_bound(best))
+    PetscCall(PetscPrintf(
+        comm, "warning: the answer's tangent angle reaches %.1f deg, within %d deg of the Monge gauge's bound 90 deg: the true minimum may overhang, which the gauge cannot hold; check that its energy converges with n (-solve_richardson)\n",
+        (double)(best->max_abs_phi * 180 / PETSC_PI), (int)NM_NEAR_GAUGE_DEG));
   if (res->richardson.computed) PetscCall(richardson_human(comm, &res->richardson));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

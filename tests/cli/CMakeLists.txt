@@ -28,7 +28,9 @@ add_test(NAME cli_eps_prefix COMMAND ${NM_PYTHON} ${_cli}/eps_prefix.py ${NM_EXE
 add_test(NAME cli_stability_modes_hdf5 COMMAND ${NM_PYTHON} ${_cli}/stability_modes_hdf5.py ${NM_EXE})
 # -initial_state round-trips: solve and stability from a stored state, on 1 and 2 ranks
 add_test(NAME cli_restart COMMAND ${NM_PYTHON} ${_cli}/restart.py ${NM_EXE} "${_cli_mpiexec}")
-set(_cli_tests cli_bad_input cli_hdf5_readback cli_hdf5_meta cli_tao_test_derivatives cli_help cli_json cli_json_schema cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options cli_feedback cli_eps_prefix cli_stability_modes_hdf5 cli_restart)
+# an answer within 5 degrees of the Monge gauge's bound is said so (Fig. 3d; issue 16)
+add_test(NAME cli_near_gauge_bound COMMAND ${NM_PYTHON} ${_cli}/near_gauge.py ${NM_EXE} ${PROJECT_SOURCE_DIR}/options)
+set(_cli_tests cli_bad_input cli_hdf5_readback cli_hdf5_meta cli_tao_test_derivatives cli_help cli_json cli_json_schema cli_blmvm_h0 cli_unused_options cli_help_defaults cli_release_files cli_yaml_options cli_feedback cli_eps_prefix cli_stability_modes_hdf5 cli_restart cli_near_gauge_bound)
 
 if(NM_MPIEXEC)
   add_test(NAME cli_mpi_consistency COMMAND ${NM_PYTHON} ${_cli}/mpi_consistency.py ${NM_EXE} ${NM_MPIEXEC})
