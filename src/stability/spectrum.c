@@ -463,24 +463,36 @@ typedef struct {
   PetscBool decoupled;
 } NMRestriction;
 
-static PetscErrorCode restriction_create(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMRestriction *r, PetscReal *t0, PetscReal *t1)
+/* What both restrictions (index sets here, a mask in count_below_seq) are made of: the
+   Hessian at X assembled into the problem's matrix (timed in t0, t1 when not NULL), the
+   lumped mass m and the energy gradient G (which bound-active unknowns are fixed). The
+   caller destroys m and G. */
+static PetscErrorCode hessian_mass_gradient(NMProblem prob, Vec X, Mat *hessian, Vec *m, Vec *G, PetscReal *t0, PetscReal *t1)
 {
-  PetscReal total;
   DM        da;
-  Mat       hessian;
-  Vec       G;
   PetscReal F;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetDM(prob, &da));
-  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
-  PetscCall(PetscTime(t0));
-  PetscCall(NMProblemHessian(prob, X, hessian));
-  PetscCall(PetscTime(t1));
-  PetscCall(DMCreateGlobalVector(da, &r->m));
-  PetscCall(NMProblemLumpedMass(prob, r->m));
-  PetscCall(VecDuplicate(X, &G));
-  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(NMProblemGetHessianMatrix(prob, hessian));
+  if (t0) PetscCall(PetscTime(t0));
+  PetscCall(NMProblemHessian(prob, X, *hessian));
+  if (t1) PetscCall(PetscTime(t1));
+  PetscCall(DMCreateGlobalVector(da, m));
+  PetscCall(NMProblemLumpedMass(prob, *m));
+  PetscCall(VecDuplicate(X, G));
+  PetscCall(NMProblemEnergy(prob, X, &F, *G));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode restriction_create(NMProblem prob, Vec X, const NMStabilityOptions *opt, NMRestriction *r, PetscReal *t0, PetscReal *t1)
+{
+  PetscReal total;
+  Mat       hessian;
+  Vec       G;
+
+  PetscFunctionBeginUser;
+  PetscCall(hessian_mass_gradient(prob, X, &hessian, &r->m, &G, t0, t1));
   PetscCall(free_unknowns(prob, X, G, -1, &r->isall));
   PetscCall(free_unknowns(prob, X, G, 0, &r->isphi));
   PetscCall(free_unknowns(prob, X, G, 1, &r->ispsi));
@@ -568,23 +580,16 @@ static PetscErrorCode count_block(NMProblem prob, IS is, Vec m, PetscReal shift,
 static PetscErrorCode count_below_seq(NMProblem prob, Vec X, const NMStabilityOptions *opt, PetscReal shift, PetscInt *count)
 {
   const PetscScalar *lo, *hi, *x, *g, *w;
-  PetscReal          F, sums[2] = {0.0, 0.0}, *d; /* the squares of the whole Hessian and of its free shape-director block */
+  PetscReal          sums[2] = {0.0, 0.0}, *d; /* the squares of the whole Hessian and of its free shape-director block */
   PetscBool         *keep, decoupled;
   PetscInt           N;
   Vec                G, m, lower, upper;
   Mat                hessian;
-  DM                 da;
   NMBand             band;
 
   PetscFunctionBeginUser;
-  PetscCall(NMProblemGetDM(prob, &da));
-  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
   PetscCall(NMProblemGetBounds(prob, &lower, &upper));
-  PetscCall(NMProblemHessian(prob, X, hessian));
-  PetscCall(DMCreateGlobalVector(da, &m));
-  PetscCall(NMProblemLumpedMass(prob, m));
-  PetscCall(VecDuplicate(X, &G));
-  PetscCall(NMProblemEnergy(prob, X, &F, G));
+  PetscCall(hessian_mass_gradient(prob, X, &hessian, &m, &G, NULL, NULL));
   PetscCall(VecGetSize(X, &N));
   PetscCall(PetscMalloc2(N + 1, &keep, N + 1, &d));
   PetscCall(VecGetArrayRead(lower, &lo));
