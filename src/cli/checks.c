@@ -15,6 +15,7 @@
 
 #include "commands.h"
 #include "nemamorph/private/paramsimpl.h"
+#include "nemamorph/private/stabilityimpl.h"
 
 /* Longest option value (a path: PETSc's buffers are PETSC_MAX_PATH_LEN) and name. */
 #define NM_MAX_VALUE_LEN (PETSC_MAX_PATH_LEN - 1)
@@ -420,17 +421,25 @@ static int petsc_namespace(const char *name)
   return 0;
 }
 
+/* Whether the option component at `object` is one of the eigen-solver's objects (eps_,
+   st_, ...), as its name is written. */
+static int is_eigen_object(const char *object)
+{
+  for (const char *const *obj = NMEigenObjects; *obj; obj++)
+    if (!strncmp(object, *obj, strlen(*obj))) return 1;
+  return 0;
+}
+
 /* For an unused option of the eigen-solver's objects without one of the command's
    prefixes (-eps_type, before the prefix), the name the command reads with its first
    prefix (stability_eps_type) into out; 0 when there is none. */
 static int eps_suggestion(const char *command, const char *name, char *out, size_t size)
 {
-  static const char *const objects[] = {"eps_", "st_", "bv_", "ds_", "rg_"};
-  const long               at        = object_component(name);
-  int                      slepc     = 0;
+  const long at    = object_component(name);
+  int        slepc = 0;
 
   if (at < 0) return 0;
-  for (size_t k = 0; k < sizeof(objects) / sizeof(objects[0]); k++) slepc |= !strncasecmp(name + at, objects[k], strlen(objects[k]));
+  for (const char *const *obj = NMEigenObjects; *obj; obj++) slepc |= !strncasecmp(name + at, *obj, strlen(*obj));
   if (!slepc) return 0;
   for (size_t k = 0; k < sizeof(eps_prefixes) / sizeof(eps_prefixes[0]); k++) /* one of the command's prefixes: nothing to suggest */
     if (!strcmp(command, eps_prefixes[k].command) && (size_t)at == strlen(eps_prefixes[k].prefix) && !strncasecmp(name, eps_prefixes[k].prefix, (size_t)at)) return 0;
@@ -622,7 +631,7 @@ static PetscErrorCode list_object_options(const char *name, long at, PetscInt n,
     if (set) PetscCall(PCSetType(pc, type));
     PetscCall(KSPSetFromOptions(ksp));
     PetscCall(KSPDestroy(&ksp));
-  } else if (!strncmp(object, "eps_", 4) || !strncmp(object, "st_", 3) || !strncmp(object, "bv_", 3) || !strncmp(object, "ds_", 3) || !strncmp(object, "rg_", 3)) {
+  } else if (is_eigen_object(object)) {
     EPS eps;
     snprintf(option, sizeof(option), "-%seps_type", prefix);
     PetscCall(option_value(option, n, names, values, type, sizeof(type), &set));

@@ -11,8 +11,8 @@
 #include "nemamorph/private/optionstable.h"
 #include "nemamorph/private/stabilityimpl.h"
 
-/* The objects of the eigen-solve whose options carry its prefix. */
-static const char *const eps_objects[] = {"eps_", "st_", "bv_", "ds_", "rg_"};
+/* The objects of the eigen-solve whose options carry its prefix (NULL-terminated). */
+const char *const NMEigenObjects[] = {"eps_", "st_", "bv_", "ds_", "rg_", NULL};
 
 static const char *prefix_text(const char *prefix)
 {
@@ -51,8 +51,8 @@ static PetscBool is_eps_option(const char *prefix, const char *name)
   const size_t len = strlen(prefix_text(prefix));
 
   if (name[0] != '-' || strncmp(name + 1, prefix_text(prefix), len)) return PETSC_FALSE;
-  for (size_t k = 0; k < sizeof(eps_objects) / sizeof(eps_objects[0]); k++)
-    if (!strncmp(name + 1 + len, eps_objects[k], strlen(eps_objects[k]))) return PETSC_TRUE;
+  for (const char *const *obj = NMEigenObjects; *obj; obj++)
+    if (!strncmp(name + 1 + len, *obj, strlen(*obj))) return PETSC_TRUE;
   return PETSC_FALSE;
 }
 

@@ -10,10 +10,12 @@ PETSC_EXTERN PetscErrorCode NMPencilCountBelow(Mat, Mat, PetscReal, PetscInt *);
 /* spectrum.c's pieces for the mode spectra of modes.c */
 PETSC_EXTERN PetscErrorCode NMSpectrumFreeUnknowns(NMProblem, Vec, PetscInt, IS *);
 PETSC_EXTERN PetscErrorCode NMPencilLowest(Mat, Vec, IS, PetscInt, const char *, PetscInt *, PetscReal **, Vec **, PetscInt *);
-/* the eigen-solver under its options prefix (eps_options.c) */
-PETSC_EXTERN PetscErrorCode NMSpectrumEPSConfigure(EPS, const char *);
-PETSC_EXTERN PetscErrorCode NMSpectrumEPSSetUp(EPS, const char *, PetscReal);
-PETSC_EXTERN PetscErrorCode NMSpectrumEPSSolve(EPS, const char *);
+/* the eigen-solver under its options prefix (eps_options.c); the components of its
+   objects' options (eps_, st_, bv_, ds_, rg_; NULL-terminated) */
+PETSC_EXTERN const char *const NMEigenObjects[];
+PETSC_EXTERN PetscErrorCode    NMSpectrumEPSConfigure(EPS, const char *);
+PETSC_EXTERN PetscErrorCode    NMSpectrumEPSSetUp(EPS, const char *, PetscReal);
+PETSC_EXTERN PetscErrorCode    NMSpectrumEPSSolve(EPS, const char *);
 
 /* A banded LDL^T on rank 0 (band.c): Sylvester counts, and BLMVM's initial matrix. */
 typedef struct _n_NMBand {
