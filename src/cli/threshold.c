@@ -91,21 +91,18 @@ static PetscReal extrapolate(const PetscReal *radii, const PetscReal *values, Pe
   return (sy - slope * sx) / m;
 }
 
-/* -stability_modes: what the mode spectrum needs, refused before any search (the other
-   conditions of the flat state are NMModeSpectrumCompute's). */
+/* -stability_modes: what the mode spectrum needs (NMModesCheckProblem, as solve and sweep
+   check it), refused before any search (the other conditions of the flat state are
+   NMModeSpectrumCompute's). */
 static PetscErrorCode check_modes(MPI_Comm comm, const NMParams *params, const NMThresholdOptions *opt)
 {
   NMProblem prob;
-  PetscInt  order, highest = 0;
 
   PetscFunctionBeginUser;
   if (!opt->modes_set) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(NMProblemCreate(comm, params, &prob));
-  PetscCall(NMProblemGetFEOrder(prob, &order));
+  PetscCall(NMModesCheckProblem(prob, opt->nmodes, opt->modes));
   PetscCall(NMProblemDestroy(&prob));
-  for (PetscInt k = 0; k < opt->nmodes; k++) highest = PetscMax(highest, opt->modes[k]);
-  PetscCheck(order == 1, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes is implemented for -fe_order 1 only (got -fe_order %" PetscInt_FMT ")", order);
-  PetscCheck(highest == 0 || params->grid == NM_GRID_LOG, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the modes m >= 1 need -grid log (got -grid %s)", NMGridTypes[params->grid]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
