@@ -43,6 +43,11 @@ target_link_libraries(test_discrete PRIVATE nemamorph)
 add_test(NAME discrete COMMAND test_discrete)
 # the same on 2 ranks: elements of order k > 1 cross the ranks' ownership boundaries
 add_test(NAME discrete_mpi COMMAND ${NM_MPIEXEC} -n 2 $<TARGET_FILE:test_discrete>)
+add_executable(test_arclength test_arclength.c)
+target_include_directories(test_arclength PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_arclength PRIVATE nemamorph)
+add_test(NAME arclength_discrete COMMAND test_arclength)
+add_test(NAME arclength_discrete_mpi COMMAND ${NM_MPIEXEC} -n 2 $<TARGET_FILE:test_arclength>)
 set_tests_properties(discrete_mpi PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # No odd-even director modes with Gauss quadrature; the midpoint rule has them.

@@ -51,6 +51,24 @@ typedef struct {
 */
 double nm_density(const NMModuli *mod, NMMetric met, const double u[NM_NARG], int order, double grad[NM_NARG], double hess[NM_NARG * NM_NARG], NMDensityTerms *terms);
 
+/* Arguments of the arclength-gauge density (docs/model.md, "The arclength gauge"): the
+   tangent angle and its derivative in the grid coordinate x = tau / T, the director phase
+   and its derivative in x, rho = ln r, and T (the conformal length of the meridian). */
+enum { NM_ARC_PHI = 0, NM_ARC_DPHI = 1, NM_ARC_PSI = 2, NM_ARC_DPSI = 3, NM_ARC_RHO = 4, NM_ARC_T = 5, NM_ARC_NARG = 6 };
+
+/*
+  nm_density_arclength - energy per unit x and per radian of azimuth of a meridian
+  parametrized by x = tau / T (dtau = ds / r): g = T r^2 f, with r^2 f = kB (p + s)^2 / 4 +
+  sigma r^2 + k1 (c C - S q)^2 + k2 S^2 C^2 (p - s)^2 + k3 ((C q + c S)^2 + (p C^2 +
+  s S^2)^2), p = dphi/dx / T, q = dpsi/dx / T, r = exp(rho), so that F = 2 pi integral g dx
+  over [0, 1]. Any phi (no gauge bound).
+
+  Input: mod, u = (phi, dphi/dx, psi, dpsi/dx, rho, T) with T > 0, order as nm_density().
+  Output: grad (6), hess (row-major 6 x 6), terms (per unit area, as nm_density()).
+  Returns g.
+*/
+double nm_density_arclength(const NMModuli *mod, const double u[NM_ARC_NARG], int order, double grad[NM_ARC_NARG], double hess[NM_ARC_NARG * NM_ARC_NARG], NMDensityTerms *terms);
+
 /*
   nm_core_energy - energy of the spherical cap over r < core_radius that meets the
   membrane with tangent angle phi0: 2 pi kB (1 - cos phi0) + 2 pi sigma Delta^2 / (1 + cos phi0).

@@ -66,10 +66,13 @@ PETSC_EXTERN PetscReal      NMParamsPhiBound(const NMParams *);
 /* The discretized problem: grid, DMDA, bounds, Hessian matrix. */
 typedef struct _n_NMProblem *NMProblem;
 
-/* The discretizations behind NMProblem (NMProblemRegister): today one, the Monge
-   gauge with Lagrange elements of order -fe_order (src/problem/monge.c). */
+/* The discretizations behind NMProblem (NMProblemRegister), chosen by -gauge: the Monge
+   gauge with Lagrange elements of order -fe_order (src/problem/monge.c), and the
+   arclength gauge, the meridian parametrized by the conformal coordinate with P1 fields
+   (src/problem/arclength.c; docs/model.md "The arclength gauge"). */
 typedef const char *NMProblemType;
 #define NMPROBLEMMONGE "monge"
+#define NMPROBLEMARCLENGTH "arclength"
 
 /* The quadrature of the element integrals (-quadrature): the one-point midpoint rule
    (P1 only), or (k + 1)-point Gauss-Legendre for elements of order k (the default;
@@ -88,6 +91,7 @@ PETSC_EXTERN PetscErrorCode NMProblemGetComm(NMProblem, MPI_Comm *);
 PETSC_EXTERN PetscErrorCode NMProblemGetParams(NMProblem, const NMParams **);
 PETSC_EXTERN PetscErrorCode NMProblemGetDM(NMProblem, DM *);
 PETSC_EXTERN PetscErrorCode NMProblemGetRadii(NMProblem, const PetscReal **);
+PETSC_EXTERN PetscReal      NMProblemGetPhiBound(NMProblem);
 PETSC_EXTERN PetscErrorCode NMProblemGetBounds(NMProblem, Vec *, Vec *);
 PETSC_EXTERN PetscErrorCode NMProblemGetHessianMatrix(NMProblem, Mat *);
 PETSC_EXTERN PetscErrorCode NMProblemGetHessianAssemblies(NMProblem, PetscInt *);
@@ -124,6 +128,11 @@ typedef struct {
   NMDensityTerms *terms;                /* cells */
   PetscReal       apex_height, psi_center, psi_edge, phi_core, max_abs_phi;
   PetscReal       core_energy;
+  /* the meridian's geometry: it turns back (|phi| > pi/2 somewhere), its narrowest neck
+     (the smallest interior local minimum of r; the core radius when r has none), and
+     whether it meets itself (a crossing of its polyline) */
+  PetscBool overhang, self_contact;
+  PetscReal min_radius;
 } NMProfile;
 
 PETSC_EXTERN PetscErrorCode NMProfileCompute(NMProblem, Vec, NMProfile *);

@@ -302,10 +302,12 @@ static PetscErrorCode tao_objective(Tao tao, Vec X, PetscReal *f, void *ctx)
 
 static PetscErrorCode tao_hessian(Tao tao, Vec X, Mat H, Mat P, void *ctx)
 {
+  NMProblem prob = (NMProblem)ctx;
+
   PetscFunctionBeginUser;
   (void)tao;
-  PetscCall(NMProblemHessian((NMProblem)ctx, X, P));
-  if (H != P) {
+  PetscCall(NMProblemHessian(prob, X, prob->hessian_pre ? H : P)); /* a MATSHELL Hessian assembles its preconditioner P itself */
+  if (H != P && !prob->hessian_pre) {
     PetscCall(MatAssemblyBegin(H, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(H, MAT_FINAL_ASSEMBLY));
   }
@@ -320,7 +322,7 @@ PetscErrorCode NMProblemSetTaoCallbacks(NMProblem prob, Tao tao)
   PetscFunctionBeginUser;
   PetscCall(TaoSetObjective(tao, tao_objective, prob));
   PetscCall(TaoSetObjectiveAndGradient(tao, NULL, tao_objective_gradient, prob));
-  PetscCall(TaoSetHessian(tao, prob->hessian, prob->hessian, tao_hessian, prob));
+  PetscCall(TaoSetHessian(tao, prob->hessian, prob->hessian_pre ? prob->hessian_pre : prob->hessian, tao_hessian, prob));
   PetscCall(TaoSetVariableBounds(tao, prob->lower, prob->upper));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

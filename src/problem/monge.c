@@ -153,11 +153,10 @@ static PetscErrorCode lumped_mass(NMProblem prob, Vec m)
   e/2, its half e % 2, so fine node j of it sits at xi = (node_j + e % 2)/2 of the coarse
   element, exactly (for k = 1: 0, 1/2 or 1, the weights of linear interpolation).
 */
-static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
+PetscErrorCode NMElementInterpolation(const NMElement *elem, NMProblem coarse, NMProblem fine, Mat *P)
 {
-  const NMElement *elem = &((NMProblem_Monge *)coarse->data)->elem;
-  const PetscInt   k = elem->order, fine_elements = fine->params.n / k;
-  PetscInt         xs, xm, cxs, cxm;
+  const PetscInt k = elem->order, fine_elements = fine->params.n / k;
+  PetscInt       xs, xm, cxs, cxm;
 
   PetscFunctionBeginUser;
   PetscCheck(fine->fe_order == k && fine->params.n == 2 * coarse->params.n, coarse->comm, PETSC_ERR_ARG_INCOMP,
@@ -177,6 +176,13 @@ static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
   }
   PetscCall(MatAssemblyBegin(*P, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(*P, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMElementInterpolation(&((NMProblem_Monge *)coarse->data)->elem, coarse, fine, P));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -209,6 +215,7 @@ static PetscErrorCode flat_state(NMProblem prob, PetscReal psi, Vec X)
 static PetscErrorCode setup(NMProblem prob)
 {
   PetscFunctionBeginUser;
+  prob->phi_bound = NMParamsPhiBound(&prob->params);
   PetscCall(build_grid(prob));
   PetscCall(build_bounds(prob));
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -24,6 +24,7 @@ static PetscErrorCode NMProblemRegisterAll(void)
   if (NMProblemRegistered) PetscFunctionReturn(PETSC_SUCCESS);
   NMProblemRegistered = PETSC_TRUE;
   PetscCall(NMProblemRegister(NMPROBLEMMONGE, NMProblemCreate_Monge));
+  PetscCall(NMProblemRegister(NMPROBLEMARCLENGTH, NMProblemCreate_Arclength));
   PetscCall(PetscRegisterFinalize(NMProblemFinalizeTypes));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -138,12 +139,15 @@ static PetscErrorCode check_fe_order(MPI_Comm comm, PetscInt n, PetscInt order)
 
 /* -quadrature and -fe_order (with -help: listed in "nemamorph discretization"), checked
    against the scene's n (the rule against the order when the element is made, element.c). */
-static PetscErrorCode discretization_from_options(MPI_Comm comm, const NMParams *params, NMQuadratureType *quadrature, PetscInt *fe_order)
+static PetscErrorCode discretization_from_options(MPI_Comm comm, const NMParams *params, char gauge[], size_t len, NMQuadratureType *quadrature, PetscInt *fe_order)
 {
   const char *text;
 
   PetscFunctionBeginUser;
+  PetscCall(NMProblemRegisterAll());
   PetscOptionsBegin(comm, NULL, "nemamorph discretization", "");
+  PetscCall(NMOptionHelp("-gauge", &text));
+  PetscCall(PetscOptionsFList("-gauge", text, "", NMProblemList, gauge, gauge, len, NULL));
   PetscCall(NMOptionHelp("-quadrature", &text));
   PetscCall(PetscOptionsEnum("-quadrature", text, "", NMQuadratureTypes, (PetscEnum)*quadrature, (PetscEnum *)quadrature, NULL));
   PetscCall(NMOptionHelp("-fe_order", &text));
@@ -253,16 +257,17 @@ PetscErrorCode NMProblemCreate(MPI_Comm comm, const NMParams *params, NMProblem 
   DM               da;
   NMQuadratureType quadrature = NM_QUADRATURE_GAUSS;
   PetscInt         fe_order   = 1;
+  char             gauge[64]  = NMPROBLEMMONGE;
 
   PetscFunctionBeginUser;
   PetscCall(NMInitializePackage());
   PetscCall(NMParamsValidate(comm, params));
   PetscCall(NMParamsCheckMemory(comm, params));
-  PetscCall(discretization_from_options(comm, params, &quadrature, &fe_order));
+  PetscCall(discretization_from_options(comm, params, gauge, sizeof(gauge), &quadrature, &fe_order));
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_NONE, params->n + 1, 2, fe_order, NULL, &da));
   PetscCall(DMSetFromOptions(da));
   PetscCall(DMSetUp(da));
-  PetscCall(create_on_da(comm, params, NMPROBLEMMONGE, quadrature, fe_order, da, prob));
+  PetscCall(create_on_da(comm, params, gauge, quadrature, fe_order, da, prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -417,6 +422,13 @@ PetscErrorCode NMProblemGetBounds(NMProblem prob, Vec *lower, Vec *upper)
   if (lower) *lower = prob->lower;
   if (upper) *upper = prob->upper;
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetPhiBound - the gauge's bound on |phi| (pi/2 - gauge_margin in the Monge
+   gauge, pi - gauge_margin in the arclength gauge). Not collective. */
+PetscReal NMProblemGetPhiBound(NMProblem prob)
+{
+  return prob->phi_bound;
 }
 
 /* NMProblemGetHessianMatrix - the problem's matrix for the Hessian on the full state (owned by the problem). Not collective. */

@@ -83,7 +83,22 @@ PetscErrorCode NMProfileCompute_Monge(NMProblem prob, Vec X, NMProfile *prof)
   prof->psi_edge    = prof->psi[n];
   prof->apex_height = prof->zeta[0] - nm_cap_height(prob->params.core_radius, prof->phi[0]);
   prof->core_energy = nm_core_energy(mod, prob->params.core_radius, prof->phi[0], NULL, NULL);
+  /* a graph over the fixed radii: never turns back, no neck, no self-contact */
+  prof->overhang     = PETSC_FALSE;
+  prof->self_contact = PETSC_FALSE;
+  prof->min_radius   = NMProfileMinRadius(prof, prob->params.core_radius);
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProfileMinRadius - the narrowest neck of the meridian: the smallest interior local
+   minimum of r over the nodes, or the core radius when r has none. */
+PetscReal NMProfileMinRadius(const NMProfile *prof, PetscReal core_radius)
+{
+  PetscReal neck = PETSC_MAX_REAL;
+
+  for (PetscInt i = 1; i < prof->n; i++)
+    if (prof->r[i] < prof->r[i - 1] && prof->r[i] <= prof->r[i + 1]) neck = PetscMin(neck, prof->r[i]);
+  return neck == PETSC_MAX_REAL ? core_radius : neck;
 }
 
 PetscErrorCode NMProfileDestroy(NMProfile *prof)

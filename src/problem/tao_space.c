@@ -16,8 +16,9 @@ PetscErrorCode NMProblemTaoSpaceSetUp(NMProblem prob, PetscBool reduce)
 
   PetscFunctionBeginUser;
   if (prob->tao_space.setup) PetscFunctionReturn(PETSC_SUCCESS);
-  prob->tao_space.setup   = PETSC_TRUE;
-  prob->tao_space.reduced = (PetscBool)(reduce && prob->params.phase_mode == NM_PHASE_PRESCRIBED);
+  prob->tao_space.setup = PETSC_TRUE;
+  /* a MATSHELL Hessian (the arclength gauge) has no phi-phi block to extract: psi stays in TAO's space, fixed by equal bounds */
+  prob->tao_space.reduced = (PetscBool)(reduce && prob->params.phase_mode == NM_PHASE_PRESCRIBED && !prob->hessian_pre);
   if (!prob->tao_space.reduced) {
     PetscCall(VecDuplicate(prob->lower, &prob->tao_space.x));
     PetscCall(PetscObjectReference((PetscObject)prob->lower));
@@ -126,23 +127,26 @@ PetscErrorCode NMProblemSetTaoSpaceCallbacks(NMProblem prob, Tao tao)
   With H ~ 1/h it grows like n^1.5: 1e-12 at n = 200, 1e-9 near n = 1e5 (docs/model.md,
   "Stopping"). With `assemble` the Hessian is assembled at X into prob->hessian (work
   space); without, the row sums are those of the Hessian it holds (assembled at a
-  nearby state, e.g. by TAO's last Newton step: an estimate needs no more).
+  nearby state, e.g. by TAO's last Newton step: an estimate needs no more). With a
+  MATSHELL Hessian (the arclength gauge) the rows are those of its banded
+  preconditioner: the local part, which carries the 1/h growth the floor is about.
 */
 PetscErrorCode NMProblemGradientFloor(NMProblem prob, Vec X, PetscBool assemble, PetscReal *gradient_floor)
 {
+  const Mat rows = prob->hessian_pre ? prob->hessian_pre : prob->hessian;
   PetscInt  start, end;
   PetscReal local = 0.0, sum, xmax;
 
   PetscFunctionBeginUser;
   if (assemble) PetscCall(NMProblemHessian(prob, X, prob->hessian));
-  PetscCall(MatGetOwnershipRange(prob->hessian, &start, &end));
+  PetscCall(MatGetOwnershipRange(rows, &start, &end));
   for (PetscInt i = start; i < end; i++) {
     const PetscScalar *v;
     PetscInt           ncols;
     PetscReal          row = 0.0;
-    PetscCall(MatGetRow(prob->hessian, i, &ncols, NULL, &v));
+    PetscCall(MatGetRow(rows, i, &ncols, NULL, &v));
     for (PetscInt k = 0; k < ncols; k++) row += PetscAbsScalar(v[k]);
-    PetscCall(MatRestoreRow(prob->hessian, i, &ncols, NULL, &v));
+    PetscCall(MatRestoreRow(rows, i, &ncols, NULL, &v));
     local += row * row;
   }
   PetscCall(MPIU_Allreduce(&local, &sum, 1, MPIU_REAL, MPIU_SUM, prob->comm));

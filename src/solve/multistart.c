@@ -58,7 +58,7 @@ PetscErrorCode NMMinimize(NMSolver solver, NMProblem prob, NMMinimum *m)
   m->psi_edge      = prof.psi_edge;
   m->phi_core      = prof.phi_core;
   m->max_abs_phi   = prof.max_abs_phi;
-  m->gauge_limited = (PetscBool)(prof.max_abs_phi >= NMParamsPhiBound(params) - 1e-8);
+  m->gauge_limited = (PetscBool)(prof.max_abs_phi >= NMProblemGetPhiBound(prob) - 1e-8);
   PetscCall(NMLabelState(&prof, m->state, sizeof(m->state)));
   PetscCall(NMProfileDestroy(&prof));
   PetscFunctionReturn(PETSC_SUCCESS);

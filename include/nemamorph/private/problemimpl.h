@@ -63,7 +63,9 @@ struct _n_NMProblem {
   PetscReal       *x; /* grid coordinate of every node (t = ln r or r), length n + 1 */
   PetscReal       *r; /* radius of every node, length n + 1 */
   Vec              lower, upper;
-  Mat              hessian;
+  Mat              hessian;            /* the exact Hessian: assembled, or a MATSHELL (arclength) */
+  Mat              hessian_pre;        /* with a MATSHELL Hessian: the banded matrix of its preconditioner (NULL otherwise) */
+  PetscReal        phi_bound;          /* the gauge's bound on |phi| (the type's setup sets it) */
   PetscInt         hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
   Vec              local_x, local_g;
   /* The unknowns TAO iterates on (src/problem/tao_space.c): all nodal fields, or with a
@@ -87,6 +89,11 @@ PETSC_INTERN PetscErrorCode NMProblemEnergy_Monge(NMProblem, Vec, PetscReal *, V
 PETSC_INTERN PetscErrorCode NMProblemHessian_Monge(NMProblem, Vec, Mat);
 PETSC_INTERN PetscErrorCode NMProfileCompute_Monge(NMProblem, Vec, NMProfile *);
 PETSC_INTERN NMMetric       NMProblemElementMetric_Monge(NMProblem, PetscInt, PetscReal);
+PETSC_INTERN PetscErrorCode NMElementInterpolation(const NMElement *, NMProblem, NMProblem, Mat *);
+PETSC_INTERN PetscReal      NMProfileMinRadius(const NMProfile *, PetscReal);
+
+/* The arclength type (src/problem/arclength.c). */
+PETSC_INTERN PetscErrorCode NMProblemCreate_Arclength(NMProblem);
 PETSC_INTERN void           NMElementArguments(const NMElement *, const PetscReal[NM_ELEM_NODES_MAX], const PetscReal[NM_ELEM_NODES_MAX], PetscReal, const NMNode *, PetscReal[NM_NARG]);
 
 #endif

@@ -1,0 +1,196 @@
+/* The arclength gauge (src/problem/arclength.c): Taylor tests of its gradient and of its
+   exact Hessian product at random states that overhang (|phi| up to about 2.4), with both
+   quadratures (also on 2 ranks), the product's symmetry, and the energy of a prescribed
+   overhanging meridian - a sphere of radius R cut beyond its equator, psi uniform -
+   against its closed form (scripts/arclength_closed_forms.py derives it; the constant
+   here is written out again from that derivation), converging like n^-2. */
+#include "nemamorph.h"
+#include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA and Hessian */
+#include "nm_test.h"
+
+static const NMModuli test_moduli = {1.0, 0.3, 0.7, 0.4, 0.9};
+
+static PetscErrorCode make_problem(NMQuadratureType quad, PetscInt n, PetscReal core_radius, NMProblem *prob)
+{
+  NMParams p;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMParamsSetDefaults(&p));
+  p.moduli      = test_moduli;
+  p.core_radius = core_radius;
+  p.n           = n;
+  PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
+  PetscCall(NMProblemSetType(*prob, NMPROBLEMARCLENGTH));
+  PetscCall(NMProblemSetQuadrature(*prob, quad));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* observed orders of the first- and second-order Taylor remainders of F at X along D */
+static PetscErrorCode taylor_orders(NMProblem prob, Vec X, Vec D, PetscReal eps, PetscReal order[2])
+{
+  Vec       G, Y, HD;
+  PetscReal F0, F1, dg, dHd, rem[2][2];
+
+  PetscFunctionBeginUser;
+  PetscCall(VecDuplicate(X, &G));
+  PetscCall(VecDuplicate(X, &Y));
+  PetscCall(VecDuplicate(X, &HD));
+  PetscCall(NMProblemEnergy(prob, X, &F0, G));
+  PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  PetscCall(VecDot(G, D, &dg));
+  PetscCall(MatMult(prob->hessian, D, HD));
+  PetscCall(VecDot(HD, D, &dHd));
+  for (int k = 0; k < 2; k++) {
+    const PetscReal e = eps / (1 << k);
+    PetscCall(VecWAXPY(Y, e, D, X));
+    PetscCall(NMProblemEnergy(prob, Y, &F1, NULL));
+    rem[0][k] = PetscAbsReal(F1 - F0 - e * dg);
+    rem[1][k] = PetscAbsReal(F1 - F0 - e * dg - 0.5 * e * e * dHd);
+  }
+  order[0] = PetscLog2Real(rem[0][0] / rem[0][1]);
+  order[1] = PetscLog2Real(rem[1][0] / rem[1][1]);
+  PetscCall(VecDestroy(&G));
+  PetscCall(VecDestroy(&Y));
+  PetscCall(VecDestroy(&HD));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* a random state of the arclength gauge: phi from 0.3 to about -2.4 (overhanging), psi in (0.1, 1.4) */
+static PetscErrorCode random_state(NMProblem prob, PetscRandom rnd, Vec X)
+{
+  NMNode  *x;
+  PetscInt xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    PetscReal a, b;
+    PetscCall(PetscRandomGetValueReal(rnd, &a));
+    PetscCall(PetscRandomGetValueReal(rnd, &b));
+    x[i].phi = 0.3 - 2.4 * PetscSinReal(PETSC_PI * prob->x[i]) - 0.2 * a;
+    x[i].psi = 0.1 + 1.3 * b;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode taylor_tests(void)
+{
+  PetscRandom rnd;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
+  PetscCall(PetscRandomSetSeed(rnd, 20261221));
+  PetscCall(PetscRandomSeed(rnd));
+  for (int quad = 0; quad < 2; quad++) {
+    NMProblem prob;
+    Vec       X, D, E, HD, HE;
+    PetscReal order[2], dHe, eHd, scale;
+    char      what[128];
+
+    PetscCall(make_problem((NMQuadratureType)quad, 60, 0.05, &prob));
+    PetscCall(DMCreateGlobalVector(prob->da, &X));
+    PetscCall(VecDuplicate(X, &D));
+    PetscCall(VecDuplicate(X, &E));
+    PetscCall(VecDuplicate(X, &HD));
+    PetscCall(VecDuplicate(X, &HE));
+    PetscCall(random_state(prob, rnd, X));
+    PetscCall(VecSetRandom(D, rnd));
+    PetscCall(VecShift(D, -0.5));
+    PetscCall(VecSetRandom(E, rnd));
+    PetscCall(VecShift(E, -0.5));
+    PetscCall(taylor_orders(prob, X, D, 1e-3, order));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: gradient Taylor remainder order", NMQuadratureTypes[quad]));
+    nm_check_range(what, order[0], 1.9, 2.1);
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: Hessian-product Taylor remainder order", NMQuadratureTypes[quad]));
+    nm_check_range(what, order[1], 2.9, 3.1);
+    /* the product is of a symmetric matrix: d.He = e.Hd to rounding */
+    PetscCall(MatMult(prob->hessian, D, HD));
+    PetscCall(MatMult(prob->hessian, E, HE));
+    PetscCall(VecDot(D, HE, &dHe));
+    PetscCall(VecDot(E, HD, &eHd));
+    PetscCall(VecNorm(HD, NORM_2, &scale));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: |d.He - e.Hd| / |Hd|", NMQuadratureTypes[quad]));
+    nm_check(PetscAbsReal(dHe - eHd) <= 1e-12 * scale, what, PetscAbsReal(dHe - eHd) / scale, 0.0);
+    PetscCall(VecDestroy(&X));
+    PetscCall(VecDestroy(&D));
+    PetscCall(VecDestroy(&E));
+    PetscCall(VecDestroy(&HD));
+    PetscCall(VecDestroy(&HE));
+    PetscCall(NMProblemDestroy(&prob));
+  }
+  PetscCall(PetscRandomDestroy(&rnd));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The sphere of radius R from the core circle r = Delta near its top pole over its
+   equator down to r = 1 (polar angles theta0, theta1 with R sin theta = Delta, 1), psi
+   uniform: phi = -theta, tau = ln tan(theta / 2), T = acosh(R) + acosh(R / Delta). With
+   b = cos theta0 - cos theta1 (the integral of sin^2 theta over tau) the annulus energy is
+   2 pi [(kB + sigma R^2 + k3) b + (k1 cos^2 psi + k3 sin^2 psi)(T - b)], the core cap that
+   of the same sphere: 2 pi kB (1 - cos theta0) + 2 pi sigma Delta^2 / (1 + cos theta0). */
+static PetscReal sphere_energy(PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *T)
+{
+  const NMModuli *m  = &test_moduli;
+  const PetscReal c0 = PetscSqrtReal(1.0 - core_radius * core_radius / (R * R)), c1 = -PetscSqrtReal(1.0 - 1.0 / (R * R));
+  const PetscReal b = c0 - c1, C = PetscCosReal(psi), S = PetscSinReal(psi);
+
+  *T = PetscAcoshReal(R) + PetscAcoshReal(R / core_radius);
+  return 2.0 * PETSC_PI * ((m->kB + m->sigma * R * R + m->k3) * b + (m->k1 * C * C + m->k3 * S * S) * (*T - b)) + 2.0 * PETSC_PI * m->kB * (1.0 - c0) + 2.0 * PETSC_PI * m->sigma * core_radius * core_radius / (1.0 + c0);
+}
+
+static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *F)
+{
+  NMProblem prob;
+  Vec       X;
+  NMNode   *x;
+  PetscInt  xs, xm;
+  PetscReal T, t0 = PetscSqrtReal(1.0 - core_radius * core_radius / (R * R));
+
+  PetscFunctionBeginUser;
+  (void)sphere_energy(R, core_radius, psi, &T);
+  t0 = (1.0 - t0) * R / core_radius; /* tan(theta0 / 2) = (1 - cos theta0) / sin theta0 */
+  PetscCall(make_problem(quad, n, core_radius, &prob));
+  PetscCall(DMCreateGlobalVector(prob->da, &X));
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) x[i] = (NMNode){-2.0 * PetscAtanReal(t0 * PetscExpReal(T * prob->x[i])), psi};
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemEnergy(prob, X, F, NULL));
+  PetscCall(VecDestroy(&X));
+  PetscCall(NMProblemDestroy(&prob));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode sphere_tests(void)
+{
+  const PetscReal cases[][3] = {{1.5, 0.1, 0.0}, {1.2, 0.05, PETSC_PI / 4}, {3.0, 0.25, PETSC_PI / 2}};
+
+  PetscFunctionBeginUser;
+  for (int quad = 0; quad < 2; quad++)
+    for (size_t c = 0; c < sizeof(cases) / sizeof(cases[0]); c++) {
+      PetscReal T, exact = sphere_energy(cases[c][0], cases[c][1], cases[c][2], &T), err[3];
+      char      what[160];
+
+      for (int k = 0; k < 3; k++) {
+        PetscReal F;
+        PetscCall(sphere_discrete((NMQuadratureType)quad, 100 << k, cases[c][0], cases[c][1], cases[c][2], &F));
+        err[k] = PetscAbsReal(F - exact);
+      }
+      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s: |F_400 - F| / F", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad]));
+      nm_check(err[2] <= 1e-4 * exact, what, err[2] / exact, 0.0);
+      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s: observed order 200 -> 400", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad]));
+      nm_check_range(what, PetscLog2Real(err[1] / err[2]), 1.9, 2.1);
+    }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(taylor_tests());
+  PetscCall(sphere_tests());
+  PetscCall(SlepcFinalize());
+  return nm_test_finish();
+}
