@@ -94,6 +94,8 @@ PETSC_EXTERN PetscErrorCode NMProblemGetRadii(NMProblem, const PetscReal **);
 PETSC_EXTERN PetscReal      NMProblemGetPhiBound(NMProblem);
 PETSC_EXTERN PetscErrorCode NMProblemGetBounds(NMProblem, Vec *, Vec *);
 PETSC_EXTERN PetscErrorCode NMProblemGetHessianMatrix(NMProblem, Mat *);
+PETSC_EXTERN PetscErrorCode NMProblemHessianAssembled(NMProblem, Vec, Mat *);
+PETSC_EXTERN PetscErrorCode NMProblemGetAssembledHessianMatrix(NMProblem, Mat *);
 PETSC_EXTERN PetscErrorCode NMProblemGetHessianAssemblies(NMProblem, PetscInt *);
 PETSC_EXTERN PetscErrorCode NMProblemInterpolate(NMProblem, Vec, Vec);
 PETSC_EXTERN PetscErrorCode NMFlatState(NMProblem, PetscReal, Vec);

@@ -486,6 +486,7 @@ static PetscErrorCode destroy(NMProblem prob)
   NMProblem_Arclength *ac = arc(prob);
 
   PetscFunctionBeginUser;
+  PetscCall(MatDestroy(&prob->hessian_aij));
   if (prob->hessian_pre) {
     PetscCall(MatDestroy(&prob->hessian));
     prob->hessian     = prob->hessian_pre;

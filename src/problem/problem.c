@@ -424,6 +424,35 @@ PetscErrorCode NMProblemGetBounds(NMProblem prob, Vec *lower, Vec *upper)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemHessianAssembled - the Hessian at X as an assembled matrix (owned by the
+  problem, valid until the next call): the problem's Hessian matrix, or for a MATSHELL
+  Hessian (the arclength gauge) the shell applied to every unit vector - exact, but
+  dense: O(n^2) products and memory, and what factors it O(n^3). The spectra use it.
+
+  Collective.
+*/
+PetscErrorCode NMProblemHessianAssembled(NMProblem prob, Vec X, Mat *H)
+{
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemHessian(prob, X, prob->hessian));
+  if (prob->hessian_pre) {
+    PetscCall(MatDestroy(&prob->hessian_aij));
+    PetscCall(MatComputeOperator(prob->hessian, MATAIJ, &prob->hessian_aij));
+  }
+  PetscCall(NMProblemGetAssembledHessianMatrix(prob, H));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* NMProblemGetAssembledHessianMatrix - the matrix NMProblemHessianAssembled() last filled. Not collective. */
+PetscErrorCode NMProblemGetAssembledHessianMatrix(NMProblem prob, Mat *H)
+{
+  PetscFunctionBeginUser;
+  *H = prob->hessian_pre ? prob->hessian_aij : prob->hessian;
+  PetscCheck(*H, prob->comm, PETSC_ERR_ARG_WRONGSTATE, "NMProblemGetAssembledHessianMatrix: call NMProblemHessianAssembled() first");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMProblemGetPhiBound - the gauge's bound on |phi| (pi/2 - gauge_margin in the Monge
    gauge, pi - gauge_margin in the arclength gauge). Not collective. */
 PetscReal NMProblemGetPhiBound(NMProblem prob)

@@ -127,8 +127,9 @@ PetscErrorCode NMTaoSolverSetUpH0(NMSolver solver, NMTaoSolver *s)
 */
 PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
 {
-  H0Ctx *ctx;
-  Mat    H, Hpre;
+  H0Ctx    *ctx;
+  Mat       H, Hpre;
+  PetscBool shell;
 
   PetscFunctionBeginUser;
   if (!s->h0) PetscFunctionReturn(PETSC_SUCCESS);
@@ -136,6 +137,8 @@ PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
   PetscCall(TaoGetHessian(s->tao, &H, &Hpre, NULL, NULL));
   PetscCall(TaoGetVariableBounds(s->tao, &ctx->lower, &ctx->upper));
   PetscCall(TaoComputeHessian(s->tao, Xt, H, Hpre));
+  PetscCall(PetscObjectTypeCompare((PetscObject)H, MATSHELL, &shell));
+  if (shell) H = Hpre; /* the arclength gauge: the banded local part of its exact MATSHELL Hessian */
   PetscCall(NMBandDestroy(&ctx->band));
   PetscCall(NMBandCreate(H, NULL, 0.0, &ctx->band));
   PetscCall(MatGetDiagonal(H, ctx->held)); /* work space until the next solve sets it */

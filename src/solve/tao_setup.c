@@ -95,8 +95,12 @@ static PetscErrorCode convergence_test(Tao tao, void *ctx)
    a few iterations (4 at n = 1e5 on 2 ranks), without the symbolic analysis that made
    MUMPS 3 times slower there. Kept unless the user chose a preconditioner
    (-tao_bnk_pc_type, -tao_nls_pc_type, ...); the user's factor and sub-solver
-   options apply. */
-static PetscErrorCode default_newton_solver(Tao tao)
+   options apply. With a MATSHELL Hessian (the arclength gauge) the LU is of its banded
+   preconditioner, shifted to positive definite (PETSc's Manteuffel shift, only where a
+   pivot is not positive): STCG needs an SPD preconditioner to follow the exact Hessian's
+   negative curvature out of a saddle, where an indefinite one stops it at the start
+   (DIVERGED_INDEFINITE_PC; the flat aster of Fig. 2c then stalled for 2900 iterations). */
+static PetscErrorCode default_newton_solver(Tao tao, PetscBool shell_hessian)
 {
   static const char *const newton[]  = {TAOBNLS, TAOBNTR, TAOBNTL, TAONLS, TAONTR, TAONTL};
   PetscBool                is_newton = PETSC_FALSE, user_pc;
@@ -125,6 +129,7 @@ static PetscErrorCode default_newton_solver(Tao tao)
     PetscCall(PCFactorSetMatOrderingType(pc, MATORDERINGNATURAL));
     PetscCall(PCFactorSetFill(pc, 1.25));
   }
+  if (shell_hessian) PetscCall(PCFactorSetShiftType(pc, MAT_SHIFT_POSITIVE_DEFINITE));
   PetscCall(PCSetFromOptions(pc)); /* the user's -..._pc_factor_* options now apply */
   /* a zero pivot of this LU without pivoting is a KSP failure, which TAO's Newton types
      answer with a gradient step */
@@ -229,6 +234,8 @@ PetscErrorCode NMTaoSolverGet(NMSolver solver, NMProblem prob, NMTaoRole role, N
   NMTaoSolver *s;
   PetscInt     id = -1, slot;
   MPI_Comm     comm;
+  Mat          hessian;
+  PetscBool    shell_hessian;
 
   PetscFunctionBeginUser;
   PetscCall(problem_id(prob, &id));
@@ -256,8 +263,15 @@ PetscErrorCode NMTaoSolverGet(NMSolver solver, NMProblem prob, NMTaoRole role, N
   }
   PetscCall(TaoSetMaximumIterations(s->tao, 10000));
   PetscCall(TaoSetMaximumFunctionEvaluations(s->tao, 100000));
+  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(PetscObjectTypeCompare((PetscObject)hessian, MATSHELL, &shell_hessian));
+  /* The arclength gauge's energy is infinite where int cos(phi) <= 0, inside the box of
+     its bounds: a first Newton step along negative curvature to TAO's trust radius 100
+     lands there, and More-Thuente gives up after a few halvings; radius 1 (a radian)
+     keeps the steps in the domain (Fig. 2c, 15 starts: 0 failed, against 1) */
+  if (shell_hessian) PetscCall(TaoSetInitialTrustRegionRadius(s->tao, 1.0));
   PetscCall(set_from_options_with_defaults(s->tao, prefix, (PetscBool)(role == NM_ROLE_PRIMARY)));
-  PetscCall(default_newton_solver(s->tao));
+  PetscCall(default_newton_solver(s->tao, shell_hessian));
   PetscCall(NMTaoSolverSetUpH0(solver, s));
   solver->tao[slot] = s;
   *tao_solver       = s;

@@ -389,7 +389,7 @@ static PetscErrorCode solve_block(NMProblem prob, IS is, Vec m, const NMStabilit
   Mat      hessian;
 
   PetscFunctionBeginUser;
-  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(NMProblemGetAssembledHessianMatrix(prob, &hessian));
   PetscCall(ISGetSize(is, &size));
   if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(restricted_pencil(hessian, m, is, &A, &B));
@@ -474,9 +474,8 @@ static PetscErrorCode hessian_mass_gradient(NMProblem prob, Vec X, Mat *hessian,
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetDM(prob, &da));
-  PetscCall(NMProblemGetHessianMatrix(prob, hessian));
   if (t0) PetscCall(PetscTime(t0));
-  PetscCall(NMProblemHessian(prob, X, *hessian));
+  PetscCall(NMProblemHessianAssembled(prob, X, hessian));
   if (t1) PetscCall(PetscTime(t1));
   PetscCall(DMCreateGlobalVector(da, m));
   PetscCall(NMProblemLumpedMass(prob, *m));
@@ -565,7 +564,7 @@ static PetscErrorCode count_block(NMProblem prob, IS is, Vec m, PetscReal shift,
   *count = 0;
   PetscCall(ISGetSize(is, &size));
   if (size == 0) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(NMProblemGetHessianMatrix(prob, &hessian));
+  PetscCall(NMProblemGetAssembledHessianMatrix(prob, &hessian));
   PetscCall(restricted_pencil(hessian, m, is, &A, &B));
   PetscCall(NMPencilCountBelow(A, B, shift, count));
   PetscCall(MatDestroy(&A));

@@ -65,6 +65,7 @@ struct _n_NMProblem {
   Vec              lower, upper;
   Mat              hessian;            /* the exact Hessian: assembled, or a MATSHELL (arclength) */
   Mat              hessian_pre;        /* with a MATSHELL Hessian: the banded matrix of its preconditioner (NULL otherwise) */
+  Mat              hessian_aij;        /* with a MATSHELL Hessian: its last assembled form (NMProblemHessianAssembled) */
   PetscReal        phi_bound;          /* the gauge's bound on |phi| (the type's setup sets it) */
   PetscInt         hessian_assemblies; /* NMProblemHessian calls into `hessian`: tells whether it changed */
   Vec              local_x, local_g;
