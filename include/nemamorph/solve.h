@@ -6,12 +6,23 @@
 #include "nemamorph/problem.h"
 #include "nemamorph/stability.h"
 
+/* An answer within this many degrees of its gauge's bound on |phi| (pi/2 in the Monge
+   gauge, pi in the arclength gauge) but not on it is near_gauge_bound: on the reference
+   scenes an interior Monge minimum stays below 77 deg, while the domed states of Fig.
+   3d, 4c and 4e reach 87 - 89 deg, climbing with n toward a wall the Monge gauge cannot
+   hold; the arclength gauge finds them overhanging, about 6 % lower in energy
+   (docs/validation.md). */
+#define NM_NEAR_GAUGE_DEG 5.0
+
 /* One converged (or failed) minimization from one start. */
 typedef struct {
   char               start[64];
   char               state[64];
   PetscReal          energy, apex_height, psi_center, psi_edge, phi_core, max_abs_phi;
   PetscBool          converged, gauge_limited;
+  PetscBool          near_gauge_bound;       /* not gauge_limited, but within NM_NEAR_GAUGE_DEG of the gauge's bound */
+  PetscBool          overhang, self_contact; /* the meridian turns back; it meets itself (never a minimum) */
+  PetscReal          min_radius;             /* its narrowest neck (NMProfile) */
   TaoConvergedReason reason, primary_reason; /* final, and of the first TAO before any polish */
   PetscBool          polished;
   PetscReal          gnorm;
@@ -60,6 +71,7 @@ typedef struct {
    the modes-stable ones first, NMSolverSetModes), saddles, and failed starts. */
 typedef struct {
   PetscInt     nstarts, nminima, nfailed, nsaddles;
+  PetscInt     nself_contact;             /* converged states whose meridian meets itself: with the failed ones */
   NMMinimum   *minima, *failed, *saddles; /* saddles: converged stationary states with a negative Hessian eigenvalue */
   char         tao_type[64];
   PetscBool    polish;

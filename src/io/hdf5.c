@@ -106,7 +106,7 @@ PetscErrorCode NMStateWriteHDF5(PetscViewer viewer, const char *group, const NMP
 {
   const PetscInt   n    = prof->n;
   PetscInt         its  = m->iterations;
-  PetscInt         conv = m->converged, gauge = m->gauge_limited;
+  PetscInt         conv = m->converged, gauge = m->gauge_limited, overhang = m->overhang, contact = m->self_contact;
   const PetscReal *nodal[] = {prof->r, prof->zeta, prof->phi, prof->psi};
 
   PetscFunctionBeginUser;
@@ -124,6 +124,9 @@ PetscErrorCode NMStateWriteHDF5(PetscViewer viewer, const char *group, const NMP
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "tao_reason", TaoConvergedReasons[m->reason]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "converged", PETSC_INT, &conv));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "gauge_limited", PETSC_INT, &gauge));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "overhang", PETSC_INT, &overhang));
+  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "self_contact", PETSC_INT, &contact));
+  PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "min_radius", m->min_radius));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "iterations", PETSC_INT, &its));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -160,12 +163,15 @@ static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const
   const NMParams  *p;
   NMQuadratureType quadrature;
   PetscInt         fe_order;
+  NMProblemType    gauge;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetQuadrature(prob, &quadrature));
   PetscCall(NMProblemGetFEOrder(prob, &fe_order));
   PetscCall(NMParamsWriteHDF5(viewer, p, NULL));
+  PetscCall(NMProblemGetType(prob, &gauge));
+  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "gauge", gauge));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "quadrature", NMQuadratureTypes[quadrature]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "fe_order", PETSC_INT, &fe_order));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "tao_type", tao_type));

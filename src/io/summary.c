@@ -5,16 +5,9 @@
 
 const char *const NMSummaryFormats[] = {"human", "json", "NMSummaryFormat", "NM_SUMMARY_", NULL};
 
-/* An answer within NM_NEAR_GAUGE_DEG degrees of the Monge gauge's bound pi/2 but not on
-   it (gauge_limited): on the reference scenes an interior minimum stays below 77 deg,
-   while the domed states of Fig. 3d, 4c and 4e reach 87 - 89 deg, climbing with n toward
-   a wall the gauge cannot hold; the arclength reference finds overhangs 5 - 6 % lower in
-   energy there (docs/validation.md, "An arclength reference"). */
-#define NM_NEAR_GAUGE_DEG 5.0
-
 static PetscBool near_gauge_bound(const NMMinimum *m)
 {
-  return (PetscBool)(m && !m->gauge_limited && m->max_abs_phi >= PETSC_PI / 2 - NM_NEAR_GAUGE_DEG * PETSC_PI / 180);
+  return (PetscBool)(m && m->near_gauge_bound);
 }
 
 /*
@@ -31,17 +24,20 @@ void NMSummaryJsonBegin(NMJson *js, const char *format, const char *command)
   nm_json_string(js, "command", command);
 }
 
-/* NMDiscretizationJson - the keys of the discretization: grid, n, quadrature, fe_order. */
+/* NMDiscretizationJson - the keys of the discretization: gauge, n, grid, quadrature, fe_order. */
 PetscErrorCode NMDiscretizationJson(NMProblem prob, NMJson *js)
 {
   const NMParams  *p;
   NMQuadratureType quadrature;
   PetscInt         fe_order;
+  NMProblemType    gauge;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetQuadrature(prob, &quadrature));
   PetscCall(NMProblemGetFEOrder(prob, &fe_order));
+  PetscCall(NMProblemGetType(prob, &gauge));
+  nm_json_string(js, "gauge", gauge);
   nm_json_int(js, "n", (long)p->n);
   nm_json_string(js, "grid", NMGridTypes[p->grid]);
   nm_json_string(js, "quadrature", NMQuadratureTypes[quadrature]);
@@ -89,6 +85,9 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_real(js, "psi_edge", m->psi_edge);
   nm_json_real(js, "phi_core", m->phi_core);
   nm_json_real(js, "max_abs_phi", m->max_abs_phi);
+  nm_json_bool(js, "overhang", m->overhang);
+  nm_json_real(js, "min_radius", m->min_radius);
+  nm_json_bool(js, "self_contact", m->self_contact);
   nm_json_string(js, "state", m->state);
   nm_json_bool(js, "converged", m->converged);
   nm_json_bool(js, "gauge_limited", m->gauge_limited);
@@ -169,6 +168,9 @@ static PetscErrorCode summary_json(NMProblem prob, const NMSolveResult *res)
   nm_json_real(&js, "max_abs_phi", best ? best->max_abs_phi : NAN);
   nm_json_bool(&js, "gauge_limited", best && best->gauge_limited);
   nm_json_bool(&js, "near_gauge_bound", near_gauge_bound(best));
+  nm_json_bool(&js, "overhang", best && best->overhang);
+  nm_json_real(&js, "min_radius", best ? best->min_radius : NAN);
+  nm_json_bool(&js, "self_contact", best && best->self_contact);
   nm_json_string(&js, "state", best ? best->state : "none");
   if (res->richardson.computed) PetscCall(richardson_json(&js, &res->richardson));
   PetscCall(NMDiscretizationJson(prob, &js));
@@ -232,12 +234,17 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   const NMParams  *p;
   const NMMinimum *best = NMSolveResultAnswer(res);
   MPI_Comm         comm;
+  NMProblemType    gauge;
+  PetscBool        monge;
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetComm(prob, &comm));
   PetscCall(PetscPrintf(comm, "nemamorph solve: kB %g  sigma %g  k1 %g  k2 %g  k3 %g  core_radius %g\n", (double)p->moduli.kB, (double)p->moduli.sigma, (double)p->moduli.k1, (double)p->moduli.k2, (double)p->moduli.k3, (double)p->core_radius));
-  PetscCall(PetscPrintf(comm, "  grid %s, n %" PetscInt_FMT "; slope %s", NMGridTypes[p->grid], p->n, NMSlopeBCs[p->bc_slope]));
+  PetscCall(NMProblemGetType(prob, &gauge));
+  PetscCall(PetscStrcmp(gauge, NMPROBLEMMONGE, &monge));
+  if (monge) PetscCall(PetscPrintf(comm, "  grid %s, n %" PetscInt_FMT "; slope %s", NMGridTypes[p->grid], p->n, NMSlopeBCs[p->bc_slope]));
+  else PetscCall(PetscPrintf(comm, "  gauge %s, n %" PetscInt_FMT "; slope %s", gauge, p->n, NMSlopeBCs[p->bc_slope]));
   if (p->bc_slope == NM_SLOPE_CLAMPED) PetscCall(PetscPrintf(comm, " %g", (double)p->slope));
   if (p->phase_mode == NM_PHASE_PRESCRIBED) PetscCall(PetscPrintf(comm, "; phase prescribed %g\n", (double)p->phase));
   else if (p->bc_phase == NM_EDGE_PHASE_FIXED) PetscCall(PetscPrintf(comm, "; phase field, edge fixed %g\n", (double)p->phase_edge));
@@ -269,11 +276,15 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   }
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
   if (best->modes_checked && best->modes_verdict == NM_UNSTABLE) PetscCall(PetscPrintf(comm, "warning: every minimum is unstable at a requested angular mode; the answer is the lowest of them, a saddle of the full problem\n"));
-  if (best->gauge_limited) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent\n", (double)p->gauge_margin));
-  if (near_gauge_bound(best))
-    PetscCall(PetscPrintf(
-        comm, "warning: the answer's tangent angle reaches %.1f deg, within %d deg of the Monge gauge's bound 90 deg: the true minimum may overhang, which the gauge cannot hold; check that its energy converges with n (-solve_richardson)\n",
-        (double)(best->max_abs_phi * 180 / PETSC_PI), (int)NM_NEAR_GAUGE_DEG));
+  if (best->gauge_limited && monge) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent (try -gauge arclength)\n", (double)p->gauge_margin));
+  if (best->gauge_limited && !monge) PetscCall(PetscPrintf(comm, "warning: the answer presses on the %s gauge's bound |phi| <= pi - %g: its meridian turns back on itself at the core\n", gauge, (double)p->gauge_margin));
+  if (near_gauge_bound(best) && monge)
+    PetscCall(PetscPrintf(comm,
+                          "warning: the answer's tangent angle reaches %.1f deg, within %d deg of the Monge gauge's bound 90 deg: the true minimum may overhang, which the gauge cannot hold; check that its energy converges with n "
+                          "(-solve_richardson), or solve with -gauge arclength\n",
+                          (double)(best->max_abs_phi * 180 / PETSC_PI), (int)NM_NEAR_GAUGE_DEG));
+  if (best->overhang) PetscCall(PetscPrintf(comm, "geometry: the meridian overhangs (largest tangent angle %.1f deg), narrowest neck r = %.4f\n", (double)(best->max_abs_phi * 180 / PETSC_PI), (double)best->min_radius));
+  if (res->nself_contact) PetscCall(PetscPrintf(comm, "note: %" PetscInt_FMT " converged state(s) whose meridian meets itself (self-contact): not a valid membrane, listed with the failed starts, never the answer\n", res->nself_contact));
   if (res->richardson.computed) PetscCall(richardson_human(comm, &res->richardson));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

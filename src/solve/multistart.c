@@ -59,7 +59,17 @@ PetscErrorCode NMMinimize(NMSolver solver, NMProblem prob, NMMinimum *m)
   m->phi_core      = prof.phi_core;
   m->max_abs_phi   = prof.max_abs_phi;
   m->gauge_limited = (PetscBool)(prof.max_abs_phi >= NMProblemGetPhiBound(prob) - 1e-8);
+  /* the gauge's bound without its margin: pi/2 (Monge) or pi (arclength) */
+  m->near_gauge_bound = (PetscBool)(!m->gauge_limited && prof.max_abs_phi >= NMProblemGetPhiBound(prob) + params->gauge_margin - NM_NEAR_GAUGE_DEG * PETSC_PI / 180);
+  m->overhang         = prof.overhang;
+  m->min_radius       = prof.min_radius;
+  m->self_contact     = prof.self_contact;
   PetscCall(NMLabelState(&prof, m->state, sizeof(m->state)));
+  if (m->self_contact) { /* not a membrane: never a minimum, never the answer while another start converges */
+    PetscCall(PetscInfo(NULL, "nemamorph: start %s: the meridian of the state meets itself (self-contact): not converged\n", m->start));
+    PetscCall(PetscStrlcat(m->state, " (self-contact)", sizeof(m->state)));
+    m->converged = PETSC_FALSE;
+  }
   PetscCall(NMProfileDestroy(&prof));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -272,6 +282,7 @@ PetscErrorCode NMSolverSolve(NMSolver solver, NMProblem prob, NMSolveResult *res
     PetscCall(NMFeedbackStartBegin(solver, prob, &fb, s, name));
     PetscCall(solve_one(solver, prob, &starts[s], &m));
     PetscCall(NMFeedbackStartEnd(solver, &fb, s, &m));
+    if (m.self_contact) res->nself_contact++;
     if (m.converged) PetscCall(NMKeepDistinct(res->minima, &res->nminima, &m, &kept));
     else res->failed[res->nfailed++] = m;
   }

@@ -79,6 +79,7 @@ static PetscErrorCode escape_saddle(NMSolver solver, NMProblem prob, const NMMin
     PetscCall(PetscInfo(NULL, "nemamorph: saddle of start %s (energy %.12g, lambda_min %g): escaping along its unstable mode, %s\n", saddle->start, (double)saddle->energy, (double)saddle->lambda_min, sign > 0 ? "forward" : "backward"));
     PetscCall(NMReflectIntoBounds(prob, m.X));
     PetscCall(NMMinimize(solver, prob, &m));
+    if (m.self_contact) res->nself_contact++;
     if (!m.converged) {
       PetscCall(PetscInfo(NULL, "nemamorph: %s: not converged (%s), listed with the failed starts\n", m.start, TaoConvergedReasons[m.reason]));
       res->failed[res->nfailed++] = m;
