@@ -46,9 +46,10 @@ add_test(NAME discrete_mpi COMMAND ${NM_MPIEXEC} -n 2 $<TARGET_FILE:test_discret
 add_executable(test_arclength test_arclength.c)
 target_include_directories(test_arclength PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_arclength PRIVATE nemamorph)
+# The arclength gauge: Taylor tests of its gradient and Hessian product, closed-form spheres
 add_test(NAME arclength_discrete COMMAND test_arclength)
 add_test(NAME arclength_discrete_mpi COMMAND ${NM_MPIEXEC} -n 2 $<TARGET_FILE:test_arclength>)
-set_tests_properties(discrete_mpi PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+set_tests_properties(discrete_mpi arclength_discrete_mpi PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # No odd-even director modes with Gauss quadrature; the midpoint rule has them.
 add_executable(test_oddeven test_oddeven.c)

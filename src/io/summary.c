@@ -91,6 +91,7 @@ static void minimum_json(NMJson *js, const NMMinimum *m)
   nm_json_string(js, "state", m->state);
   nm_json_bool(js, "converged", m->converged);
   nm_json_bool(js, "gauge_limited", m->gauge_limited);
+  nm_json_bool(js, "near_gauge_bound", m->near_gauge_bound);
   nm_json_string(js, "tao_reason", TaoConvergedReasons[m->reason]);
   nm_json_bool(js, "polished", m->polished);
   if (m->polished) nm_json_string(js, "primary_reason", TaoConvergedReasons[m->primary_reason]);

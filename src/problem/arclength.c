@@ -434,7 +434,7 @@ static PetscErrorCode setup(NMProblem prob)
   Vec                  global;
 
   PetscFunctionBeginUser;
-  PetscCheck(prob->fe_order == 1, prob->comm, PETSC_ERR_SUP, "Option -fe_order %" PetscInt_FMT ": the arclength gauge has P1 elements only (-fe_order 1)", prob->fe_order);
+  PetscCheck(prob->fe_order == 1, prob->comm, PETSC_ERR_USER_INPUT, "Option -fe_order %" PetscInt_FMT ": the arclength gauge has P1 elements only (-fe_order 1)", prob->fe_order);
   prob->phi_bound = phi_max;
   PetscCheck(p->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid uniform: the arclength gauge's grid is uniform in the conformal coordinate (the log grid of the flat disc); drop -grid");
   PetscCall(PetscMalloc2(n + 1, &prob->x, n + 1, &prob->r));

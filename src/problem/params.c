@@ -108,7 +108,7 @@ static const NMSceneParam scene[] = {
     {{"-phase_edge", NM_OPTION_REAL, NM_SCENE_OPTION, "Fixed edge phase psi(1) in [0, pi/2] (with -bc_phase fixed)"}, NM_FIELD(phase_edge), NULL, 0.0, NM_RULE_PHASE, NM_PARAM_PHASE_EDGE, PETSC_FALSE, &with_fixed_edge_phase},
     {{"-phase_mode", NM_OPTION_ENUM, NM_SCENE_OPTION, "Director phase: field (psi(r) unknown) or prescribed (uniform -phase)"}, NM_FIELD(phase_mode), NMPhaseModes, NM_PHASE_FIELD, NM_RULE_NONE, -1, PETSC_FALSE, NULL},
     {{"-phase", NM_OPTION_REAL, NM_SCENE_OPTION, "Uniform phase psi in [0, pi/2] (with -phase_mode prescribed; for stability, the flat state's phase)"}, NM_FIELD(phase), NULL, 0.0, NM_RULE_PHASE, NM_PARAM_PHASE, PETSC_TRUE, &with_prescribed_phase},
-    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians)"}, NM_FIELD(gauge_margin), NULL, 1e-3, NM_RULE_GAUGE_MARGIN, -1, PETSC_FALSE, NULL},
+    {{"-gauge_margin", NM_OPTION_REAL, NM_SCENE_OPTION, "Tangent angle bound: |phi| <= pi/2 - gauge_margin (radians; pi - gauge_margin with -gauge arclength)"}, NM_FIELD(gauge_margin), NULL, 1e-3, NM_RULE_GAUGE_MARGIN, -1, PETSC_FALSE, NULL},
 };
 
 #define NM_NSCENE ((PetscInt)(sizeof(scene) / sizeof(scene[0])))

@@ -148,6 +148,11 @@ static PetscErrorCode discretization_from_options(MPI_Comm comm, const NMParams 
   PetscOptionsBegin(comm, NULL, "nemamorph discretization", "");
   PetscCall(NMOptionHelp("-gauge", &text));
   PetscCall(PetscOptionsFList("-gauge", text, "", NMProblemList, gauge, gauge, len, NULL));
+  {
+    PetscErrorCode (*create)(NMProblem);
+    PetscCall(PetscFunctionListFind(NMProblemList, gauge, &create));
+    PetscCheck(create, comm, PETSC_ERR_USER_INPUT, "Option -gauge %s: unknown gauge (monge or arclength)", gauge);
+  }
   PetscCall(NMOptionHelp("-quadrature", &text));
   PetscCall(PetscOptionsEnum("-quadrature", text, "", NMQuadratureTypes, (PetscEnum)*quadrature, (PetscEnum *)quadrature, NULL));
   PetscCall(NMOptionHelp("-fe_order", &text));

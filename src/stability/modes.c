@@ -99,6 +99,13 @@ PetscErrorCode NMModesFromOptions(MPI_Comm comm, PetscBool *set, PetscInt *nmode
   PetscCall(PetscOptionsEnum("-core_model", help, "", NMCoreModels, (PetscEnum)*core, (PetscEnum *)core, NULL));
   PetscOptionsEnd();
   PetscCall(parse_modes(comm, text, nmodes, modes));
+  if (*set) {
+    char      gauge[64] = NMPROBLEMMONGE;
+    PetscBool monge;
+    PetscCall(PetscOptionsGetString(NULL, NULL, "-gauge", gauge, sizeof(gauge), NULL));
+    PetscCall(PetscStrcmp(gauge, NMPROBLEMMONGE, &monge));
+    PetscCheck(monge, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the angular modes are implemented in the Monge gauge only (got -gauge %s)", gauge);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

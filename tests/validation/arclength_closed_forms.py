@@ -1,7 +1,7 @@
 """arclength_closed_forms: closed-form energies of prescribed overhanging meridians
 (scripts/arclength_closed_forms.py; issue 16, docs/model.md "The arclength gauge").
 
-Usage: closed_forms_selftest.py SCRIPT REFERENCE
+Usage: arclength_closed_forms.py SCRIPT REFERENCE
   SCRIPT     scripts/arclength_closed_forms.py
   REFERENCE  scripts/arclength_reference.py (an independent evaluator of the same energy)
 
