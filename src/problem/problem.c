@@ -5,6 +5,9 @@
 #include "nemamorph/private/problemimpl.h"
 
 const char *const NMQuadratureTypes[] = {"midpoint", "gauss", "NMQuadratureType", "NM_QUADRATURE_", NULL};
+/* The gauges -gauge chooses from: the problem types of the library (NMProblemSetType
+   takes any registered one). */
+const char *const NMGaugeTypes[] = {NMPROBLEMMONGE, NMPROBLEMARCLENGTH, "NMGaugeType", "NM_GAUGE_", NULL};
 
 static PetscFunctionList NMProblemList       = NULL;
 static PetscBool         NMProblemRegistered = PETSC_FALSE;
@@ -142,22 +145,19 @@ static PetscErrorCode check_fe_order(MPI_Comm comm, PetscInt n, PetscInt order)
 static PetscErrorCode discretization_from_options(MPI_Comm comm, const NMParams *params, char gauge[], size_t len, NMQuadratureType *quadrature, PetscInt *fe_order)
 {
   const char *text;
+  int         gauge_index = 0; /* monge */
 
   PetscFunctionBeginUser;
   PetscCall(NMProblemRegisterAll());
   PetscOptionsBegin(comm, NULL, "nemamorph discretization", "");
   PetscCall(NMOptionHelp("-gauge", &text));
-  PetscCall(PetscOptionsFList("-gauge", text, "", NMProblemList, gauge, gauge, len, NULL));
-  {
-    PetscErrorCode (*create)(NMProblem);
-    PetscCall(PetscFunctionListFind(NMProblemList, gauge, &create));
-    PetscCheck(create, comm, PETSC_ERR_USER_INPUT, "Option -gauge %s: unknown gauge (monge or arclength)", gauge);
-  }
+  PetscCall(PetscOptionsEnum("-gauge", text, "", NMGaugeTypes, (PetscEnum)gauge_index, (PetscEnum *)&gauge_index, NULL));
   PetscCall(NMOptionHelp("-quadrature", &text));
   PetscCall(PetscOptionsEnum("-quadrature", text, "", NMQuadratureTypes, (PetscEnum)*quadrature, (PetscEnum *)quadrature, NULL));
   PetscCall(NMOptionHelp("-fe_order", &text));
   PetscCall(NMOptionsInt("-fe_order", text, "", *fe_order, fe_order, NULL));
   PetscOptionsEnd();
+  PetscCall(PetscStrncpy(gauge, NMGaugeTypes[gauge_index], len));
   PetscCall(check_fe_order(comm, params->n, *fe_order));
   PetscCall(NMElementCheckRule(comm, *fe_order, *quadrature));
   PetscFunctionReturn(PETSC_SUCCESS);
