@@ -126,9 +126,10 @@ def curvature_colors(K, limit, cmap=CMAP):
 
 
 def cell_area(s):
-    """Area of each cell (per radian of theta): r_mid dr / cos(phi_mid)."""
-    pm = 0.5 * (s["phi"][1:] + s["phi"][:-1])
-    return s["r_mid"] * np.diff(s["r"]) / np.cos(pm)
+    """Area of each cell (per radian of theta): r_mid times the length of the meridian's
+    chord over the cell (both gauges: an overhanging cell has dr < 0, where the Monge
+    form r dr / cos(phi) divides two small numbers near the vertical)."""
+    return s["r_mid"] * np.hypot(np.diff(s["r"]), np.diff(s["zeta"]))
 
 
 def with_cap(s):
