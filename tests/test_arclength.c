@@ -6,6 +6,7 @@
    here is written out again from that derivation), converging like n^-2. */
 #include "nemamorph.h"
 #include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA and Hessian */
+#include "nm_taylor.h"
 #include "nm_test.h"
 
 static const NMModuli test_moduli = {1.0, 0.3, 0.7, 0.4, 0.9};
@@ -22,36 +23,6 @@ static PetscErrorCode make_problem(NMQuadratureType quad, PetscInt n, PetscReal 
   PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
   PetscCall(NMProblemSetType(*prob, NMPROBLEMARCLENGTH));
   PetscCall(NMProblemSetQuadrature(*prob, quad));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/* observed orders of the first- and second-order Taylor remainders of F at X along D */
-static PetscErrorCode taylor_orders(NMProblem prob, Vec X, Vec D, PetscReal eps, PetscReal order[2])
-{
-  Vec       G, Y, HD;
-  PetscReal F0, F1, dg, dHd, rem[2][2];
-
-  PetscFunctionBeginUser;
-  PetscCall(VecDuplicate(X, &G));
-  PetscCall(VecDuplicate(X, &Y));
-  PetscCall(VecDuplicate(X, &HD));
-  PetscCall(NMProblemEnergy(prob, X, &F0, G));
-  PetscCall(NMProblemHessian(prob, X, prob->hessian));
-  PetscCall(VecDot(G, D, &dg));
-  PetscCall(MatMult(prob->hessian, D, HD));
-  PetscCall(VecDot(HD, D, &dHd));
-  for (int k = 0; k < 2; k++) {
-    const PetscReal e = eps / (1 << k);
-    PetscCall(VecWAXPY(Y, e, D, X));
-    PetscCall(NMProblemEnergy(prob, Y, &F1, NULL));
-    rem[0][k] = PetscAbsReal(F1 - F0 - e * dg);
-    rem[1][k] = PetscAbsReal(F1 - F0 - e * dg - 0.5 * e * e * dHd);
-  }
-  order[0] = PetscLog2Real(rem[0][0] / rem[0][1]);
-  order[1] = PetscLog2Real(rem[1][0] / rem[1][1]);
-  PetscCall(VecDestroy(&G));
-  PetscCall(VecDestroy(&Y));
-  PetscCall(VecDestroy(&HD));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -100,7 +71,7 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(VecShift(D, -0.5));
     PetscCall(VecSetRandom(E, rnd));
     PetscCall(VecShift(E, -0.5));
-    PetscCall(taylor_orders(prob, X, D, 1e-3, order));
+    PetscCall(nm_taylor_orders(prob, X, D, 1e-3, order));
     PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: gradient Taylor remainder order", NMQuadratureTypes[quad]));
     nm_check_range(what, order[0], 1.9, 2.1);
     PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: Hessian-product Taylor remainder order", NMQuadratureTypes[quad]));

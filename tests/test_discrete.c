@@ -8,6 +8,7 @@
 #include "nemamorph.h"
 #include "nemamorph/analytic.h"
 #include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA, radii and Hessian matrix */
+#include "nm_taylor.h"
 #include "nm_test.h"
 
 static PetscErrorCode make_problem_order(NMGridType grid, NMQuadratureType quad, PetscInt order, PetscInt n, NMProblem *prob)
@@ -29,36 +30,6 @@ static PetscErrorCode make_problem(NMGridType grid, NMQuadratureType quad, Petsc
 {
   PetscFunctionBeginUser;
   PetscCall(make_problem_order(grid, quad, 1, n, prob));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-/* observed orders of the first- and second-order Taylor remainders of F at X along D */
-static PetscErrorCode taylor_orders(NMProblem prob, Vec X, Vec D, PetscReal eps, PetscReal order[2])
-{
-  Vec       G, Y, HD;
-  PetscReal F0, F1, dg, dHd, rem[2][2];
-
-  PetscFunctionBeginUser;
-  PetscCall(VecDuplicate(X, &G));
-  PetscCall(VecDuplicate(X, &Y));
-  PetscCall(VecDuplicate(X, &HD));
-  PetscCall(NMProblemEnergy(prob, X, &F0, G));
-  PetscCall(NMProblemHessian(prob, X, prob->hessian));
-  PetscCall(VecDot(G, D, &dg));
-  PetscCall(MatMult(prob->hessian, D, HD));
-  PetscCall(VecDot(HD, D, &dHd));
-  for (int k = 0; k < 2; k++) {
-    const PetscReal e = eps / (1 << k);
-    PetscCall(VecWAXPY(Y, e, D, X));
-    PetscCall(NMProblemEnergy(prob, Y, &F1, NULL));
-    rem[0][k] = PetscAbsReal(F1 - F0 - e * dg);
-    rem[1][k] = PetscAbsReal(F1 - F0 - e * dg - 0.5 * e * e * dHd);
-  }
-  order[0] = PetscLog2Real(rem[0][0] / rem[0][1]);
-  order[1] = PetscLog2Real(rem[1][0] / rem[1][1]);
-  PetscCall(VecDestroy(&G));
-  PetscCall(VecDestroy(&Y));
-  PetscCall(VecDestroy(&HD));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -96,7 +67,7 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
     PetscCall(VecSetRandom(D, rnd));
     PetscCall(VecShift(D, -0.5));
-    PetscCall(taylor_orders(prob, X, D, 1e-3, order));
+    PetscCall(nm_taylor_orders(prob, X, D, 1e-3, order));
     PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s, fe_order %d: gradient Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad], (int)fe_order));
     nm_check_range(what, order[0], 1.9, 2.1);
     PetscCall(PetscSNPrintf(what, sizeof(what), "%s grid, %s, fe_order %d: Hessian Taylor remainder order", NMGridTypes[grid], NMQuadratureTypes[quad], (int)fe_order));

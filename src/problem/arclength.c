@@ -511,21 +511,6 @@ static PetscErrorCode set_quadrature(NMProblem prob, NMQuadratureType type)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The flat state phi = 0 with the uniform phase psi, projected into the bounds. */
-static PetscErrorCode flat_state(NMProblem prob, PetscReal psi, Vec X)
-{
-  NMNode  *x;
-  PetscInt xs, xm;
-
-  PetscFunctionBeginUser;
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, X, &x));
-  for (PetscInt i = xs; i < xs + xm; i++) x[i] = (NMNode){0.0, psi};
-  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
-  PetscCall(NMProblemProject(prob, X));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The lumped mass of 2 pi dtau on the flat disc (tau = ln(1/Delta) x): the Monge gauge's
    on its log grid, so that the flat spectra of the two gauges compare. */
 static PetscErrorCode lumped_mass(NMProblem prob, Vec m)
@@ -562,7 +547,6 @@ PetscErrorCode NMProblemCreate_Arclength(NMProblem prob)
   prob->ops.energy        = energy;
   prob->ops.hessian       = hessian;
   prob->ops.profile       = profile;
-  prob->ops.flat_state    = flat_state;
   prob->ops.lumped_mass   = lumped_mass;
   prob->ops.interpolation = interpolation;
   PetscFunctionReturn(PETSC_SUCCESS);

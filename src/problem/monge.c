@@ -193,24 +193,6 @@ static PetscErrorCode destroy(NMProblem prob)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The flat state phi = 0 with the uniform phase psi, projected into the bounds. */
-static PetscErrorCode flat_state(NMProblem prob, PetscReal psi, Vec X)
-{
-  NMNode  *x;
-  PetscInt xs, xm;
-
-  PetscFunctionBeginUser;
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, X, &x));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    x[i].phi = 0.0;
-    x[i].psi = psi;
-  }
-  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
-  PetscCall(NMProblemProject(prob, X));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The grid and the bounds, which carry the boundary conditions. */
 static PetscErrorCode setup(NMProblem prob)
 {
@@ -237,7 +219,6 @@ PetscErrorCode NMProblemCreate_Monge(NMProblem prob)
   prob->ops.energy        = NMProblemEnergy_Monge;
   prob->ops.hessian       = NMProblemHessian_Monge;
   prob->ops.profile       = NMProfileCompute_Monge;
-  prob->ops.flat_state    = flat_state;
   prob->ops.lumped_mass   = lumped_mass;
   prob->ops.interpolation = interpolation;
   PetscFunctionReturn(PETSC_SUCCESS);

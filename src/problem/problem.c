@@ -383,8 +383,23 @@ PetscErrorCode NMProfileCompute(NMProblem prob, Vec X, NMProfile *prof)
 */
 PetscErrorCode NMFlatState(NMProblem prob, PetscReal psi, Vec X)
 {
+  NMNode  *x;
+  PetscInt xs, xm;
+
   PetscFunctionBeginUser;
-  PetscCall((*prob->ops.flat_state)(prob, psi, X));
+  if (prob->ops.flat_state) {
+    PetscCall((*prob->ops.flat_state)(prob, psi, X));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  /* both gauges' nodal fields: phi = 0 and psi at every node */
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, X, &x));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    x[i].phi = 0.0;
+    x[i].psi = psi;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+  PetscCall(NMProblemProject(prob, X));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

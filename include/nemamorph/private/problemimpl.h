@@ -12,7 +12,7 @@ typedef struct {
   PetscErrorCode (*energy)(NMProblem, Vec, PetscReal *, Vec); /* F(X) and, when G is not NULL, its gradient */
   PetscErrorCode (*hessian)(NMProblem, Vec, Mat);
   PetscErrorCode (*profile)(NMProblem, Vec, NMProfile *);
-  PetscErrorCode (*flat_state)(NMProblem, PetscReal, Vec);
+  PetscErrorCode (*flat_state)(NMProblem, PetscReal, Vec);       /* NULL: phi = 0 and the uniform psi at every node (both gauges) */
   PetscErrorCode (*set_quadrature)(NMProblem, NMQuadratureType); /* the rule of the cell integrals; NULL: the type has one */
   PetscErrorCode (*lumped_mass)(NMProblem, Vec);                 /* the diagonal norm of the stability eigenproblem */
   PetscErrorCode (*interpolation)(NMProblem, NMProblem, Mat *);  /* from a coarse problem (first) to its finer one (second) */
