@@ -160,8 +160,32 @@ static void check_values(const NMStoredState *st, const char *fname, const char 
     }
 }
 
+/* Whether the file's /parameters say its states are of the arclength gauge. */
+static PetscBool stored_in_arclength_gauge(hid_t file)
+{
+  char      gauge[64] = "";
+  PetscBool arclength = PETSC_FALSE;
+  hid_t     group;
+
+  if (H5Lexists(file, "parameters", H5P_DEFAULT) <= 0 || (group = H5Gopen2(file, "parameters", H5P_DEFAULT)) < 0) return PETSC_FALSE;
+  if (read_string_attribute(group, "gauge", gauge, sizeof(gauge))) arclength = (PetscBool)!strcmp(gauge, NMPROBLEMARCLENGTH);
+  H5Gclose(group);
+  return arclength;
+}
+
+/* An arclength state's nodes sit at x_i = i / n of its conformal coordinate, and its r
+   (the state's radii) may turn back: its nodes are given the radii r_0^(1 - x_i) of the
+   flat disc instead (the log grid, increasing), at which NMStoredStateFill copies it to
+   an arclength problem of the same n and interpolates it linearly in x otherwise. */
+static void conformal_node_radii(NMStoredState *st)
+{
+  const PetscReal core = st->r[0];
+
+  for (PetscInt i = 1; i < st->count - 1; i++) st->r[i] = PetscPowReal(core, 1.0 - (PetscReal)i / (PetscReal)(st->count - 1));
+}
+
 /* The datasets r, phi, psi of the open group: equal lengths of at least 2 nodes, finite. */
-static PetscErrorCode read_state_group(hid_t group, const char *fname, const char *path, NMStoredRead *rd)
+static PetscErrorCode read_state_group(hid_t group, const char *fname, const char *path, PetscBool conformal, NMStoredRead *rd)
 {
   const char *const names[] = {"r", "phi", "psi"};
   hssize_t          count[3];
@@ -178,6 +202,7 @@ static PetscErrorCode read_state_group(hid_t group, const char *fname, const cha
   read_dataset(group, fname, path, "r", rd->st.r, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) read_dataset(group, fname, path, "phi", rd->st.phi, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) read_dataset(group, fname, path, "psi", rd->st.psi, rd->msg, sizeof(rd->msg));
+  if (!rd->msg[0] && conformal) conformal_node_radii(&rd->st);
   if (!rd->msg[0]) check_values(&rd->st, fname, path, rd->msg, sizeof(rd->msg));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -205,7 +230,7 @@ static PetscErrorCode read_on_rank0(const char *spec, NMStoredRead *rd)
   if (is_hdf5 <= 0 || (file = H5Fopen(fname, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0) PetscCall(PetscSNPrintf(rd->msg, sizeof(rd->msg), "%s is not an HDF5 file", fname));
   if (!rd->msg[0]) check_format(file, fname, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) group = open_state_group(file, fname, path, rd->msg, sizeof(rd->msg));
-  if (!rd->msg[0]) PetscCall(read_state_group(group, fname, path, rd));
+  if (!rd->msg[0]) PetscCall(read_state_group(group, fname, path, stored_in_arclength_gauge(file), rd));
   if (group >= 0) H5Oclose(group);
   if (file >= 0) H5Fclose(file);
   NM_H5(H5Eset_auto2(H5E_DEFAULT, old_func, old_data));

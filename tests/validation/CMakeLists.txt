@@ -33,7 +33,7 @@ set_tests_properties(arclength_reference PROPERTIES LABELS "validation" TIMEOUT 
 # thresholds of both gauges.
 add_test(NAME arclength_closed_forms COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/arclength_closed_forms.py ${PROJECT_SOURCE_DIR}/scripts/arclength_closed_forms.py ${PROJECT_SOURCE_DIR}/scripts/arclength_reference.py)
 set_tests_properties(arclength_closed_forms PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
-foreach(t arclength_monge arclength_overhang arclength_stability)
+foreach(t arclength_monge arclength_overhang arclength_stability arclength_self_contact)
   add_test(NAME ${t} COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py ${NM_EXE} ${PROJECT_SOURCE_DIR}/options)
   set_tests_properties(${t} PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
