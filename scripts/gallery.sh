@@ -4,7 +4,11 @@
 # --profile into docs/figures/<panel>.png (and, where the lowest state is not the
 # state the paper pictures, that state too, into docs/figures/<panel>-paper.png), and
 # write docs/gallery.md: the paper's description of each panel beside what nemamorph
-# found, with every distinct minimum of the JSON summary.
+# found, with every distinct minimum of the JSON summary. The panels whose Monge answer
+# presses on the gauge's bound (ARCLENGTH: fig3d, fig4c, fig4e) are solved again with
+# -gauge arclength (the default solver: bnls fails starts there) and drawn into
+# docs/figures/<panel>-arclength.png (and <panel>-arclength-paper.png when the lowest
+# state is not the paper's), with the two gauges' answers side by side.
 #
 #   scripts/gallery.sh            # needs build/nemamorph (cmake --build build)
 #
@@ -20,6 +24,7 @@ N=${N:-400}
 SIZE=${SIZE:-1600x800}
 JOBS=${JOBS:-2}
 PANELS="fig1d fig1e fig2c fig2d fig3c fig3d fig3e fig4b fig4c fig4d fig4e fig4f"
+ARCLENGTH="fig3d fig4c fig4e"
 
 if [ ! -x "$EXE" ]; then
   echo "gallery.sh: $EXE is not an executable (build first, or set NEMAMORPH)" >&2
@@ -30,32 +35,44 @@ trap 'rm -rf "$TMP"' EXIT INT TERM
 export MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1
 mkdir -p "$ROOT/docs/figures"
 
-# the solves, $JOBS at a time, the slow ones first (fig4e takes minutes at n 400)
+# the solves, $JOBS at a time, the slow ones first (fig4e takes minutes at n 400). A job
+# is <panel>:<gauge>; the Monge gauge (the paper's method) with bnls, the arclength gauge
+# with the default solver (bnls stops with DIVERGED_LS_FAILURE on the psi = 1.5 starts).
 solve() {
-  echo "gallery.sh: solving $1 (n $N)" >&2
-  if "$EXE" solve -options_file "$ROOT/options/$1.opts" -tao_type bnls -n "$N" \
-    -summary_format json -output "$TMP/$1.h5" > "$TMP/$1.json" 2> "$TMP/$1.err"; then
-    : > "$TMP/$1.ok"
+  local p=${1%%:*} gauge=${1#*:} stem=${1%%:*} extra
+  if [ "$gauge" = arclength ]; then
+    stem=$p-arclength extra="-gauge arclength"
+  else
+    extra="-tao_type bnls"
+  fi
+  echo "gallery.sh: solving $p (n $N, $gauge gauge)" >&2
+  # shellcheck disable=SC2086 # $extra is two words
+  if "$EXE" solve -options_file "$ROOT/options/$p.opts" $extra -n "$N" \
+    -summary_format json -output "$TMP/$stem.h5" > "$TMP/$stem.json" 2> "$TMP/$stem.err"; then
+    : > "$TMP/$stem.ok"
   fi
 }
-ORDER="fig4e fig3d fig4c"
+ORDER="fig4e:monge fig3d:monge fig4c:monge"
 for p in $PANELS; do
-  case " $ORDER " in *" $p "*) ;; *) ORDER="$ORDER $p" ;; esac
+  case " $ORDER " in *" $p:monge "*) ;; *) ORDER="$ORDER $p:monge" ;; esac
 done
-for p in $ORDER; do
+for p in $ARCLENGTH; do ORDER="$ORDER $p:arclength"; done
+for job in $ORDER; do
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-  solve "$p" &
+  solve "$job" &
 done
 wait
-for p in $PANELS; do
-  if [ ! -e "$TMP/$p.ok" ]; then
-    echo "gallery.sh: nemamorph solve failed on options/$p.opts:" >&2
-    cat "$TMP/$p.err" >&2
+for job in $ORDER; do
+  stem=${job%%:*}
+  [ "${job#*:}" = arclength ] && stem=$stem-arclength
+  if [ ! -e "$TMP/$stem.ok" ]; then
+    echo "gallery.sh: nemamorph solve failed on options/${job%%:*}.opts (${job#*:} gauge):" >&2
+    cat "$TMP/$stem.err" >&2
     exit 1
   fi
 done
 
-"$PY" - "$ROOT" "$TMP" "$N" "$SIZE" "$PANELS" "$JOBS" <<'EOF'
+"$PY" - "$ROOT" "$TMP" "$N" "$SIZE" "$PANELS" "$JOBS" "$ARCLENGTH" <<'EOF'
 """Render the panels and write docs/gallery.md (run by scripts/gallery.sh)."""
 import json
 import math
@@ -68,6 +85,7 @@ import h5py
 import numpy as np
 
 ROOT, TMP, N, SIZE, PANELS, JOBS = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], sys.argv[5].split(), int(sys.argv[6])
+ARCLENGTH = sys.argv[7].split()
 PLOT = os.path.join(ROOT, "scripts", "plot_surface.py")
 
 # What the paper shows in each panel (Pearce et al.: main-text captions and text, SI
@@ -132,18 +150,34 @@ PAPER = {
 }
 
 
+# The paper's state in the arclength gauge (docs/validation.md "The arclength gauge"):
+# the dome of Fig. 3d/4c overhangs with a neck; Fig. 4e's inverted dome is the apex-up
+# state labelled "inverted ...", overhanging (`overhang`: the meridian turns back).
+ARC_PAPER = {
+    "fig3d": dict(want=r"^domed", up=True),
+    "fig4c": dict(want=r"^domed", up=True),
+    "fig4e": dict(want=r"^inverted", up=True, overhang=True),
+}
+
+
 def matches(m, spec):
     label = re.sub(r" \(saddle\)$", "", m["state"] or "")
-    return re.search(spec["want"], label) is not None and (not spec["up"] or m["apex_height"] > 0)
+    return (re.search(spec["want"], label) is not None and (not spec["up"] or m["apex_height"] > 0)
+            and (not spec.get("overhang") or bool(m.get("overhang"))))
+
+
+def cell_area(g):
+    """Area of each cell per radian of theta: r_mid times the meridian's chord (as
+    scripts/plot_surface.py; an overhanging cell has dr < 0)."""
+    return g["r_mid"][:] * np.hypot(np.diff(g["r"][:]), np.diff(g["zeta"][:]))
 
 
 def profile_facts(h5, group):
     """A line of numbers read off the fields: the range of psi and where K < 0."""
     with h5py.File(h5, "r") as f:
         g = f[group]
-        r, phi, psi = g["r"][:], g["phi"][:], g["psi"][:]
-        rm, K = g["r_mid"][:], g["K"][:]
-    area = rm * np.diff(r) / np.cos(0.5 * (phi[1:] + phi[:-1]))
+        r, psi, K = g["r"][:], g["psi"][:], g["K"][:]
+        area = cell_area(g)
     neg = K < -1e-3
     out = [f"ψ between {psi.min():.3f} and {psi.max():.3f} rad (ψ(Δ) = {psi[0]:.3f}, ψ(1) = {psi[-1]:.3f})"]
     if neg.any():
@@ -171,8 +205,8 @@ def caveats(h5, group, m, minima):
     out = []
     with h5py.File(h5, "r") as f:
         g = f[group]
-        r, phi, psi = g["r"][:], g["phi"][:], g["psi"][:]
-    area = np.diff(r**2) / np.cos(0.5 * (phi[1:] + phi[:-1]))  # per cell, up to a constant
+        psi = g["psi"][:]
+        area = cell_area(g)
     psim = 0.5 * (psi[1:] + psi[:-1])
     words = (m["state"] or "").split()
     if words and words[-1] == "aster" and psi.max() > 1.0:
@@ -240,6 +274,124 @@ def params_line(js):
             f"k3 = {p['k3']:.4g}, Δ = {js['core_radius']:.3g}; " + ", ".join(bc))
 
 
+def degrees(m):
+    return math.degrees(m["max_abs_phi"])
+
+
+def angle_note(m):
+    if m.get("overhang"):
+        return "overhang"
+    if m.get("gauge_limited"):
+        return "gauge-limited"
+    if m.get("near_gauge_bound"):
+        return "`near_gauge_bound`: within 5° of 90°"
+    return ""
+
+
+def neck(m, js):
+    return f"{m['min_radius']:.4f}" if m["min_radius"] > js["core_radius"] * (1 + 1e-9) else f"none (Δ = {js['core_radius']:.3g})"
+
+
+def arc_minima_table(minima, js, mark):
+    rows = ["| # | state | energy F | ζ(0) | largest angle | neck | λ_min | notes |",
+            "|---|---|---|---|---|---|---|---|"]
+    for k, m in enumerate(minima):
+        note = (["lowest (the answer)"] if k == 0 else []) + ([mark[k]] if k in mark else [])
+        note += [x for x in (angle_note(m), "" if m.get("converged", True) else "not converged") if x]
+        rows.append(f"| {k} | {m['state']} | {m['energy']:.6f} | {m['apex_height']:.4f} | {degrees(m):.1f}° | "
+                    f"{neck(m, js)} | {m.get('lambda_min', float('nan')):.3g} | {'; '.join(note)} |")
+    return "\n".join(rows)
+
+
+def percent(new, old):
+    return 100.0 * (new - old) / abs(old)
+
+
+def arclength_section(p, js_monge):
+    """The arclength gauge's answer beside the Monge one, its pictures queued; returns the
+    markdown lines and the summary table's cell."""
+    js = json.load(open(os.path.join(TMP, p + "-arclength.json")))
+    h5 = os.path.join(TMP, p + "-arclength.h5")
+    minima, spec = js["minima"], ARC_PAPER[p]
+    mon = js_monge["minima"][0] if js_monge["minima"] else None
+    png = os.path.join(ROOT, "docs", "figures", p + "-arclength.png")
+    paper_png = os.path.join(ROOT, "docs", "figures", p + "-arclength-paper.png")
+    s = ["", "### The same scene in the arclength gauge", "",
+         f"`nemamorph solve -options_file options/{p}.opts -gauge arclength -n {N}` (the default solver, "
+         f"{js['tao_type']}, see the note under the table at the top); the "
+         "meridian is parametrized along itself, so the surface may turn past the vertical (docs/model.md "
+         "“The C implementation”, docs/validation.md “The arclength gauge”). The Monge picture above is the "
+         "paper's method and stays."]
+    if not minima:
+        s += ["", "No start converged in the arclength gauge."]
+        return s, "no start converged"
+    ans = minima[0]
+    render(h5, png)
+    rows = [("lowest state", lambda m, j: f"**{m['state']}**"),
+            ("energy F", lambda m, j: f"{m['energy']:.6f}"),
+            ("ζ(0)", lambda m, j: f"{m['apex_height']:.4f}"),
+            ("largest tangent angle", lambda m, j: f"{degrees(m):.1f}°"
+             + (f" ({angle_note(m)})" if angle_note(m) else "")),
+            ("neck radius (`min_radius`)", lambda m, j: neck(m, j)),
+            ("distinct minima / saddles / starts", lambda m, j: f"{len(j['minima'])} / "
+             f"{len(j.get('saddles', []))} / {j['starts']}"),
+            ("starts that did not converge", lambda m, j: str(len(j.get("failed_starts", []))))]
+    s += ["", f"| n = {N} | Monge gauge (`-tao_type bnls`, above) | arclength gauge (`-gauge arclength`) |",
+          "|---|---|---|"]
+    for name, cell in rows:
+        s.append(f"| {name} | {cell(mon, js_monge) if mon else '-'} | {cell(ans, js)} |")
+    dF = percent(ans["energy"], mon["energy"]) if mon else float("nan")
+    s.append("")
+    if mon and (mon.get("near_gauge_bound") or mon.get("gauge_limited")) and ans.get("overhang"):
+        s.append(f"What changed, and why: the Monge answer presses on its gauge's bound (max |φ| = {degrees(mon):.1f}°, "
+                 "the gauge ζ(r) cannot pass the vertical 90°); in the arclength gauge the lowest state "
+                 f"overhangs (max |φ| = {degrees(ans):.1f}°, a neck at r = {ans['min_radius']:.4f}) and F is "
+                 f"{'lower' if dF < 0 else 'higher'} by {abs(dF):.1f} %.")
+    else:
+        s.append(f"What changed: the Monge answer reaches max |φ| = {degrees(mon):.1f}°"
+                 + (f", the arclength one {degrees(ans):.1f}°" if mon else "")
+                 + f"; F differs by {dF:+.1f} %.")
+    s += ["", f"Its fields: {profile_facts(h5, '/state')}.",
+          "", f"![{p}: lowest state, arclength gauge](figures/{p}-arclength.png)", ""]
+    cell = f"{ans['state']}, {degrees(ans):.1f}°" + (" (overhang)" if ans.get("overhang") else "") + f", F {dF:+.1f} %"
+    paper_k = None if matches(ans, spec) else next((k for k, m in enumerate(minima) if matches(m, spec)), None)
+    if matches(ans, spec):
+        cell += "; the paper's kind"
+        if os.path.exists(paper_png):
+            os.remove(paper_png)
+    elif paper_k is not None:
+        m = minima[paper_k]
+        render(h5, paper_png, paper_k)
+        cell += f"; the paper's state: minimum #{paper_k} (ΔF = +{m['energy'] - ans['energy']:.4f})"
+        mon_k = next((k for k, x in enumerate(js_monge["minima"]) if matches(x, dict(spec, overhang=False))), None)
+        cmp = ""
+        if mon_k is not None:
+            x = js_monge["minima"][mon_k]
+            cmp = (f" In the Monge gauge the lowest minimum of that label and apex up is #{mon_k}, the {x['state']} "
+                   f"at F = {x['energy']:.6f} (max |φ| = {degrees(x):.1f}°"
+                   + (f", {angle_note(x)}" if angle_note(x) else "") + f"); the arclength one is "
+                   f"{abs(percent(m['energy'], x['energy'])):.1f} % {'lower' if m['energy'] < x['energy'] else 'higher'}.")
+        s += [f"The paper's state (label matching `{spec['want']}`, apex up"
+              + (", overhanging" if spec.get("overhang") else "") + f") is minimum #{paper_k}: **{m['state']}**, "
+              f"F = {m['energy']:.6f} ({m['energy'] - ans['energy']:.4f} above the lowest), ζ(0) = "
+              f"{m['apex_height']:.4f}, max |φ| = {degrees(m):.1f}°, neck r = {neck(m, js)}, λ_min = "
+              f"{m.get('lambda_min', float('nan')):.3g}"
+              + (" (a stable minimum)" if (m.get("lambda_min") or 0) > 0 else "") + "." + cmp,
+              "", f"Its fields: {profile_facts(h5, f'/minima/{paper_k}')}.",
+              "", f"![{p}: the paper's state in the arclength gauge, minimum #{paper_k}](figures/{p}-arclength-paper.png)", ""]
+    else:
+        cell += "; the paper's state not found"
+        s += [f"No minimum of the paper's kind (label matching `{spec['want']}`, apex up) in this gauge.", ""]
+        if os.path.exists(paper_png):
+            os.remove(paper_png)
+    mark = {paper_k: "the paper's state (drawn)"} if paper_k is not None else {}
+    s += ["Every distinct minimum in the arclength gauge (JSON summary):", "", arc_minima_table(minima, js, mark), ""]
+    if js.get("failed_starts"):
+        s += [f"{len(js['failed_starts'])} start(s) did not converge: "
+              + ", ".join(f"{m['start']} ({m['tao_reason']})" for m in js["failed_starts"]) + ".", ""]
+    return s, cell
+
+
 md = ["# Gallery: the paper's pictured states, as nemamorph finds them", "",
       "Generated by `scripts/gallery.sh` (do not edit by hand; it needs `build/nemamorph` and takes a few",
       "minutes on two cores): each single-scene options file is solved with",
@@ -253,7 +405,8 @@ md = ["# Gallery: the paper's pictured states, as nemamorph finds them", "",
       "", "Labels follow docs/model.md (“State labels”): the director part names ψ at the core node (Δ) and at",
       "the edge, so a state whose ψ changes inside the membrane but returns to the same value at both ends",
       "keeps a one-word label (see the ψ range given for each state).", ""]
-summary_rows = ["| panel | paper | nemamorph's lowest state | paper's state found |", "|---|---|---|---|"]
+summary_rows = ["| panel | paper | nemamorph's lowest state | paper's state found | arclength gauge: lowest state, largest angle, F against Monge |",
+                "|---|---|---|---|---|"]
 sections = []
 
 for p in PANELS:
@@ -333,17 +486,27 @@ for p in PANELS:
     if js.get("failed_starts"):
         s += [f"{len(js['failed_starts'])} start(s) did not converge: "
               + ", ".join(f"{m['start']} ({m['tao_reason']})" for m in js["failed_starts"]) + ".", ""]
+    arc_cell = "-"
+    if p in ARCLENGTH:
+        lines, arc_cell = arclength_section(p, js)
+        s += lines
     sections.append("\n".join(s))
     summary_rows.append(f"| [{p}](#{p}) | "
                         f"{spec['title'].split(': ', 1)[1]} | "
-                        f"{answer['state'] if answer else '-'} | {verdict} |")
+                        f"{answer['state'] if answer else '-'} | {verdict} | {arc_cell} |")
 
 from concurrent.futures import ThreadPoolExecutor
 
 with ThreadPoolExecutor(max_workers=max(1, JOBS)) as pool:
     list(pool.map(run_render, RENDERS))
 
-md += summary_rows + [""] + sections
+md += summary_rows + ["", "The last column is filled for the panels whose Monge answer presses on the gauge's bound "
+                       f"({', '.join(ARCLENGTH)}): they are solved again with `-gauge arclength` (issue 16), drawn "
+                       "beside the Monge picture in their sections; “-”: not solved in that gauge. The arclength "
+                       "solves use the default solver (BLMVM), not bnls: with `-tao_type bnls` at n = 400 two "
+                       "ψ = 1.5 starts of each of these scenes stop with DIVERGED_LS_FAILURE, and one start of "
+                       "Fig. 3d takes 4363 iterations (28 s); the default converges every start, to the same "
+                       "lowest states.", ""] + sections
 with open(os.path.join(ROOT, "docs", "gallery.md"), "w") as f:
     f.write("\n".join(md))
 print("gallery.sh: wrote docs/gallery.md and docs/figures/", file=sys.stderr)
