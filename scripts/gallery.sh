@@ -347,10 +347,9 @@ def arclength_section(p, js_monge):
                  "the gauge ζ(r) cannot pass the vertical 90°); in the arclength gauge the lowest state "
                  f"overhangs (max |φ| = {degrees(ans):.1f}°, a neck at r = {ans['min_radius']:.4f}) and F is "
                  f"{'lower' if dF < 0 else 'higher'} by {abs(dF):.1f} %.")
-    else:
-        s.append(f"What changed: the Monge answer reaches max |φ| = {degrees(mon):.1f}°"
-                 + (f", the arclength one {degrees(ans):.1f}°" if mon else "")
-                 + f"; F differs by {dF:+.1f} %.")
+    elif mon:
+        s.append(f"What changed: the Monge answer reaches max |φ| = {degrees(mon):.1f}°, the arclength one "
+                 f"{degrees(ans):.1f}°; F differs by {dF:+.1f} %.")
     s += ["", f"Its fields: {profile_facts(h5, '/state')}.",
           "", f"![{p}: lowest state, arclength gauge](figures/{p}-arclength.png)", ""]
     cell = f"{ans['state']}, {degrees(ans):.1f}°" + (" (overhang)" if ans.get("overhang") else "") + f", F {dF:+.1f} %"
