@@ -157,11 +157,52 @@ static PetscErrorCode sphere_tests(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The flat disc (phi = 0, T = ln(1/Delta)) with a phase winding linearly, psi = a tau:
+   per unit tau g = k1 (C - a S)^2 + k3 (a C + S)^2 + sigma r^2, so with the integrals of
+   cos^2, sin^2 and 2 a C S = a sin(2 psi) over [0, T] the energy is 2 pi [k1 (IC - J +
+   a^2 IS) + k3 (a^2 IC + J + IS) + sigma (1 - Delta^2)/2] + pi sigma Delta^2 (the flat
+   cap), IC, IS = T/2 +- sin(2 a T)/(4 a), J = (1 - cos(2 a T))/2. The cross term J carries
+   the sign of the splay's S q and the bend's C q (k1 != k3 here). psi and ln r are then
+   exactly P1 and phi is zero: the only error is the two-point Gauss rule's on cos^2 and
+   sin^2 of a linear function, O(h^4). */
+static PetscErrorCode winding_tests(void)
+{
+  const NMModuli *m           = &test_moduli;
+  const PetscReal core_radius = 0.05, a = 0.3, T = -PetscLogReal(core_radius);
+  const PetscReal IC = T / 2 + PetscSinReal(2 * a * T) / (4 * a), IS = T / 2 - PetscSinReal(2 * a * T) / (4 * a), J = (1 - PetscCosReal(2 * a * T)) / 2;
+  const PetscReal exact = 2 * PETSC_PI * (m->k1 * (IC - J + a * a * IS) + m->k3 * (a * a * IC + J + IS) + m->sigma * (1 - core_radius * core_radius) / 2) + PETSC_PI * m->sigma * core_radius * core_radius;
+  PetscReal       err[2];
+
+  PetscFunctionBeginUser;
+  for (int k = 0; k < 2; k++) {
+    NMProblem prob;
+    Vec       X;
+    NMNode   *x;
+    PetscInt  xs, xm;
+    PetscReal F;
+
+    PetscCall(make_problem(NM_QUADRATURE_GAUSS, 200 << k, core_radius, &prob));
+    PetscCall(DMCreateGlobalVector(prob->da, &X));
+    PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+    PetscCall(DMDAVecGetArray(prob->da, X, &x));
+    for (PetscInt i = xs; i < xs + xm; i++) x[i] = (NMNode){0.0, a * T * prob->x[i]};
+    PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
+    PetscCall(NMProblemEnergy(prob, X, &F, NULL));
+    err[k] = PetscAbsReal(F - exact);
+    PetscCall(VecDestroy(&X));
+    PetscCall(NMProblemDestroy(&prob));
+  }
+  nm_check(err[1] <= 1e-11 * exact, "flat disc, psi = 0.3 tau: |F_400 - F| / F", err[1] / exact, 0.0);
+  nm_check_range("flat disc, psi = 0.3 tau: observed order 200 -> 400 (the Gauss rule's 4)", PetscLog2Real(err[0] / err[1]), 3.8, 4.2);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(taylor_tests());
   PetscCall(sphere_tests());
+  PetscCall(winding_tests());
   PetscCall(SlepcFinalize());
   return nm_test_finish();
 }
