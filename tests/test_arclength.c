@@ -111,7 +111,11 @@ static PetscReal sphere_energy(PetscReal R, PetscReal core_radius, PetscReal psi
   return 2.0 * PETSC_PI * ((m->kB + m->sigma * R * R + m->k3) * b + (m->k1 * C * C + m->k3 * S * S) * (*T - b)) + 2.0 * PETSC_PI * m->kB * (1.0 - c0) + 2.0 * PETSC_PI * m->sigma * core_radius * core_radius / (1.0 + c0);
 }
 
-static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *F)
+/* The discrete energy of the sphere on n cells, and its profile's geometry: the apex
+   height (the pole above the edge plane, R (1 + sqrt(1 - 1/R^2)), apex up), overhang (the
+   zone passes the equator), the neck (none: r rises to R and falls to 1, so the core
+   radius) and no self-contact. */
+static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *F, NMProfile *prof)
 {
   NMProblem prob;
   Vec       X;
@@ -129,6 +133,7 @@ static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscRe
   for (PetscInt i = xs; i < xs + xm; i++) x[i] = (NMNode){-2.0 * PetscAtanReal(t0 * PetscExpReal(T * prob->x[i])), psi};
   PetscCall(DMDAVecRestoreArray(prob->da, X, &x));
   PetscCall(NMProblemEnergy(prob, X, F, NULL));
+  PetscCall(NMProfileCompute(prob, X, prof));
   PetscCall(VecDestroy(&X));
   PetscCall(NMProblemDestroy(&prob));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -146,8 +151,17 @@ static PetscErrorCode sphere_tests(void)
 
       for (int k = 0; k < 3; k++) {
         PetscReal F;
-        PetscCall(sphere_discrete((NMQuadratureType)quad, 100 << k, cases[c][0], cases[c][1], cases[c][2], &F));
+        NMProfile prof;
+        PetscCall(sphere_discrete((NMQuadratureType)quad, 100 << k, cases[c][0], cases[c][1], cases[c][2], &F, &prof));
         err[k] = PetscAbsReal(F - exact);
+        if (k == 2) {
+          const PetscReal R = cases[c][0], apex = R * (1.0 + PetscSqrtReal(1.0 - 1.0 / (R * R)));
+          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s: apex height at n = 400", (double)R, NMQuadratureTypes[quad]));
+          nm_check_rel(what, prof.apex_height, apex, 1e-4);
+          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s: overhang, no neck, no self-contact", (double)R, NMQuadratureTypes[quad]));
+          nm_check(prof.overhang && prof.min_radius == cases[c][1] && !prof.self_contact, what, (double)prof.overhang + 10 * (double)prof.self_contact, 1.0);
+        }
+        PetscCall(NMProfileDestroy(&prof));
       }
       PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s: |F_400 - F| / F", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad]));
       nm_check(err[2] <= 1e-4 * exact, what, err[2] / exact, 0.0);
