@@ -451,6 +451,9 @@ static PetscErrorCode write_point_fields(PetscViewer viewer, const NMParams *p, 
   m.reason        = (TaoConvergedReason)head[NM_SWEEP_FIELD_REASON];
   m.iterations    = (PetscInt)head[NM_SWEEP_FIELD_ITERATIONS];
   m.gauge_limited = (PetscBool)(head[NM_SWEEP_FIELD_GAUGE_LIMITED] != 0.0);
+  m.overhang      = prof.overhang; /* the geometry of the stored fields, as solve's */
+  m.self_contact  = prof.self_contact;
+  m.min_radius    = prof.min_radius;
   PetscCall(PetscSNPrintf(group, sizeof(group), "/fields/%" PetscInt_FMT, rec->index));
   PetscCall(NMStateWriteHDF5(viewer, group, &prof, &m));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "lambda_min", m.lambda_min));
