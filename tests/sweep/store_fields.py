@@ -86,6 +86,8 @@ def check_fields(chk, d, f):
                     chk.check(diff <= 1e-8, tag + "continued (%s): %s as solve's to 1e-8 (%.3g)" % (text(g.attrs["start"]), name, diff))
             e, er = g.attrs["energy"], ref.attrs["energy"]
             chk.check(abs(e - er) <= 1e-12 * abs(er), tag + "energy %r vs solve %r" % (e, er))
+            for name in ("overhang", "self_contact", "min_radius"):  # the geometry of the fields, as solve's
+                chk.check(g.attrs[name] == ref.attrs[name], tag + "%s %r is solve's %r" % (name, g.attrs[name], ref.attrs[name]))
 
 
 def same_fields(chk, a, b, tag):
