@@ -11,7 +11,8 @@ the same matrix (the same density terms at phi = 0, per unit t; agreement to rou
 and the shape eigenvalues differ by the two discretizations' O(h^2) errors, so their
 difference falls by 4 per doubling of n (checked: ratio in [3, 5] from n = 100 to 200 and
 200 to 400). The critical values of `threshold` (the flat state's lowest shape eigenvalue
-crossing zero), extrapolated with -solve_richardson, agree to 1e-9 relative.
+crossing zero), extrapolated with -solve_richardson, agree to 1e-9 relative. And bnls
+(TAO's Newton type on the shell) converges from every start of Fig. 2c.
 """
 import json
 import os
@@ -67,4 +68,13 @@ for scene, param, rng in (("fig2c", "k1", "0,3"), ("fig3c", "kB", "0,3")):
         rel = abs(crit["monge"] - crit["arclength"]) / abs(crit["monge"])
         print("%s critical %s extrapolated: monge %.12g arclength %.12g (rel %.1e)" % (scene, param, crit["monge"], crit["arclength"], rel))
         ck.check(rel <= 1e-9, "%s: the extrapolated critical %s agrees in both gauges to 1e-9 (got %.2e)" % (scene, param, rel))
+# TAO's Newton type on the exact MATSHELL Hessian (docs/model.md, "The C implementation"):
+# its LU preconditioner needs the positive-definite shift (STCG stops at once on an
+# indefinite one: the flat start of Fig. 2c, a saddle, then stalled 2900 iterations) and
+# the trust radius 1 (the dome start's first step to radius 100 left the domain): with both,
+# every start of Fig. 2c converges, in at most 30 iterations
+d = json_run(["solve", "-options_file", os.path.join(OPTIONS, "fig2c.opts"), "-n", "200", "-gauge", "arclength", "-tao_type", "bnls", "-solve_polish", "false", "-quiet"])
+if d:
+    its = [m["iterations"] for m in d["minima"] + d["saddles"]]
+    ck.check(not d["failed_starts"] and d["converged"] and max(its) <= 30, "Fig. 2c with bnls: every start converges without the polish, in at most 30 iterations (failed %d, iterations %s)" % (len(d["failed_starts"]), its))
 ck.finish()
