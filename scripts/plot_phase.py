@@ -2,7 +2,7 @@
 """Draw the paper's phase-diagram panels from `nemamorph sweep` files (docs/figures.md).
 
     plot_phase.py PANEL [PANEL ...] -o OUT.png|.pdf|.svg [--quantity Q] [--analytic LINES.h5]
-                  [--boundaries] [--states] [--size WxH] [--dpi D] [--vmin V] [--vmax V]
+                  [--boundaries] [--states] [--cells] [--size WxH] [--dpi D] [--vmin V] [--vmax V]
                   [--no-lines] [--no-stars] [--title T]
 
 PANEL is one sweep file (layout: docs/sweep.md), or a comma-separated list of files
@@ -49,6 +49,21 @@ Convergence: a numeric point whose answer did not converge is left out of the co
 field (its triangles are blank) and marked with a cross; an answer that is a saddle
 (no stable minimum found) with a plus. The counts are written on the panel and on
 stdout, with the coordinates of every such point.
+
+--cells (ratio sweeps: Fig. 3a-b) draws every point as its own cell (pcolormesh on cell
+edges midway between the points: no interpolation across points, so none across a change
+of state), and on the cell edges between neighbouring converged points whose answers
+differ a black line where the shape word of the state label changes (flat, pointy,
+domed, ...: among them every flat/deformed boundary) and a thin white line where only the
+director words do. Markers: red squares on gauge-limited answers, orange triangles on
+answers near the gauge's bound (max |phi| within 5 degrees of pi/2 in the Monge gauge, of
+pi in the arclength gauge, not limited: the rule of near_gauge_bound, docs/output.md),
+white circles on overhanging answers (|phi| > pi/2), red crosses on points not converged
+(left blank, grey), white pluses on saddles. The gauge flags come from the answers'
+stored states (`sweep -sweep_store_fields`, /fields/K: gauge_limited, max_abs_phi,
+overhang; the gauge from /parameters options); a file without them says so on the panel
+and on stdout. Line panels (Fig. 4a) get the gauge-limited and near-bound markers too
+when the files hold the states.
 
 --states adds, next to a 2-D panel, the state label of every point's answer.
 Headless: the Agg backend is always used. Errors (missing file, not a sweep, a file of
@@ -121,6 +136,7 @@ class Sweep:
         except nemamorph.FormatError as e:
             raise InputError(str(e))
         self.d = dict(f.points)
+        self.fields = f.fields  # {point: State} with -sweep_store_fields, else {}
         self.attrs = f.attrs
         self.params = f.parameters
         self.path = path
@@ -420,6 +436,15 @@ def point_report(sw, mask, what):
     return out
 
 
+def gauge_report(sw):
+    """A line of stdout: the gauge and its flags over the points with a stored state."""
+    known, limited, near, over = gauge_flags(sw)
+    if not known.any():
+        return ["  %s: %s gauge; no stored states (-sweep_store_fields): gauge_limited, near_gauge_bound, overhang unknown" % (sw.name, sweep_gauge(sw))]
+    return ["  %s: %s gauge; of %d points with a stored state: %d gauge-limited, %d near the bound, %d overhanging"
+            % (sw.name, sweep_gauge(sw), known.sum(), limited.sum(), near.sum(), over.sum())]
+
+
 def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
     """A colour panel of a 2-D sweep, its lines and stars; returns the legend handles."""
     from matplotlib.lines import Line2D
@@ -485,6 +510,175 @@ def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
     return handles
 
 
+# ---- cells (--cells: ratio sweeps, one cell per point) ----
+
+PHI_BOUND = {"monge": math.pi / 2, "arclength": math.pi}  # |phi| bound of each gauge, without its margin
+NEAR_GAUGE_DEG = 5.0  # near_gauge_bound: max |phi| within this of the bound, not gauge-limited (src/solve/multistart.c)
+
+
+def sweep_gauge(sw):
+    """The gauge of a sweep: the value after -gauge in /parameters options (monge when absent)."""
+    words = str(sw.params.get("options", "")).split()
+    for k, w in enumerate(words[:-1]):
+        if w == "-gauge":
+            return words[k + 1]
+    return "monge"
+
+
+def cell_edges(centres):
+    """The edges of cells around sorted centres: midway between neighbours, the outer
+    edges as far out as the first (last) midpoint is in."""
+    c = np.asarray(centres, float)
+    if c.size == 1:
+        return np.array([c[0] - 0.5, c[0] + 0.5])
+    mid = 0.5 * (c[1:] + c[:-1])
+    return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
+
+
+def cell_grid(sw):
+    """(edges0, edges1, index) of a ratio sweep: index[j, i] is the point at the i-th
+    axis0 value of the j-th axis1 value (the grid's points, each exactly once)."""
+    a0, a1 = sw.values("axis0"), sw.values("axis1")
+    u0, i0 = np.unique(np.round(a0, 10), return_inverse=True)
+    u1, i1 = np.unique(np.round(a1, 10), return_inverse=True)
+    index = np.full((u1.size, u0.size), -1, dtype=int)
+    index[i1, i0] = np.arange(a0.size)
+    if u0.size * u1.size != a0.size or (index < 0).any():
+        raise InputError("--cells: %s: the points are not a rectangular grid (%d x %d values, %d points)" % (sw.path, u0.size, u1.size, a0.size))
+    return cell_edges(u0), cell_edges(u1), index
+
+
+def shape_word(label):
+    """The shape word of a state label (flat, pointy, domed, ...: docs/model.md)."""
+    return str(label).split(" ", 1)[0]
+
+
+def label_boundaries(sw, e0, e1, index, keep):
+    """The cell edges between neighbouring points of `keep` (converged) whose answers
+    differ: (shape, label) lists of segments ((x0, y0), (x1, y1)); `shape` where the
+    shape word changes (flat/deformed among them), `label` where only the director words do."""
+    labels = np.asarray(sw.d["state"]).astype(str)
+    shape, label = [], []
+
+    def compare(p, q, seg):
+        if not (keep[p] and keep[q]) or labels[p] == labels[q]:
+            return
+        (shape if shape_word(labels[p]) != shape_word(labels[q]) else label).append(seg)
+    rows, cols = index.shape
+    for j in range(rows):
+        for i in range(cols):
+            if i + 1 < cols:
+                compare(index[j, i], index[j, i + 1], ((e0[i + 1], e1[j]), (e0[i + 1], e1[j + 1])))
+            if j + 1 < rows:
+                compare(index[j, i], index[j + 1, i], ((e0[i], e1[j + 1]), (e0[i + 1], e1[j + 1])))
+    return shape, label
+
+
+def gauge_flags(sw):
+    """Per point, from the answers' state groups (-sweep_store_fields): (known,
+    gauge_limited, near_gauge_bound, overhang) boolean arrays; known is False where the
+    file holds no state (no -sweep_store_fields, a resumed point, an error)."""
+    npts = len(sw.d["axis0"])
+    known, limited, near, over = (np.zeros(npts, bool) for _ in range(4))
+    bound = PHI_BOUND.get(sweep_gauge(sw), math.pi / 2)
+    for k, st in sw.fields.items():
+        if not 0 <= k < npts:
+            continue
+        known[k] = True
+        limited[k] = bool(st.attrs.get("gauge_limited", 0))
+        near[k] = (not limited[k]) and float(st.attrs.get("max_abs_phi", 0.0)) >= bound - math.radians(NEAR_GAUGE_DEG)
+        over[k] = bool(st.attrs.get("overhang", 0))
+    return known, limited, near, over
+
+
+# (key, legend, scatter style) of the point markers of --cells, drawn in this order
+CELL_MARKERS = [("gauge_limited", "gauge-limited: |phi| reaches the gauge's bound", dict(marker="s", facecolors="none", edgecolors="red", linewidths=0.8)),
+                ("near_gauge_bound", r"near the gauge's bound (within 5$^\circ$, not limited)", dict(marker="^", facecolors="none", edgecolors="orange", linewidths=0.7)),
+                ("overhang", r"overhang: the meridian turns back ($|\phi| > \pi/2$)", dict(marker="o", facecolors="none", edgecolors="white", linewidths=0.6)),
+                ("not_converged", "not converged (left blank)", dict(marker="x", color="red", linewidths=1.0)),
+                ("saddle", "saddle: no stable minimum found", dict(marker="+", color="white", linewidths=0.8))]
+
+
+def draw_cells(fig, ax, sw, quantity, lines_file, opts, info):
+    """--cells: every point of a ratio sweep as its own cell (no interpolation), the edges
+    between different answers as lines, markers on gauge-limited, near-bound,
+    overhanging, not converged and saddle points."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+    if sw.space != "ratio":
+        raise InputError("--cells: draws ratio sweeps (a rectangular grid); %s is a %s sweep" % (sw.path, sw.space))
+    if quantity not in sw.d:
+        raise InputError("--quantity %s: not in %s" % (quantity, sw.path))
+    if sw.analytic:
+        raise InputError("--cells: %s is an analytic sweep, without states" % sw.path)
+    e0, e1, index = cell_grid(sw)
+    q = sw.values(quantity)
+    conv, stable = sw.converged(), sw.stable()
+    good = np.isfinite(q) & conv
+    vmin, vmax = color_limits(q[good], opts.vlim, quantity)
+    clipped = bool(good.any() and vmax < np.max(q[good]))
+    field = np.ma.masked_array(np.clip(q, vmin, vmax)[index], mask=~good[index])
+    ax.set_facecolor("0.8")
+    pc = ax.pcolormesh(e0, e1, field, shading="flat", cmap="viridis", vmin=vmin, vmax=vmax, zorder=1)
+    pc.set_rasterized(True)
+    cb = fig.colorbar(pc, ax=ax, shrink=0.8, pad=0.02)
+    cb.set_label(quantity_label(sw, quantity, clipped), fontsize=9)
+    if quantity in ANGLE_QUANTITIES:
+        cb.set_ticks(PI_TICKS[0])
+        cb.set_ticklabels(PI_TICKS[1])
+    rect_frame(ax, sw)
+    ax.set_xlim(e0[0], e0[-1])
+    ax.set_ylim(e1[0], e1[-1])
+    handles = []
+    shape, label = label_boundaries(sw, e0, e1, index, conv)
+    if opts.lines:
+        ax.add_collection(LineCollection(label, colors="white", linewidths=0.5, zorder=4, gid="label_boundary"))
+        ax.add_collection(LineCollection(shape, colors="black", linewidths=1.5, zorder=5, gid="shape_boundary"))
+        if shape:
+            handles.append(Line2D([], [], color="black", lw=1.5, label="the shape word changes (flat, pointy, domed, ...)"))
+        if label:
+            handles.append(Line2D([], [], color="white", lw=1.0, label="only the director words change"))
+    known, limited, near, over = gauge_flags(sw)
+    masks = {"gauge_limited": limited, "near_gauge_bound": near, "overhang": over, "not_converged": ~conv, "saddle": conv & ~stable}
+    x, y = sw.values("axis0"), sw.values("axis1")
+    cell_pt = 72.0 * ax.get_position().width * fig.get_figwidth() / max(index.shape[1], 1)
+    size = max(4.0, min(40.0, (0.7 * cell_pt) ** 2))
+    pinfo = {"file": sw.path, "layout": "cells", "gauge": sweep_gauge(sw), "grid": index.shape, "points": int(len(q)),
+             "not_converged": int((~conv).sum()), "saddles": int((conv & ~stable).sum()), "no_state": int((~known).sum()),
+             "shape_segments": shape, "label_segments": label, "markers": {}, "stars": [], "lines": {},
+             "labels": {lab: int((np.asarray(sw.d["state"]).astype(str) == lab).sum()) for lab in np.unique(np.asarray(sw.d["state"]).astype(str))}}
+    for key, lab, style in CELL_MARKERS:
+        m = masks[key]
+        pinfo["markers"][key] = np.column_stack([x[m], y[m]])
+        if m.any():
+            ax.scatter(x[m], y[m], s=size, zorder=6, gid=key, **style)
+            handles.append(Line2D([], [], ls="", label="%s: %d" % (lab, m.sum()), color=style.get("color"), marker=style["marker"],
+                                  markerfacecolor="none", markeredgecolor=style.get("edgecolors", style.get("color"))))
+    if opts.lines:
+        for key, lab, style, paths in analytic_lines(sw, lines_file or sw, quantity):
+            pinfo["lines"][key] = [to_values(sw, p) for p in paths]
+            for p in paths:
+                ax.plot(p[:, 0], p[:, 1], zorder=5, **style)
+            if paths:
+                handles.append(Line2D([], [], label=lab, **style))
+    if opts.stars:
+        for name, color, where, lab in star_set(sw, quantity):
+            sx, sy = star_xy(sw, where)
+            ax.scatter([sx], [sy], marker="*", s=260, color=color, edgecolors="black", linewidths=0.8, zorder=7, clip_on=False)
+            handles.append(Line2D([], [], marker="*", ls="", markersize=12, color=color, markeredgecolor="black", label=lab))
+            pinfo["stars"].append(name)
+    note = ("all %d points converged" % len(q)) if conv.all() else ("%d of %d points not converged" % ((~conv).sum(), len(q)))
+    if (conv & ~stable).any():
+        note += ", %d saddles" % (conv & ~stable).sum()
+    note += "; %s gauge" % pinfo["gauge"]
+    if (~known).any():
+        note += "; %d points without a stored state (gauge flags unknown)" % (~known).sum()
+    pinfo["note"] = note
+    if handles:
+        ax.legend(handles=handles, fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, facecolor="0.82", framealpha=1.0)
+    info.append(pinfo)
+    return handles
+
 def draw_states(ax, sw):
     """The state label of every answer (--states)."""
     S = float(sw.attrs.get("sum", 1.0))
@@ -532,6 +726,13 @@ def draw_line(ax, sweeps, quantity, info):
             ax.scatter(x[~conv], np.where(np.isfinite(q[~conv]), q[~conv], 0.0), marker="x", color="red", s=40, zorder=5)
         if (conv & ~stable).any():
             ax.scatter(x[conv & ~stable], q[conv & ~stable], marker="+", color="0.3", s=50, zorder=5)
+        known, limited, near, over = gauge_flags(sw)
+        for key, m, style in (("gauge_limited", limited & ok, dict(marker="s", facecolors="none", edgecolors="red", linewidths=0.9)),
+                              ("near_gauge_bound", near & ok, dict(marker="^", facecolors="none", edgecolors="darkorange", linewidths=0.9))):
+            pinfo.setdefault(key, 0)
+            pinfo[key] += int(m.sum())
+            if m.any():
+                ax.scatter(x[m], q[m], s=45, zorder=6, gid="%s:%d" % (key, k), **style)
         pinfo["curves"].append(color)
         pinfo["points"] += len(x)
         pinfo["not_converged"] += int((~conv).sum())
@@ -541,6 +742,11 @@ def draw_line(ax, sweeps, quantity, info):
         handles.append(Line2D([], [], marker="x", ls="", color="red", label="not converged (not joined)"))
     if pinfo["saddles"]:
         handles.append(Line2D([], [], marker="+", ls="", color="0.3", label="saddle: no stable minimum found"))
+    if pinfo.get("gauge_limited"):
+        handles.append(Line2D([], [], marker="s", ls="", markerfacecolor="none", markeredgecolor="red", label="gauge-limited: %d" % pinfo["gauge_limited"]))
+    if pinfo.get("near_gauge_bound"):
+        handles.append(Line2D([], [], marker="^", ls="", markerfacecolor="none", markeredgecolor="darkorange",
+                              label=r"near the gauge's bound (within 5$^\circ$): %d" % pinfo["near_gauge_bound"]))
     ax.legend(handles=handles, fontsize=8, loc="best")
     ax.set_xlabel(AXIS_TEX.get(param, param))
     ax.set_ylabel(QUANTITY_TEX.get(quantity, quantity))
@@ -620,7 +826,7 @@ def panel_title(sweeps, quantity, boundaries):
 
 
 def render(panels, out, quantity=None, lines_path=None, boundaries=False, states=False, size=None, dpi=100.0,
-           lines=True, stars=True, vlim=(None, None), title=None):
+           lines=True, stars=True, vlim=(None, None), title=None, cells=False):
     """Draw the figure; return (info per panel, stdout lines)."""
     import matplotlib
     matplotlib.use("Agg")
@@ -644,6 +850,8 @@ def render(panels, out, quantity=None, lines_path=None, boundaries=False, states
             raise InputError("%s: several 2-D sweeps in one panel need --boundaries (analytic sweeps at several core radii)" % ",".join(sw.path for sw in group))
         if boundaries and not group[0].two_d:
             raise InputError("--boundaries: %s is a line sweep" % group[0].path)
+        if cells and (boundaries or not group[0].two_d):
+            raise InputError("--cells: draws one ratio sweep per panel; %s is %s" % (group[0].path, "drawn with --boundaries" if boundaries else "a line sweep"))
     npan = len(loaded) * (2 if states else 1)
     w, h = size or (700 * npan if npan > 1 else 900, 600 if npan > 1 else 720)
     fig = plt.figure(figsize=(w / dpi, h / dpi), dpi=dpi)
@@ -657,6 +865,8 @@ def render(panels, out, quantity=None, lines_path=None, boundaries=False, states
             draw_boundaries(fig, ax, group, info)
         elif not group[0].two_d:
             draw_line(ax, group, q, info)
+        elif cells:
+            draw_cells(fig, ax, group[0], q, lines_file, opts, info)
         else:
             draw_2d(fig, ax, group[0], q, lines_file, opts, info)
             if states:
@@ -679,6 +889,7 @@ def render(panels, out, quantity=None, lines_path=None, boundaries=False, states
                           % (sw.name, len(conv), conv.sum(), (conv & stable).sum(), (conv & ~stable).sum(), (~conv).sum()))
             report += point_report(sw, ~conv, "not converged")
             report += point_report(sw, conv & ~stable, "saddle")
+            report += gauge_report(sw)
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
@@ -743,6 +954,8 @@ def main(argv=None):
     p.add_argument("--analytic", default=None, metavar="LINES.h5", help="analytic sweep of the same space and scene (finer grid) for the lines of a numeric panel")
     p.add_argument("--boundaries", action="store_true", help="draw the buckled/flat boundary of each analytic file of a panel, coloured by core radius (Fig. S3)")
     p.add_argument("--states", action="store_true", help="add a panel with the state label of every answer")
+    p.add_argument("--cells", action="store_true", help="ratio sweeps: every point its own cell (no interpolation), lines between different "
+                   "answers, markers on gauge-limited, near-bound, overhanging, not converged and saddle points")
     p.add_argument("--size", default=None, help="pixels WxH (default 900x720 for one panel, 760N x 620 for N)")
     p.add_argument("--dpi", type=float, default=100.0, help="dots per inch (default 100)")
     p.add_argument("--no-lines", action="store_true", help="leave out the lines")
@@ -762,7 +975,7 @@ def main(argv=None):
         size = parse_size(args.size) if args.size else None
         panels = [[f for f in s.split(",") if f] for s in args.panels]
         info, report = render(panels, args.output, args.quantity, args.analytic, args.boundaries, args.states, size, args.dpi,
-                              not args.no_lines, not args.no_stars, (args.vmin, args.vmax), args.title)
+                              not args.no_lines, not args.no_stars, (args.vmin, args.vmax), args.title, args.cells)
     except InputError as e:
         print("plot_phase.py: error: %s" % e, file=sys.stderr)
         return 2
