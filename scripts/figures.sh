@@ -1,8 +1,10 @@
 #!/bin/bash
 # Regenerate every phase-diagram panel of the paper into docs/figures/ (docs/figures.md):
 # fig1b, fig1c, fig2a, fig2b, fig3a, fig3b, fig4a (numeric sweeps over 2 MPI ranks, with
-# the analytic lines from fine analytic sweeps) and figS1, figS2, figS3 (closed forms
-# only, three sub-panels each).
+# the analytic lines from fine analytic sweeps), the cell pictures of Fig. 3a-b and 4a at
+# 101 x 101 (101 points a line) in the Monge gauge (fig3a-hires, fig3b-hires,
+# fig4a-hires) and in the arclength gauge (fig3a-arclength, fig3b-arclength,
+# fig4a-arclength), and figS1, figS2, figS3 (closed forms only, three sub-panels each).
 #
 # Usage: scripts/figures.sh [--fresh] [BUILD_DIR]
 #   BUILD_DIR  the build directory holding nemamorph (default: build); the sweep files,
@@ -14,6 +16,13 @@
 #   mpiexec), PYTHON (default /usr/bin/python3, which has h5py); FIGURES_QUICK=1 runs
 #   every step on coarse grids (n 40, about a minute) into BUILD_DIR/figures-quick/,
 #   leaving docs/figures/ alone: a check of this script, not figures.
+#   FIGURES_ONLY="NAME ..." runs only the sweeps and pictures whose names match one of
+#   the shell patterns (sweeps: fig3ab-arclength, fig4a-hires-cyan, lines1b, ...;
+#   pictures without .png: fig3a-arclength, ...), e.g. FIGURES_ONLY="fig3ab-* fig4a-*".
+# The cell pictures' sweeps keep every answer's state (-sweep_store_fields: the
+# gauge_limited, max_abs_phi and overhang flags the markers need). The journal does not
+# hold the states, so a finished one is not written again: its options are checked by a
+# resume into a scratch file (nothing solved) and the file is kept.
 # At the end it prints, per panel, the points, n, wall time and convergence (also in
 # BUILD_DIR/figures/report.txt); every point that did not converge, or whose answer is
 # a saddle, is listed there and marked on its panel.
@@ -34,10 +43,13 @@ OPTS=$ROOT/options
 OUT=$ROOT/docs/figures
 WORK=$BUILD/figures
 # resolutions (docs/figures.md): numeric panels, then the analytic lines and SI panels
+# (HI: the cell pictures of Fig. 3a-b and 4a, both gauges)
 STEP1B=0.025 PTS1C=41 STEP2=0.02 PTS3=21 PTS4=41 SEG4=21 FINE=0.005 FINEP=201 S3STEP=0.01 S3P=101
+PTS3HI=101 PTS4HI=101 SEG4HI=51
 if [ "${FIGURES_QUICK:-0}" = 1 ]; then
   N=${N:-40}
   STEP1B=0.25 PTS1C=5 STEP2=0.25 PTS3=4 PTS4=5 SEG4=3 FINE=0.05 FINEP=21 S3STEP=0.05 S3P=21
+  PTS3HI=5 PTS4HI=5 SEG4HI=3
   WORK=$BUILD/figures-quick OUT=$BUILD/figures-quick/png
 fi
 REPORT=$WORK/report.txt
@@ -48,6 +60,16 @@ export MPLBACKEND=Agg
 mkdir -p "$OUT" "$WORK"
 : > "$REPORT"
 say() { echo "$@" | tee -a "$REPORT"; }
+# wanted NAME: NAME matches a pattern of FIGURES_ONLY (every name when it is unset)
+wanted() {
+  [ -z "${FIGURES_ONLY:-}" ] && return 0
+  local pat
+  for pat in $FIGURES_ONLY; do
+    # shellcheck disable=SC2053
+    [[ $1 == $pat ]] && return 0
+  done
+  return 1
+}
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 
@@ -59,14 +81,25 @@ T0=$(now)
 # WORK/NAME.json; one line of the report.
 numeric() {
   local name=$1; shift
+  wanted "$name" || return 0
   local mode=-sweep_resume
   [ $FRESH = 1 ] && mode=-sweep_overwrite
-  local t=$(now) load
+  local t=$(now) load out=$WORK/$name.h5 extra=()
   load=$(uptime | sed 's/.*load average: //')
-  if ! "${MPI[@]}" "$NM" sweep "$@" -n "$N" -sweep_output "$WORK/$name.h5" "$mode" -sweep_quiet -summary_format json > "$WORK/$name.json"; then
+  if [ "${STATES:-0}" = 1 ]; then
+    extra=(-sweep_store_fields)
+    # a finished file with every state: check its options by a resume into a scratch
+    # file (the journal's points only, no states) and keep the file
+    if [ $FRESH = 0 ] && [ -f "$out" ] && "$PY" -c 'import h5py, sys; h = h5py.File(sys.argv[1], "r")["sweep/has_fields"][()]; sys.exit(0 if h.size and h.all() else 1)' "$out" 2> /dev/null; then
+      extra+=(-sweep_journal "$out.journal")
+      out=$WORK/$name.check.h5
+    fi
+  fi
+  if ! "${MPI[@]}" "$NM" sweep "$@" -n "$N" -sweep_output "$out" "${extra[@]}" "$mode" -sweep_quiet -summary_format json > "$WORK/$name.json"; then
     echo "figures.sh: the sweep $name failed; if its options changed since an earlier run, rerun with --fresh" >&2
     exit 1
   fi
+  [ "$out" = "$WORK/$name.h5" ] || rm -f "$out"
   "$PY" - "$WORK/$name.json" "$name" "$(since "$t")" "$load" "$ROOT/" "$*" <<'EOF' | tee -a "$REPORT"
 import json, sys
 js = json.load(open(sys.argv[1]))
@@ -83,12 +116,14 @@ EOF
 # analytic NAME OPTIONS...: closed forms only (one process, milliseconds)
 analytic() {
   local name=$1; shift
+  wanted "$name" || return 0
   "$NM" sweep "$@" -sweep_output "$WORK/$name.h5" -summary_format json > "$WORK/$name.json"
 }
 
 # plot PNG ARGS...: one figure; its stdout (convergence per file) into the report
 plot() {
   local png=$1; shift
+  wanted "${png%.png}" || return 0
   $PLOT "$@" -o "$OUT/$png" | tee -a "$REPORT"
 }
 
@@ -102,6 +137,20 @@ numeric fig3ab -options_file "$OPTS/fig3ab.opts" -sweep_points $PTS3 -sweep_poin
 numeric fig4a-black   -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4 -sweep_segment $SEG4
 numeric fig4a-cyan    -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4 -sweep_segment $SEG4 -k1 0.6666666666666666 -k3 0
 numeric fig4a-magenta -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4 -sweep_segment $SEG4 -k1 0 -k3 0.6666666666666666 -phase_edge 1.5707963267948966
+# the cell pictures: Fig. 4a at 101 points a line (-sweep_segment 51: 51 + 50 points for
+# the 2 ranks) and Fig. 3a-b at 101 x 101, in both gauges, each answer's state kept
+STATES=1
+for gauge in arclength monge; do
+  tag=$gauge; [ $gauge = monge ] && tag=hires
+  numeric fig4a-$tag-black   -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4HI -sweep_segment $SEG4HI -gauge $gauge
+  numeric fig4a-$tag-cyan    -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4HI -sweep_segment $SEG4HI -gauge $gauge -k1 0.6666666666666666 -k3 0
+  numeric fig4a-$tag-magenta -options_file "$OPTS/fig4a.opts" -sweep_points $PTS4HI -sweep_segment $SEG4HI -gauge $gauge -k1 0 -k3 0.6666666666666666 -phase_edge 1.5707963267948966
+done
+for gauge in arclength monge; do
+  tag=$gauge; [ $gauge = monge ] && tag=hires
+  numeric fig3ab-$tag -options_file "$OPTS/fig3ab.opts" -sweep_points $PTS3HI -sweep_points2 $PTS3HI -gauge $gauge
+done
+STATES=0
 
 say ""
 say "== analytic sweeps (-sweep_solve analytic: closed forms, no solver) =="
@@ -127,7 +176,7 @@ done
 analytic figS3a-0 -options_file "$OPTS/figS2.opts" -sweep_space triangle -sweep_step $S3STEP
 analytic figS3b-0 -options_file "$OPTS/figS2.opts" -sweep_space ratio -sweep_points $S3P -sweep_points2 $S3P
 analytic figS3c-0 -options_file "$OPTS/figS2.opts" -sweep_space simplex -sweep_step $S3STEP
-say "analytic: $(ls "$WORK"/lines*.json "$WORK"/figS*.json | wc -l) sweeps in $(since "$T1") s wall"
+say "analytic: $(ls "$WORK"/lines*.json "$WORK"/figS*.json 2> /dev/null | wc -l) sweeps in $(since "$T1") s wall"
 
 say ""
 say "== panels (docs/figures/) =="
@@ -139,6 +188,11 @@ plot fig2b.png "$WORK/fig2ab.h5" --analytic "$WORK/lines2.h5" --quantity psi_edg
 plot fig3a.png "$WORK/fig3ab.h5"
 plot fig3b.png "$WORK/fig3ab.h5" --quantity psi_center
 plot fig4a.png "$WORK/fig4a-black.h5,$WORK/fig4a-cyan.h5,$WORK/fig4a-magenta.h5" --size 900x650
+for tag in hires arclength; do
+  plot fig3a-$tag.png "$WORK/fig3ab-$tag.h5" --cells --size 900x820
+  plot fig3b-$tag.png "$WORK/fig3ab-$tag.h5" --cells --size 900x820 --quantity psi_center
+  plot fig4a-$tag.png "$WORK/fig4a-$tag-black.h5,$WORK/fig4a-$tag-cyan.h5,$WORK/fig4a-$tag-magenta.h5" --size 900x650
+done
 plot figS1.png "$WORK/figS1a.h5" "$WORK/figS1b.h5" "$WORK/figS1c.h5"
 plot figS2.png "$WORK/figS2a.h5" "$WORK/figS2b.h5" "$WORK/figS2c.h5"
 plot figS3.png --boundaries "${S3A}$WORK/figS3a-0.h5" "${S3B}$WORK/figS3b-0.h5" "${S3C}$WORK/figS3c-0.h5"
@@ -146,7 +200,8 @@ say "plots: $(since "$T2") s wall"
 
 say ""
 say "total: $(since "$T0") s wall; load after: $(uptime | sed 's/.*load average: //')"
-for png in fig1b fig1c fig2a fig2b fig3a fig3b fig4a figS1 figS2 figS3; do
+for png in fig1b fig1c fig2a fig2b fig3a fig3b fig4a fig3a-hires fig3b-hires fig4a-hires fig3a-arclength fig3b-arclength fig4a-arclength figS1 figS2 figS3; do
+  wanted "$png" || continue
   say "  ${OUT#$ROOT/}/$png.png  $(stat -c %s "$OUT/$png.png") bytes"
 done
 BAD=$(grep -c "not converged: point" "$REPORT" || true)
