@@ -60,8 +60,8 @@ answers near the gauge's bound (max |phi| within 5 degrees of pi/2 in the Monge 
 pi in the arclength gauge, not limited: the rule of near_gauge_bound, docs/output.md),
 white circles on overhanging answers (|phi| > pi/2), red crosses on points not converged
 (left blank, grey), white pluses on saddles. The gauge flags come from the answers'
-stored states (`sweep -sweep_store_fields`, /fields/K: gauge_limited, max_abs_phi,
-overhang; the gauge from /parameters options); a file without them says so on the panel
+stored states (`sweep -sweep_store_fields`, /fields/K: gauge_limited and max_abs_phi,
+overhang being max |phi| > pi/2; the gauge from /parameters options); a file without them says so on the panel
 and on stdout. Line panels (Fig. 4a) get the gauge-limited and near-bound markers too
 when the files hold the states.
 
@@ -577,7 +577,8 @@ def label_boundaries(sw, e0, e1, index, keep):
 def gauge_flags(sw):
     """Per point, from the answers' state groups (-sweep_store_fields): (known,
     gauge_limited, near_gauge_bound, overhang) boolean arrays; known is False where the
-    file holds no state (no -sweep_store_fields, a resumed point, an error)."""
+    file holds no state (no -sweep_store_fields, a resumed point, an error).
+    near_gauge_bound and overhang are computed from max_abs_phi by the C rules."""
     npts = len(sw.d["axis0"])
     known, limited, near, over = (np.zeros(npts, bool) for _ in range(4))
     bound = PHI_BOUND.get(sweep_gauge(sw), math.pi / 2)
@@ -587,7 +588,9 @@ def gauge_flags(sw):
         known[k] = True
         limited[k] = bool(st.attrs.get("gauge_limited", 0))
         near[k] = (not limited[k]) and float(st.attrs.get("max_abs_phi", 0.0)) >= bound - math.radians(NEAR_GAUGE_DEG)
-        over[k] = bool(st.attrs.get("overhang", 0))
+        # the rule of src/problem/arclength.c (the stored groups' own overhang
+        # attribute is not filled in by the sweep's writer: 0 even where |phi| > pi/2)
+        over[k] = float(st.attrs.get("max_abs_phi", 0.0)) > math.pi / 2
     return known, limited, near, over
 
 

@@ -18,13 +18,15 @@ Expected, worked out from this layout (not from the script's output):
 - the not-converged point (1, pi/2) has a different label than its neighbours but gets
   no line (it is left blank) and a red cross;
 - markers: gauge-limited at (1, 0), near the bound at (1, pi/4) (max |phi| = pi/2 - 0.02,
-  within 5 degrees of the Monge bound pi/2), overhang at (2/3, 0), saddle at (2/3, pi/4);
+  within 5 degrees of the Monge bound pi/2), saddle at (2/3, pi/4), no overhang;
 - the cell colours are the points' apex heights, each in its own cell, although the
   points of row 1 are stored in reverse order (as -sweep_reverse writes them);
 - the same file with -gauge arclength in its /parameters options: no point is near the
-  bound (pi/2 - 0.02 is far from pi), the other markers stay;
+  bound (pi/2 - 0.02 is far from pi), the other markers stay, and (2/3, 0), whose
+  max |phi| is 1.8 there, overhangs (by max |phi| > pi/2: the stored groups' overhang
+  attribute is 0, as `sweep -sweep_store_fields` writes it);
 - the command line: exit 0, a PNG, stdout counts "1 gauge-limited, 1 near the bound,
-  1 overhanging"; --cells on a line sweep is refused in one line (exit 2).
+  0 overhanging"; --cells on a line sweep is refused in one line (exit 2).
 """
 import math
 import os
@@ -50,8 +52,9 @@ LABELS = [["flat aster", "flat aster", "pointy aster", "pointy aster"],
           ["flat aster", "flat aster", "pointy aster", "pointy aster"],
           ["flat vortex", "flat vortex", "pointy aster", "flat aster"]]
 NOT_CONVERGED, SADDLE = (2, 3), (1, 2)
-# (row, col): (gauge_limited, max_abs_phi, overhang) of the stored state
-FLAGS = {(0, 3): (1, math.pi / 2 - 1e-3, 0), (1, 3): (0, math.pi / 2 - 0.02, 0), (0, 2): (0, 1.0, 1)}
+# (row, col): (gauge_limited, max_abs_phi) of the stored state; (0, 2) overhangs in the
+# arclength file (max |phi| 1.8 > pi/2; its overhang attribute is 0, as the sweep writes it)
+FLAGS = {(0, 3): (1, math.pi / 2 - 1e-3), (1, 3): (0, math.pi / 2 - 0.02)}
 
 
 def write_sweep(path, gauge, line=False):
@@ -85,8 +88,8 @@ def write_sweep(path, gauge, line=False):
             st = f.create_group("fields/%d" % k)
             for d in ("r", "zeta", "phi", "psi"):
                 st[d] = np.zeros(3)
-            lim, phi, over = FLAGS.get((j, i), (0, 0.5, 0))
-            st.attrs.update({"gauge_limited": lim, "max_abs_phi": phi, "overhang": over, "state": LABELS[j][i]})
+            lim, phi = FLAGS.get((j, i), (0, 1.8 if (j, i) == (0, 2) and gauge == "arclength" else 0.5))
+            st.attrs.update({"gauge_limited": lim, "max_abs_phi": phi, "overhang": 0, "state": LABELS[j][i]})
 
 
 class Opts:
@@ -130,7 +133,7 @@ with TempDir("nm_cells_") as tmp:
     c.check(got == SHAPE, "shape-word boundary: the 3 segments on x = 1/2 (got %s)" % got)
     got = seg_set(art["label_boundary"].get_segments()) if "label_boundary" in art else []
     c.check(got == LABEL, "director-word boundary: the 2 segments on y = 3pi/8 (got %s)" % got)
-    for gid, want in (("gauge_limited", [(1.0, 0.0)]), ("near_gauge_bound", [(1.0, round(2 * P8, 6))]), ("overhang", [(round(2 / 3, 6), 0.0)]),
+    for gid, want in (("gauge_limited", [(1.0, 0.0)]), ("near_gauge_bound", [(1.0, round(2 * P8, 6))]), ("overhang", []),
                       ("not_converged", [(1.0, round(4 * P8, 6))]), ("saddle", [(round(2 / 3, 6), round(2 * P8, 6))])):
         c.check(points(art, gid) == want, "marker %s at %s (got %s)" % (gid, want, points(art, gid)))
     if c.check(len(mesh) == 1, "one cell mesh (got %d)" % len(mesh)):
@@ -146,11 +149,12 @@ with TempDir("nm_cells_") as tmp:
     c.check(info["gauge"] == "arclength", "the gauge read from /parameters options: arclength (got %s)" % info["gauge"])
     c.check(points(art, "near_gauge_bound") == [], "arclength gauge: pi/2 - 0.02 is not near its bound pi (got %s)" % points(art, "near_gauge_bound"))
     c.check(points(art, "gauge_limited") == [(1.0, 0.0)], "arclength gauge: the gauge-limited marker stays (got %s)" % points(art, "gauge_limited"))
+    c.check(points(art, "overhang") == [(round(2 / 3, 6), 0.0)], "arclength gauge: overhang (max |phi| 1.8 > pi/2) at (2/3, 0) (got %s)" % points(art, "overhang"))
 
     png = os.path.join(tmp, "cells.png")
     rc, out, err = run([sys.executable, PHASE, monge, "--cells", "-o", png])
     c.check(rc == 0 and png_size(png) is not None, "the command line writes a PNG (rc %d): %s" % (rc, err[-300:]))
-    c.check("1 gauge-limited, 1 near the bound, 1 overhanging" in out, "stdout counts the gauge flags: %s" % out[-400:])
+    c.check("1 gauge-limited, 1 near the bound, 0 overhanging" in out, "stdout counts the gauge flags: %s" % out[-400:])
     rc, out, err = run([sys.executable, PHASE, line, "--cells", "-o", png])
     lines = err.strip().splitlines()
     c.check(rc == 2 and len(lines) == 1 and "--cells" in err, "--cells on a line sweep: exit 2, one line naming --cells (rc %d): %s" % (rc, err))
