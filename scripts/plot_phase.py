@@ -731,7 +731,8 @@ def draw_line(ax, sweeps, quantity, info):
             ax.scatter(x[conv & ~stable], q[conv & ~stable], marker="+", color="0.3", s=50, zorder=5)
         known, limited, near, over = gauge_flags(sw)
         for key, m, style in (("gauge_limited", limited & ok, dict(marker="s", facecolors="none", edgecolors="red", linewidths=0.9)),
-                              ("near_gauge_bound", near & ok, dict(marker="^", facecolors="none", edgecolors="darkorange", linewidths=0.9))):
+                              ("near_gauge_bound", near & ok, dict(marker="^", facecolors="none", edgecolors="darkorange", linewidths=0.9)),
+                              ("overhang", over & ok, dict(marker="o", facecolors="none", edgecolors="0.25", linewidths=0.8))):
             pinfo.setdefault(key, 0)
             pinfo[key] += int(m.sum())
             if m.any():
@@ -750,6 +751,9 @@ def draw_line(ax, sweeps, quantity, info):
     if pinfo.get("near_gauge_bound"):
         handles.append(Line2D([], [], marker="^", ls="", markerfacecolor="none", markeredgecolor="darkorange",
                               label=r"near the gauge's bound (within 5$^\circ$): %d" % pinfo["near_gauge_bound"]))
+    if pinfo.get("overhang"):
+        handles.append(Line2D([], [], marker="o", ls="", markerfacecolor="none", markeredgecolor="0.25",
+                              label=r"overhang ($|\phi| > \pi/2$): %d" % pinfo["overhang"]))
     ax.legend(handles=handles, fontsize=8, loc="best")
     ax.set_xlabel(AXIS_TEX.get(param, param))
     ax.set_ylabel(QUANTITY_TEX.get(quantity, quantity))
@@ -757,6 +761,9 @@ def draw_line(ax, sweeps, quantity, info):
     pinfo["note"] = ("all %d points converged" % pinfo["points"]) if not pinfo["not_converged"] else ("%d of %d points not converged" % (pinfo["not_converged"], pinfo["points"]))
     if pinfo["saddles"]:
         pinfo["note"] += ", %d saddles" % pinfo["saddles"]
+    gauges = sorted(set(sweep_gauge(sw) for sw in sweeps))
+    if gauges != ["monge"]:
+        pinfo["note"] += "; %s gauge" % "/".join(gauges)
     info.append(pinfo)
 
 
