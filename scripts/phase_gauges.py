@@ -15,7 +15,8 @@ from which to which), the points whose label changed, and, for the Monge points 
 gauge-limited or near the bound, what the arclength answers there are: overhanging or
 not, their shape words, F(arclength) - F(Monge) and the apex heights; for ratio sweeps
 the k1/(k1+k3) and psi_R ranges of each group. --list N prints the first N points of
-each group."""
+each group. For line sweeps: where the shape word changes along the line in each gauge,
+and --at X,Y,... prints both answers at the points nearest to those parameter values."""
 import argparse
 import math
 import os
@@ -45,6 +46,7 @@ def load(path):
     d["ok"] = np.asarray(s["converged"]).astype(bool) & np.asarray(s["stable"]).astype(bool)
     d["gauge"] = gauge_of(f)
     d["space"] = f.space
+    d["param"] = str(f.attrs.get("param", "axis0"))
     d["known"] = np.zeros(npts, bool)
     d["limited"], d["near"], d["overhang"] = (np.zeros(npts, bool) for _ in range(3))
     d["max_angle"] = np.full(npts, np.nan)
@@ -66,7 +68,7 @@ def span(d, m):
     a0, a1 = d["axis0"][m], d["axis1"][m]
     if d["space"] == "ratio":
         return "k1/(k1+k3) %.2f-%.2f, psi_R %.3f-%.3f pi" % (a0.min(), a0.max(), a1.min() / math.pi, a1.max() / math.pi)
-    return "axis0 %.3f-%.3f" % (a0.min(), a0.max())
+    return "%s %.3f-%.3f" % (d["param"], a0.min(), a0.max())
 
 
 def describe(name, d):
@@ -108,6 +110,7 @@ def main():
     ap.add_argument("monge")
     ap.add_argument("arclength")
     ap.add_argument("--list", type=int, default=0, help="print the first N points of each group")
+    ap.add_argument("--at", default="", help="line sweeps: parameter values at which to print both answers (comma-separated)")
     a = ap.parse_args()
     mo, ar = load(a.monge), load(a.arclength)
     if (mo["gauge"], ar["gauge"]) != ("monge", "arclength"):
@@ -134,6 +137,16 @@ def main():
               "(relative median %.3g); apex heights differ by %.3g at most"
               % (same.sum(), np.median(dF), np.max(np.abs(dF)), np.median(dF / np.abs(mo["energy"][same])),
                  np.max(np.abs(ar["apex_height"][same] - mo["apex_height"][same]))))
+    if mo["space"] == "line":
+        x = mo["axis0"]
+        for name, d in (("Monge", mo), ("arclength", ar)):
+            for i in range(len(x) - 1):
+                if d["shape"][i] != d["shape"][i + 1]:
+                    print("%s: the shape word changes between %s = %.4f (%s, h %.4f) and %.4f (%s, h %.4f)"
+                          % (name, d["param"], x[i], d["state"][i], d["apex_height"][i], x[i + 1], d["state"][i + 1], d["apex_height"][i + 1]))
+        for v in [float(t) for t in a.at.split(",") if t]:
+            i = int(np.argmin(np.abs(x - v)))
+            listing(mo, ar, [i], 1)
     group(mo, ar, both & (mo["state"] != ar["state"]), "label changed", a.list)
     group(mo, ar, both & mo["limited"], "Monge gauge-limited", a.list)
     group(mo, ar, both & mo["near"], "Monge near the bound (not limited)", a.list)
