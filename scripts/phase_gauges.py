@@ -98,9 +98,12 @@ def group(mo, ar, m, title, n):
     print("  arclength answers: %d overhang; shape words %s" % (ar["overhang"][m].sum(), dict(Counter(ar["shape"][m]))))
     print("  F(arclength) - F(Monge): min %.4g, median %.4g, max %.4g (relative min %.3g, median %.3g, max %.3g)"
           % (dF.min(), np.median(dF), dF.max(), rel.min(), np.median(rel), rel.max()))
-    print("  apex height Monge %.4f-%.4f, arclength %.4f-%.4f; largest angle Monge %.2f deg, arclength %.2f deg"
+    print("  apex height Monge %.4f-%.4f, arclength %.4f-%.4f; largest angle Monge %.2f deg, arclength %.2f-%.2f deg"
           % (mo["apex_height"][m].min(), mo["apex_height"][m].max(), ar["apex_height"][m].min(), ar["apex_height"][m].max(),
-             np.nanmax(mo["max_angle"][m]), np.nanmax(ar["max_angle"][m])))
+             np.nanmax(mo["max_angle"][m]), np.nanmin(ar["max_angle"][m]), np.nanmax(ar["max_angle"][m])))
+    print("  psi(0)/pi Monge %.3f-%.3f (median %.3f), arclength %.3f-%.3f (median %.3f)"
+          % tuple(v / math.pi for v in (mo["psi_center"][m].min(), mo["psi_center"][m].max(), np.median(mo["psi_center"][m]),
+                                         ar["psi_center"][m].min(), ar["psi_center"][m].max(), np.median(ar["psi_center"][m]))))
     if n:
         listing(mo, ar, np.nonzero(m)[0], n)
 
@@ -137,6 +140,16 @@ def main():
               "(relative median %.3g); apex heights differ by %.3g at most"
               % (same.sum(), np.median(dF), np.max(np.abs(dF)), np.median(dF / np.abs(mo["energy"][same])),
                  np.max(np.abs(ar["apex_height"][same] - mo["apex_height"][same]))))
+        for w in sorted(set(mo["shape"][same])):
+            m = same & (mo["shape"] == w)
+            r = (ar["energy"][m] - mo["energy"][m]) / np.abs(mo["energy"][m])
+            print("  %-8s %5d points: relative F(arclength) - F(Monge) from %.3g to %.3g (median %.3g); apex differs by %.3g at most; %s"
+                  % (w, m.sum(), r.min(), r.max(), np.median(r), np.max(np.abs(ar["apex_height"][m] - mo["apex_height"][m])), span(mo, m)))
+    relabel = both & (mo["state"] != ar["state"]) & (mo["shape"] == ar["shape"])
+    print("same shape word, other director words: %d points, %s" % (relabel.sum(), span(mo, relabel)))
+    if a.list:
+        for (l1, l2), c in sorted(Counter(zip(mo["state"][relabel], ar["state"][relabel])).items(), key=lambda t: -t[1])[:a.list]:
+            print("  %s -> %s: %d" % (l1, l2, c))
     if mo["space"] == "line":
         x = mo["axis0"]
         for name, d in (("Monge", mo), ("arclength", ar)):
