@@ -95,7 +95,8 @@ def group(mo, ar, m, title, n):
     print("%s: %d points, %s" % (title, m.sum(), span(mo, m)))
     if not m.any():
         return
-    print("  arclength answers: %d overhang; shape words %s" % (ar["overhang"][m].sum(), dict(Counter(ar["shape"][m]))))
+    print("  Monge shape words %s; arclength answers: %d overhang; shape words %s"
+          % (dict(Counter(mo["shape"][m])), ar["overhang"][m].sum(), dict(Counter(ar["shape"][m]))))
     print("  F(arclength) - F(Monge): min %.4g, median %.4g, max %.4g (relative min %.3g, median %.3g, max %.3g)"
           % (dF.min(), np.median(dF), dF.max(), rel.min(), np.median(rel), rel.max()))
     print("  apex height Monge %.4f-%.4f, arclength %.4f-%.4f; largest angle Monge %.2f deg, arclength %.2f-%.2f deg"
