@@ -74,6 +74,7 @@ typedef const char *NMProblemType;
 #define NMPROBLEMMONGE "monge"
 #define NMPROBLEMARCLENGTH "arclength"
 PETSC_EXTERN const char *const NMGaugeTypes[]; /* the names -gauge takes: NMPROBLEMMONGE, NMPROBLEMARCLENGTH */
+PETSC_EXTERN PetscErrorCode    NMGaugeFromOptions(NMProblemType *);
 
 /* The quadrature of the element integrals (-quadrature): the one-point midpoint rule
    (P1 only), or (k + 1)-point Gauss-Legendre for elements of order k (the default;

@@ -473,6 +473,20 @@ PetscErrorCode NMProblemGetAssembledHessianMatrix(NMProblem prob, Mat *H)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* NMGaugeFromOptions - the gauge -gauge asks for (NMPROBLEMMONGE when it is not given),
+   for code that has no problem at hand (a file's /parameters, the refusals of options a
+   gauge does not support). Not collective. */
+PetscErrorCode NMGaugeFromOptions(NMProblemType *gauge)
+{
+  PetscInt  index = 0;
+  PetscBool set;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetEList(NULL, NULL, "-gauge", NMGaugeTypes, 2, &index, &set));
+  *gauge = NMGaugeTypes[index];
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMProblemGetPhiBound - the gauge's bound on |phi| (pi/2 - gauge_margin in the Monge
    gauge, pi - gauge_margin in the arclength gauge). Not collective. */
 PetscReal NMProblemGetPhiBound(NMProblem prob)

@@ -100,9 +100,9 @@ PetscErrorCode NMModesFromOptions(MPI_Comm comm, PetscBool *set, PetscInt *nmode
   PetscOptionsEnd();
   PetscCall(parse_modes(comm, text, nmodes, modes));
   if (*set) {
-    char      gauge[64] = NMPROBLEMMONGE;
-    PetscBool monge;
-    PetscCall(PetscOptionsGetString(NULL, NULL, "-gauge", gauge, sizeof(gauge), NULL));
+    NMProblemType gauge;
+    PetscBool     monge;
+    PetscCall(NMGaugeFromOptions(&gauge));
     PetscCall(PetscStrcmp(gauge, NMPROBLEMMONGE, &monge));
     PetscCheck(monge, comm, PETSC_ERR_USER_INPUT, "Option -stability_modes: the angular modes are implemented in the Monge gauge only (got -gauge %s)", gauge);
   }
