@@ -278,7 +278,8 @@ static PetscErrorCode summary_human(NMProblem prob, const NMSolveResult *res)
   PetscCall(PetscPrintf(comm, "answer: %s, energy %.10f, apex height %.7f%s\n", best->state, (double)best->energy, (double)best->apex_height, best->converged ? "" : "  (NOT CONVERGED: no start converged)"));
   if (best->modes_checked && best->modes_verdict == NM_UNSTABLE) PetscCall(PetscPrintf(comm, "warning: every minimum is unstable at a requested angular mode; the answer is the lowest of them, a saddle of the full problem\n"));
   if (best->gauge_limited && monge) PetscCall(PetscPrintf(comm, "warning: the answer presses on the gauge bound |phi| <= pi/2 - %g: it wants a vertical wall the Monge gauge cannot represent (try -gauge arclength)\n", (double)p->gauge_margin));
-  if (best->gauge_limited && !monge) PetscCall(PetscPrintf(comm, "warning: the answer presses on the %s gauge's bound |phi| <= pi - %g: its meridian points straight back toward the axis there (the core cap diverges at pi)\n", gauge, (double)p->gauge_margin));
+  if (best->gauge_limited && !monge)
+    PetscCall(PetscPrintf(comm, "warning: the answer presses on the %s gauge's bound |phi| <= pi - %g: its meridian points straight back toward the axis there (the core cap diverges at pi)\n", gauge, (double)p->gauge_margin));
   if (near_gauge_bound(best) && monge)
     PetscCall(PetscPrintf(comm,
                           "warning: the answer's tangent angle reaches %.1f deg, within %d deg of the Monge gauge's bound 90 deg: the true minimum may overhang, which the gauge cannot hold; check that its energy converges with n "
