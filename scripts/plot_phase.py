@@ -445,6 +445,28 @@ def gauge_report(sw):
             % (sw.name, sweep_gauge(sw), known.sum(), limited.sum(), near.sum(), over.sum())]
 
 
+def draw_lines_and_stars(ax, sw, lines_file, quantity, opts, pinfo, handles, numeric):
+    """The analytic lines (from lines_file, else the sweep's own; with `numeric` also the
+    numeric boundary lines of the sweep) and the paper's stars of a panel, into pinfo
+    and the legend handles."""
+    from matplotlib.lines import Line2D
+
+    if opts.lines:
+        src = lines_file or sw
+        for key, lab, style, paths in analytic_lines(sw, src, quantity) + (numeric_lines(sw) if numeric else []):
+            pinfo["lines"][key] = [to_values(sw, p) for p in paths]  # src has sw's space
+            for p in paths:
+                ax.plot(p[:, 0], p[:, 1], zorder=5, **style)
+            if paths:
+                handles.append(Line2D([], [], label=lab, **style))
+    if opts.stars:
+        for name, color, where, lab in star_set(sw, quantity):
+            sx, sy = star_xy(sw, where)
+            ax.scatter([sx], [sy], marker="*", s=260, color=color, edgecolors="black", linewidths=0.8, zorder=7, clip_on=False)
+            handles.append(Line2D([], [], marker="*", ls="", markersize=12, color=color, markeredgecolor="black", label=lab))
+            pinfo["stars"].append(name)
+
+
 def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
     """A colour panel of a 2-D sweep, its lines and stars; returns the legend handles."""
     from matplotlib.lines import Line2D
@@ -474,20 +496,7 @@ def draw_2d(fig, ax, sw, quantity, lines_file, opts, info):
         rect_frame(ax, sw)
     pinfo = {"file": sw.path, "layout": "ternary" if tern else "rect", "lines": {}, "stars": [], "points": int(len(q)),
              "not_converged": int((~conv).sum()), "saddles": int((conv & ~stable).sum())}
-    if opts.lines:
-        src = lines_file or sw
-        for key, lab, style, paths in analytic_lines(sw, src, quantity) + numeric_lines(sw):
-            pinfo["lines"][key] = [to_values(sw, p) for p in paths]  # src has sw's space
-            for p in paths:
-                ax.plot(p[:, 0], p[:, 1], zorder=5, **style)
-            if paths:
-                handles.append(Line2D([], [], label=lab, **style))
-    if opts.stars:
-        for name, color, where, lab in star_set(sw, quantity):
-            sx, sy = star_xy(sw, where)
-            ax.scatter([sx], [sy], marker="*", s=260, color=color, edgecolors="black", linewidths=0.8, zorder=7, clip_on=False)
-            handles.append(Line2D([], [], marker="*", ls="", markersize=12, color=color, markeredgecolor="black", label=lab))
-            pinfo["stars"].append(name)
+    draw_lines_and_stars(ax, sw, lines_file, quantity, opts, pinfo, handles, numeric=True)
     if (~conv).any():
         ax.scatter(x[~conv], y[~conv], marker="x", color="red", s=30, zorder=6, linewidths=1.2)
         handles.append(Line2D([], [], marker="x", ls="", color="red", label="not converged (left blank)"))
@@ -657,19 +666,7 @@ def draw_cells(fig, ax, sw, quantity, lines_file, opts, info):
             ax.scatter(x[m], y[m], s=size, zorder=6, gid=key, **style)
             handles.append(Line2D([], [], ls="", label="%s: %d" % (lab, m.sum()), color=style.get("color"), marker=style["marker"],
                                   markerfacecolor="none", markeredgecolor=style.get("edgecolors", style.get("color"))))
-    if opts.lines:
-        for key, lab, style, paths in analytic_lines(sw, lines_file or sw, quantity):
-            pinfo["lines"][key] = [to_values(sw, p) for p in paths]
-            for p in paths:
-                ax.plot(p[:, 0], p[:, 1], zorder=5, **style)
-            if paths:
-                handles.append(Line2D([], [], label=lab, **style))
-    if opts.stars:
-        for name, color, where, lab in star_set(sw, quantity):
-            sx, sy = star_xy(sw, where)
-            ax.scatter([sx], [sy], marker="*", s=260, color=color, edgecolors="black", linewidths=0.8, zorder=7, clip_on=False)
-            handles.append(Line2D([], [], marker="*", ls="", markersize=12, color=color, markeredgecolor="black", label=lab))
-            pinfo["stars"].append(name)
+    draw_lines_and_stars(ax, sw, lines_file, quantity, opts, pinfo, handles, numeric=False)
     note = ("all %d points converged" % len(q)) if conv.all() else ("%d of %d points not converged" % ((~conv).sum(), len(q)))
     if (conv & ~stable).any():
         note += ", %d saddles" % (conv & ~stable).sum()
