@@ -48,7 +48,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from spectral_reference import Jet, cheb_eval, cos, gauss_legendre, newton, recip, sin, sq  # noqa: E402
+from spectral_reference import FreeNodes, Jet, cheb_eval, cos, gauss_legendre, newton, recip, sin, sq  # noqa: E402
 
 
 def exp(x):
@@ -126,38 +126,16 @@ class Disc:
         return T @ (self.C @ values)
 
 
-class Problem:
+class Problem(FreeNodes):
     """The discrete energy of one scene as a function of the free nodal values."""
 
     def __init__(self, disc, m, psi_mode, edge_angle=None, edge_phase=None, phase=0.0):
         self.d, self.m = disc, m
-        n1 = disc.N + 1
-        self.psi_free = psi_mode == "field"
-        self.phase = 0.0 if psi_mode == "zero" else phase
-        self.phi_fixed = {} if edge_angle is None else {disc.edge: edge_angle}
-        self.psi_fixed = {disc.edge: edge_phase} if (self.psi_free and edge_phase is not None) else {}
-        self.phi_idx = [i for i in range(n1) if i not in self.phi_fixed]
-        self.psi_idx = [i for i in range(n1) if i not in self.psi_fixed] if self.psi_free else []
-        self.nfree = len(self.phi_idx) + len(self.psi_idx)
+        psi_free = psi_mode == "field"
+        phi_fixed = {} if edge_angle is None else {disc.edge: edge_angle}
+        psi_fixed = {disc.edge: edge_phase} if (psi_free and edge_phase is not None) else {}
+        self.set_free(disc.N + 1, psi_free, phi_fixed, psi_fixed, 0.0 if psi_mode == "zero" else phase)
         self.L0 = math.log(1.0 / m["Delta"])
-
-    def fields(self, u):
-        n1 = self.d.N + 1
-        Phi, Psi = np.zeros(n1), np.full(n1, self.phase)
-        for i, v in self.phi_fixed.items():
-            Phi[i] = v
-        for i, v in self.psi_fixed.items():
-            Psi[i] = v
-        Phi[self.phi_idx] = u[: len(self.phi_idx)]
-        if self.psi_free:
-            Psi[self.psi_idx] = u[len(self.phi_idx):]
-        return Phi, Psi
-
-    def pack(self, Phi, Psi):
-        u = list(np.asarray(Phi)[self.phi_idx])
-        if self.psi_free:
-            u += list(np.asarray(Psi)[self.psi_idx])
-        return np.array(u)
 
     def _seed(self, A, Phi, Psi, which):
         """The jet of A @ field over all free unknowns."""

@@ -244,25 +244,21 @@ def cheb_eval(x, N):
     return T, dT
 
 
-class Problem:
-    """The discrete energy of one scene on one Disc, as a function of the free nodal values."""
+class FreeNodes:
+    """The free nodal values of phi and psi on N + 1 nodes: phi_fixed and psi_fixed map a
+    node to its fixed value (an edge condition), psi is a field only when psi_free (else
+    uniform, `phase`); u, the vector of the free values, is phi's then psi's. Shared with
+    scripts/arclength_reference.py."""
 
-    def __init__(self, disc, m, psi_mode, slope, edge_phase):
-        self.d, self.m = disc, m
-        n1 = disc.N + 1
-        self.psi_free = psi_mode == "field"
-        self.phi_fixed = {} if slope is None else {disc.edge: math.atan(slope)}
-        self.psi_fixed = {}
-        if self.psi_free and edge_phase is not None:
-            self.psi_fixed = {disc.edge: edge_phase}
+    def set_free(self, n1, psi_free, phi_fixed, psi_fixed, phase=0.0):
+        self.n1, self.psi_free, self.phase = n1, psi_free, phase
+        self.phi_fixed, self.psi_fixed = phi_fixed, psi_fixed
         self.phi_idx = [i for i in range(n1) if i not in self.phi_fixed]
         self.psi_idx = [i for i in range(n1) if i not in self.psi_fixed] if self.psi_free else []
         self.nfree = len(self.phi_idx) + len(self.psi_idx)
 
     def fields(self, u):
-        n1 = self.d.N + 1
-        Phi = np.zeros(n1)
-        Psi = np.zeros(n1)
+        Phi, Psi = np.zeros(self.n1), np.full(self.n1, self.phase)
         for i, v in self.phi_fixed.items():
             Phi[i] = v
         for i, v in self.psi_fixed.items():
@@ -277,6 +273,17 @@ class Problem:
         if self.psi_free:
             u += list(np.asarray(Psi)[self.psi_idx])
         return np.array(u)
+
+
+class Problem(FreeNodes):
+    """The discrete energy of one scene on one Disc, as a function of the free nodal values."""
+
+    def __init__(self, disc, m, psi_mode, slope, edge_phase):
+        self.d, self.m = disc, m
+        psi_free = psi_mode == "field"
+        phi_fixed = {} if slope is None else {disc.edge: math.atan(slope)}
+        psi_fixed = {disc.edge: edge_phase} if (psi_free and edge_phase is not None) else {}
+        self.set_free(disc.N + 1, psi_free, phi_fixed, psi_fixed)
 
     def evaluate(self, u, order=2):
         """Energy, gradient and Hessian in the free unknowns (order 0: energy only)."""
