@@ -104,9 +104,7 @@ static PetscErrorCode write_cell_terms(PetscViewer viewer, const char *group, co
 */
 PetscErrorCode NMStateWriteHDF5(PetscViewer viewer, const char *group, const NMProfile *prof, const NMMinimum *m)
 {
-  const PetscInt   n    = prof->n;
-  PetscInt         its  = m->iterations;
-  PetscInt         conv = m->converged, gauge = m->gauge_limited, overhang = m->overhang, contact = m->self_contact;
+  const PetscInt   n       = prof->n;
   const PetscReal *nodal[] = {prof->r, prof->zeta, prof->phi, prof->psi};
 
   PetscFunctionBeginUser;
@@ -122,12 +120,12 @@ PetscErrorCode NMStateWriteHDF5(PetscViewer viewer, const char *group, const NMP
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "state", m->state));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "start", m->start));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, group, "tao_reason", TaoConvergedReasons[m->reason]));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "converged", PETSC_INT, &conv));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "gauge_limited", PETSC_INT, &gauge));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "overhang", PETSC_INT, &overhang));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "self_contact", PETSC_INT, &contact));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "converged", m->converged));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "gauge_limited", m->gauge_limited));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "overhang", m->overhang));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "self_contact", m->self_contact));
   PetscCall(NMViewerHDF5WriteRealAttribute(viewer, group, "min_radius", m->min_radius));
-  PetscCall(PetscViewerHDF5WriteAttribute(viewer, group, "iterations", PETSC_INT, &its));
+  PetscCall(NMViewerHDF5WriteIntAttribute(viewer, group, "iterations", m->iterations));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
