@@ -26,10 +26,10 @@ typedef struct {
    T (lambda_0 = lambda_n = 0: rho is fixed there), mu = dF/dT, nu = mu + sum lambda_i B_i
    and coef_e = dF/db_e, b_e the cell integral of cos(phi). */
 typedef struct {
-  PetscInt    n, npoints;
+  PetscInt    n;
   PetscReal   S, T, mu, nu, energy;
   PetscReal  *phi, *psi, *B, *rho, *lambda, *coef, *suffix; /* nodes (suffix: sum_{i > e} lambda_i) */
-  NMArcPoint *point;                                        /* n npoints (with the Hessian only) */
+  NMArcPoint *point;                                        /* n NM_QUAD_MAX: every rule NMProblemSetQuadrature may set (with the Hessian only) */
   PetscBool   in_domain;
 } NMArcPass;
 
@@ -465,9 +465,8 @@ static PetscErrorCode setup(NMProblem prob)
   for (int k = 0; k < 2; k++) {
     NMArcPass *ps = k ? &ac->hessian_pass : &ac->pass;
     ps->n         = n;
-    ps->npoints   = ac->elem.rule.npoints;
     PetscCall(PetscMalloc7(n + 1, &ps->phi, n + 1, &ps->psi, n + 1, &ps->B, n + 1, &ps->rho, n + 1, &ps->lambda, n, &ps->coef, n + 1, &ps->suffix));
-    PetscCall(PetscMalloc1(n * ps->npoints, &ps->point));
+    PetscCall(PetscMalloc1(n * NM_QUAD_MAX, &ps->point));
   }
   PetscCall(PetscMalloc7(n + 1, &ac->dphi, n + 1, &ac->dpsi, n + 1, &ac->hphi, n + 1, &ac->hpsi, n + 1, &ac->dlambda, n + 1, &ac->dB, n + 1, &ac->drho));
   prob->hessian_pre = prob->hessian; /* the DMDA's banded matrix */
