@@ -425,17 +425,15 @@ static PetscErrorCode profile(NMProblem prob, Vec X, NMProfile *prof)
    |phi| <= pi - gauge_margin (the core cap diverges at pi), psi as in the Monge gauge. */
 static PetscErrorCode setup(NMProblem prob)
 {
-  NMProblem_Arclength *ac      = arc(prob);
-  const NMParams      *p       = &prob->params;
-  const PetscInt       n       = p->n;
-  const PetscReal      phi_max = PETSC_PI - p->gauge_margin;
-  NMNode              *lo, *hi;
-  PetscInt             xs, xm;
+  NMProblem_Arclength *ac = arc(prob);
+  const NMParams      *p  = &prob->params;
+  const PetscInt       n  = p->n;
+  PetscInt             xm;
   Vec                  global;
 
   PetscFunctionBeginUser;
   PetscCheck(prob->fe_order == 1, prob->comm, PETSC_ERR_USER_INPUT, "Option -fe_order %" PetscInt_FMT ": the arclength gauge has P1 elements only (-fe_order 1)", prob->fe_order);
-  prob->phi_bound = phi_max;
+  prob->phi_bound = PETSC_PI - p->gauge_margin;
   PetscCheck(p->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid uniform: the arclength gauge's grid is uniform in the conformal coordinate (the log grid of the flat disc); drop -grid");
   PetscCall(PetscMalloc2(n + 1, &prob->x, n + 1, &prob->r));
   for (PetscInt i = 0; i <= n; i++) {
@@ -444,20 +442,8 @@ static PetscErrorCode setup(NMProblem prob)
   }
   prob->r[0] = p->core_radius;
   prob->r[n] = 1.0;
-  PetscCall(DMCreateGlobalVector(prob->da, &prob->lower));
-  PetscCall(VecDuplicate(prob->lower, &prob->upper));
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecGetArray(prob->da, prob->upper, &hi));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    lo[i] = (NMNode){-phi_max, 0.0};
-    hi[i] = (NMNode){phi_max, PETSC_PI / 2};
-    if (p->phase_mode == NM_PHASE_PRESCRIBED) lo[i].psi = hi[i].psi = p->phase;
-    if (i == n && p->bc_slope == NM_SLOPE_CLAMPED) lo[i].phi = hi[i].phi = PetscAtanReal(p->slope);
-    if (i == n && p->bc_phase == NM_EDGE_PHASE_FIXED) lo[i].psi = hi[i].psi = p->phase_edge;
-  }
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->upper, &hi));
+  PetscCall(NMProblemBuildBounds(prob));
+  PetscCall(DMDAGetCorners(prob->da, NULL, NULL, NULL, &xm, NULL, NULL));
   /* the gather, the passes' arrays, the shell and its preconditioner */
   PetscCall(DMGetGlobalVector(prob->da, &global));
   PetscCall(VecScatterCreateToAll(global, &ac->to_all, &ac->all));

@@ -41,34 +41,6 @@ static PetscErrorCode build_grid(NMProblem prob)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Bounds: |phi| <= pi/2 - gauge_margin, psi in [0, pi/2]; fixed values as equal bounds. */
-static PetscErrorCode build_bounds(NMProblem prob)
-{
-  const NMParams *p       = &prob->params;
-  const PetscReal phi_max = NMParamsPhiBound(p);
-  NMNode         *lo, *hi;
-  PetscInt        xs, xm;
-
-  PetscFunctionBeginUser;
-  PetscCall(DMCreateGlobalVector(prob->da, &prob->lower));
-  PetscCall(VecDuplicate(prob->lower, &prob->upper));
-  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  PetscCall(DMDAVecGetArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecGetArray(prob->da, prob->upper, &hi));
-  for (PetscInt i = xs; i < xs + xm; i++) {
-    lo[i].phi = -phi_max;
-    hi[i].phi = phi_max;
-    lo[i].psi = 0.0;
-    hi[i].psi = PETSC_PI / 2;
-    if (p->phase_mode == NM_PHASE_PRESCRIBED) lo[i].psi = hi[i].psi = p->phase;
-    if (i == p->n && p->bc_slope == NM_SLOPE_CLAMPED) lo[i].phi = hi[i].phi = PetscAtanReal(p->slope);
-    if (i == p->n && p->bc_phase == NM_EDGE_PHASE_FIXED) lo[i].psi = hi[i].psi = p->phase_edge;
-  }
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->lower, &lo));
-  PetscCall(DMDAVecRestoreArray(prob->da, prob->upper, &hi));
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
 /* The radius and dr/dx at the grid coordinate x. */
 static NMMetric metric_at(NMProblem prob, PetscReal x)
 {
@@ -199,7 +171,7 @@ static PetscErrorCode setup(NMProblem prob)
   PetscFunctionBeginUser;
   prob->phi_bound = NMParamsPhiBound(&prob->params);
   PetscCall(build_grid(prob));
-  PetscCall(build_bounds(prob));
+  PetscCall(NMProblemBuildBounds(prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -473,6 +473,38 @@ PetscErrorCode NMProblemGetAssembledHessianMatrix(NMProblem prob, Mat *H)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/*
+  NMProblemBuildBounds - the bounds of both gauges: |phi| <= prob->phi_bound (the type's
+  setup sets it first), psi in [0, pi/2]; the boundary conditions as equal bounds (a
+  prescribed phase everywhere, a clamped slope and a fixed edge phase at node n).
+*/
+PetscErrorCode NMProblemBuildBounds(NMProblem prob)
+{
+  const NMParams *p       = &prob->params;
+  const PetscReal phi_max = prob->phi_bound;
+  NMNode         *lo, *hi;
+  PetscInt        xs, xm;
+
+  PetscFunctionBeginUser;
+  PetscCall(DMCreateGlobalVector(prob->da, &prob->lower));
+  PetscCall(VecDuplicate(prob->lower, &prob->upper));
+  PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  PetscCall(DMDAVecGetArray(prob->da, prob->lower, &lo));
+  PetscCall(DMDAVecGetArray(prob->da, prob->upper, &hi));
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    lo[i].phi = -phi_max;
+    hi[i].phi = phi_max;
+    lo[i].psi = 0.0;
+    hi[i].psi = PETSC_PI / 2;
+    if (p->phase_mode == NM_PHASE_PRESCRIBED) lo[i].psi = hi[i].psi = p->phase;
+    if (i == p->n && p->bc_slope == NM_SLOPE_CLAMPED) lo[i].phi = hi[i].phi = PetscAtanReal(p->slope);
+    if (i == p->n && p->bc_phase == NM_EDGE_PHASE_FIXED) lo[i].psi = hi[i].psi = p->phase_edge;
+  }
+  PetscCall(DMDAVecRestoreArray(prob->da, prob->lower, &lo));
+  PetscCall(DMDAVecRestoreArray(prob->da, prob->upper, &hi));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* NMGaugeFromOptions - the gauge -gauge asks for (NMPROBLEMMONGE when it is not given),
    for code that has no problem at hand (a file's /parameters, the refusals of options a
    gauge does not support). Not collective. */

@@ -90,6 +90,7 @@ PETSC_INTERN PetscErrorCode NMProblemEnergy_Monge(NMProblem, Vec, PetscReal *, V
 PETSC_INTERN PetscErrorCode NMProblemHessian_Monge(NMProblem, Vec, Mat);
 PETSC_INTERN PetscErrorCode NMProfileCompute_Monge(NMProblem, Vec, NMProfile *);
 PETSC_INTERN NMMetric       NMProblemElementMetric_Monge(NMProblem, PetscInt, PetscReal);
+PETSC_INTERN PetscErrorCode NMProblemBuildBounds(NMProblem);
 PETSC_INTERN PetscErrorCode NMElementInterpolation(const NMElement *, NMProblem, NMProblem, Mat *);
 PETSC_INTERN PetscReal      NMProfileMinRadius(const NMProfile *, PetscReal);
 
