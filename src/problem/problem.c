@@ -510,11 +510,11 @@ PetscErrorCode NMProblemBuildBounds(NMProblem prob)
    gauge does not support). Not collective. */
 PetscErrorCode NMGaugeFromOptions(NMProblemType *gauge)
 {
-  PetscInt  index = 0;
+  PetscEnum index = (PetscEnum)0;
   PetscBool set;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscOptionsGetEList(NULL, NULL, "-gauge", NMGaugeTypes, 2, &index, &set));
+  PetscCall(PetscOptionsGetEnum(NULL, NULL, "-gauge", NMGaugeTypes, &index, &set));
   *gauge = NMGaugeTypes[index];
   PetscFunctionReturn(PETSC_SUCCESS);
 }
