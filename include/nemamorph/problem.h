@@ -75,6 +75,9 @@ typedef const char *NMProblemType;
 #define NMPROBLEMARCLENGTH "arclength"
 PETSC_EXTERN const char *const NMGaugeTypes[]; /* the names -gauge takes: NMPROBLEMMONGE, NMPROBLEMARCLENGTH */
 PETSC_EXTERN PetscErrorCode    NMGaugeFromOptions(NMProblemType *);
+/* The radius the arclength gauge gives node i of n cells for the starts (the flat disc's:
+   Delta^(1 - i/n)); a stored arclength state is read back at the same radii. */
+PETSC_EXTERN PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt i, PetscInt n);
 
 /* The quadrature of the element integrals (-quadrature): the one-point midpoint rule
    (P1 only), or (k + 1)-point Gauss-Legendre for elements of order k (the default;

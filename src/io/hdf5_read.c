@@ -181,7 +181,7 @@ static void conformal_node_radii(NMStoredState *st)
 {
   const PetscReal core = st->r[0];
 
-  for (PetscInt i = 1; i < st->count - 1; i++) st->r[i] = PetscPowReal(core, 1.0 - (PetscReal)i / (PetscReal)(st->count - 1));
+  for (PetscInt i = 1; i < st->count - 1; i++) st->r[i] = NMArclengthNodeRadius(core, i, st->count - 1);
 }
 
 /* The datasets r, phi, psi of the open group: equal lengths of at least 2 nodes, finite. */

@@ -438,7 +438,7 @@ static PetscErrorCode setup(NMProblem prob)
   PetscCall(PetscMalloc2(n + 1, &prob->x, n + 1, &prob->r));
   for (PetscInt i = 0; i <= n; i++) {
     prob->x[i] = (PetscReal)i / (PetscReal)n;
-    prob->r[i] = PetscPowReal(p->core_radius, 1.0 - prob->x[i]);
+    prob->r[i] = NMArclengthNodeRadius(p->core_radius, i, n);
   }
   prob->r[0] = p->core_radius;
   prob->r[n] = 1.0;
@@ -518,6 +518,11 @@ static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
   PetscFunctionBeginUser;
   PetscCall(NMElementInterpolation(&arc(coarse)->elem, coarse, fine, P));
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt i, PetscInt n)
+{
+  return PetscPowReal(core_radius, 1.0 - (PetscReal)i / (PetscReal)n);
 }
 
 /* NMProblemCreate_Arclength - fill the operations of the arclength type. */
