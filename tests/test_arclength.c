@@ -1,9 +1,10 @@
 /* The arclength gauge (src/problem/arclength.c): Taylor tests of its gradient and of its
    exact Hessian product at random states that overhang (|phi| up to about 2.4), with both
-   quadratures (also on 2 ranks), the product's symmetry, and the energy of a prescribed
-   overhanging meridian - a sphere of radius R cut beyond its equator, psi uniform -
-   against its closed form (scripts/arclength_closed_forms.py derives it; the constant
-   here is written out again from that derivation), converging like n^-2. */
+   quadratures and element orders 1 to 4 (also on 2 ranks), the product's symmetry, and
+   the energy of a prescribed overhanging meridian - a sphere of radius R cut beyond its
+   equator, psi uniform - against its closed form (scripts/arclength_closed_forms.py
+   derives it; the constant here is written out again from that derivation), converging
+   like n^-2k for elements of order k = 1, 2, 3. */
 #include "nemamorph.h"
 #include "nemamorph/private/problemimpl.h" /* the test reads the problem's DMDA and Hessian */
 #include "nm_taylor.h"
@@ -11,7 +12,7 @@
 
 static const NMModuli test_moduli = {1.0, 0.3, 0.7, 0.4, 0.9};
 
-static PetscErrorCode make_problem(NMQuadratureType quad, PetscInt n, PetscReal core_radius, NMProblem *prob)
+static PetscErrorCode make_problem(NMQuadratureType quad, PetscInt order, PetscInt n, PetscReal core_radius, NMProblem *prob)
 {
   NMParams p;
 
@@ -23,6 +24,7 @@ static PetscErrorCode make_problem(NMQuadratureType quad, PetscInt n, PetscReal 
   PetscCall(NMProblemCreate(PETSC_COMM_WORLD, &p, prob));
   PetscCall(NMProblemSetType(*prob, NMPROBLEMARCLENGTH));
   PetscCall(NMProblemSetQuadrature(*prob, quad));
+  PetscCall(NMProblemSetFEOrder(*prob, order));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -54,13 +56,15 @@ static PetscErrorCode taylor_tests(void)
   PetscCall(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
   PetscCall(PetscRandomSetSeed(rnd, 20261221));
   PetscCall(PetscRandomSeed(rnd));
-  for (int quad = 0; quad < 2; quad++) {
-    NMProblem prob;
-    Vec       X, D, E, HD, HE;
-    PetscReal order[2], dHe, eHd, scale;
-    char      what[128];
+  for (int c = 0; c < 5; c++) { /* P1 with either rule, then orders 2, 3, 4 (Gauss) */
+    const NMQuadratureType quad = c == 0 ? NM_QUADRATURE_MIDPOINT : NM_QUADRATURE_GAUSS;
+    const PetscInt         k    = c == 0 ? 1 : c;
+    NMProblem              prob;
+    Vec                    X, D, E, HD, HE;
+    PetscReal              order[2], dHe, eHd, scale;
+    char                   what[128];
 
-    PetscCall(make_problem((NMQuadratureType)quad, 60, 0.05, &prob));
+    PetscCall(make_problem(quad, k, 60, 0.05, &prob));
     PetscCall(DMCreateGlobalVector(prob->da, &X));
     PetscCall(VecDuplicate(X, &D));
     PetscCall(VecDuplicate(X, &E));
@@ -72,9 +76,9 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(VecSetRandom(E, rnd));
     PetscCall(VecShift(E, -0.5));
     PetscCall(nm_taylor_orders(prob, X, D, 1e-3, order));
-    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: gradient Taylor remainder order", NMQuadratureTypes[quad]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s, order %d: gradient Taylor remainder order", NMQuadratureTypes[quad], (int)k));
     nm_check_range(what, order[0], 1.9, 2.1);
-    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: Hessian-product Taylor remainder order", NMQuadratureTypes[quad]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s, order %d: Hessian-product Taylor remainder order", NMQuadratureTypes[quad], (int)k));
     nm_check_range(what, order[1], 2.9, 3.1);
     /* the product is of a symmetric matrix: d.He = e.Hd to rounding */
     PetscCall(MatMult(prob->hessian, D, HD));
@@ -82,7 +86,7 @@ static PetscErrorCode taylor_tests(void)
     PetscCall(VecDot(D, HE, &dHe));
     PetscCall(VecDot(E, HD, &eHd));
     PetscCall(VecNorm(HD, NORM_2, &scale));
-    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s: |d.He - e.Hd| / |Hd|", NMQuadratureTypes[quad]));
+    PetscCall(PetscSNPrintf(what, sizeof(what), "arclength, %s, order %d: |d.He - e.Hd| / |Hd|", NMQuadratureTypes[quad], (int)k));
     nm_check(PetscAbsReal(dHe - eHd) <= 1e-12 * scale, what, PetscAbsReal(dHe - eHd) / scale, 0.0);
     PetscCall(VecDestroy(&X));
     PetscCall(VecDestroy(&D));
@@ -115,7 +119,7 @@ static PetscReal sphere_energy(PetscReal R, PetscReal core_radius, PetscReal psi
    height (the pole above the edge plane, R (1 + sqrt(1 - 1/R^2)), apex up), overhang (the
    zone passes the equator), the neck (none: r rises to R and falls to 1, so the core
    radius) and no self-contact. */
-static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *F, NMProfile *prof)
+static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt order, PetscInt n, PetscReal R, PetscReal core_radius, PetscReal psi, PetscReal *F, NMProfile *prof)
 {
   NMProblem prob;
   Vec       X;
@@ -126,7 +130,7 @@ static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscRe
   PetscFunctionBeginUser;
   (void)sphere_energy(R, core_radius, psi, &T);
   t0 = (1.0 - t0) * R / core_radius; /* tan(theta0 / 2) = (1 - cos theta0) / sin theta0 */
-  PetscCall(make_problem(quad, n, core_radius, &prob));
+  PetscCall(make_problem(quad, order, n, core_radius, &prob));
   PetscCall(DMCreateGlobalVector(prob->da, &X));
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
   PetscCall(DMDAVecGetArray(prob->da, X, &x));
@@ -142,31 +146,46 @@ static PetscErrorCode sphere_discrete(NMQuadratureType quad, PetscInt n, PetscRe
 static PetscErrorCode sphere_tests(void)
 {
   const PetscReal cases[][3] = {{1.5, 0.1, 0.0}, {1.2, 0.05, PETSC_PI / 4}, {3.0, 0.25, PETSC_PI / 2}};
+  /* the rule, the element order, the coarsest n (then 2n, 4n), the band of the order
+     observed from 2n to 4n (2k: the design order), the bounds on |F_4n - F| / F and on the
+     apex's relative error at 4n (order 3 starts at n = 48: at 384 its error is rounding) */
+  const struct {
+    NMQuadratureType quad;
+    PetscInt         order, n;
+    PetscReal        lo, hi, tol, apex_tol;
+  } schemes[] = {
+      {NM_QUADRATURE_MIDPOINT, 1, 96, 1.9, 2.1, 1e-4, 1e-4},
+      {NM_QUADRATURE_GAUSS, 1, 96, 1.9, 2.1, 1e-4, 1e-4},
+      {NM_QUADRATURE_GAUSS, 2, 96, 3.8, 4.2, 1e-9, 1e-8},
+      {NM_QUADRATURE_GAUSS, 3, 48, 5.7, 6.3, 1e-11, 1e-9},
+  };
 
   PetscFunctionBeginUser;
-  for (int quad = 0; quad < 2; quad++)
+  for (size_t sc = 0; sc < sizeof(schemes) / sizeof(schemes[0]); sc++)
     for (size_t c = 0; c < sizeof(cases) / sizeof(cases[0]); c++) {
-      PetscReal T, exact = sphere_energy(cases[c][0], cases[c][1], cases[c][2], &T), err[3];
-      char      what[160];
+      const NMQuadratureType quad = schemes[sc].quad;
+      const PetscInt         k    = schemes[sc].order;
+      PetscReal              T, exact = sphere_energy(cases[c][0], cases[c][1], cases[c][2], &T), err[3];
+      char                   what[160];
 
-      for (int k = 0; k < 3; k++) {
+      for (int l = 0; l < 3; l++) {
         PetscReal F;
         NMProfile prof;
-        PetscCall(sphere_discrete((NMQuadratureType)quad, 100 << k, cases[c][0], cases[c][1], cases[c][2], &F, &prof));
-        err[k] = PetscAbsReal(F - exact);
-        if (k == 2) {
+        PetscCall(sphere_discrete(quad, k, schemes[sc].n << l, cases[c][0], cases[c][1], cases[c][2], &F, &prof));
+        err[l] = PetscAbsReal(F - exact);
+        if (l == 2) {
           const PetscReal R = cases[c][0], apex = R * (1.0 + PetscSqrtReal(1.0 - 1.0 / (R * R)));
-          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s: apex height at n = 400", (double)R, NMQuadratureTypes[quad]));
-          nm_check_rel(what, prof.apex_height, apex, 1e-4);
-          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s: overhang, no neck, no self-contact", (double)R, NMQuadratureTypes[quad]));
+          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s, order %d: apex height at n = %d", (double)R, NMQuadratureTypes[quad], (int)k, (int)(4 * schemes[sc].n)));
+          nm_check_rel(what, prof.apex_height, apex, schemes[sc].apex_tol);
+          PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, %s, order %d: overhang, no neck, no self-contact", (double)R, NMQuadratureTypes[quad], (int)k));
           nm_check(prof.overhang && prof.min_radius == cases[c][1] && !prof.self_contact, what, (double)prof.overhang + 10 * (double)prof.self_contact, 1.0);
         }
         PetscCall(NMProfileDestroy(&prof));
       }
-      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s: |F_400 - F| / F", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad]));
-      nm_check(err[2] <= 1e-4 * exact, what, err[2] / exact, 0.0);
-      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s: observed order 200 -> 400", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad]));
-      nm_check_range(what, PetscLog2Real(err[1] / err[2]), 1.9, 2.1);
+      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s, order %d: |F_384 - F| / F", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad], (int)k));
+      nm_check(err[2] <= schemes[sc].tol * exact, what, err[2] / exact, 0.0);
+      PetscCall(PetscSNPrintf(what, sizeof(what), "sphere R = %g, Delta = %g, psi = %g, %s, order %d: observed order 192 -> 384", (double)cases[c][0], (double)cases[c][1], (double)cases[c][2], NMQuadratureTypes[quad], (int)k));
+      nm_check_range(what, PetscLog2Real(err[1] / err[2]), schemes[sc].lo, schemes[sc].hi);
     }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -195,7 +214,7 @@ static PetscErrorCode winding_tests(void)
     PetscInt  xs, xm;
     PetscReal F;
 
-    PetscCall(make_problem(NM_QUADRATURE_GAUSS, 200 << k, core_radius, &prob));
+    PetscCall(make_problem(NM_QUADRATURE_GAUSS, 1, 200 << k, core_radius, &prob));
     PetscCall(DMCreateGlobalVector(prob->da, &X));
     PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
     PetscCall(DMDAVecGetArray(prob->da, X, &x));

@@ -68,16 +68,17 @@ typedef struct _n_NMProblem *NMProblem;
 
 /* The discretizations behind NMProblem (NMProblemRegister), chosen by -gauge: the Monge
    gauge with Lagrange elements of order -fe_order (src/problem/monge.c), and the
-   arclength gauge, the meridian parametrized by the conformal coordinate with P1 fields
-   (src/problem/arclength.c; docs/model.md "The arclength gauge"). */
+   arclength gauge, the meridian parametrized by the conformal coordinate with the same
+   elements (src/problem/arclength.c; docs/model.md "The arclength gauge"). */
 typedef const char *NMProblemType;
 #define NMPROBLEMMONGE "monge"
 #define NMPROBLEMARCLENGTH "arclength"
 PETSC_EXTERN const char *const NMGaugeTypes[]; /* the names -gauge takes: NMPROBLEMMONGE, NMPROBLEMARCLENGTH */
 PETSC_EXTERN PetscErrorCode    NMGaugeFromOptions(NMProblemType *);
-/* The radius the arclength gauge gives node i of n cells for the starts (the flat disc's:
-   Delta^(1 - i/n)); a stored arclength state is read back at the same radii. */
-PETSC_EXTERN PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt i, PetscInt n);
+/* The radius the arclength gauge gives node i of n cells in elements of `order` cells for
+   the starts (the flat disc's: Delta^(1 - x_i), x_i = i/n for order 1); a stored
+   arclength state is read back at the same radii. */
+PETSC_EXTERN PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt order, PetscInt i, PetscInt n);
 
 /* The quadrature of the element integrals (-quadrature): the one-point midpoint rule
    (P1 only), or (k + 1)-point Gauss-Legendre for elements of order k (the default;

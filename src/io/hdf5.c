@@ -156,22 +156,32 @@ PetscErrorCode NMParamsWriteHDF5(PetscViewer viewer, const NMParams *p, const Pe
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const char *tao_type)
+/* NMDiscretizationWriteHDF5 - the problem's gauge, quadrature and fe_order as attributes
+   of /parameters (a stored state's nodes follow from them). */
+PetscErrorCode NMDiscretizationWriteHDF5(PetscViewer viewer, NMProblem prob)
 {
-  const NMParams  *p;
   NMQuadratureType quadrature;
   PetscInt         fe_order;
   NMProblemType    gauge;
 
   PetscFunctionBeginUser;
-  PetscCall(NMProblemGetParams(prob, &p));
   PetscCall(NMProblemGetQuadrature(prob, &quadrature));
   PetscCall(NMProblemGetFEOrder(prob, &fe_order));
-  PetscCall(NMParamsWriteHDF5(viewer, p, NULL));
   PetscCall(NMProblemGetType(prob, &gauge));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "gauge", gauge));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "quadrature", NMQuadratureTypes[quadrature]));
   PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/parameters", "fe_order", PETSC_INT, &fe_order));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode write_parameters(PetscViewer viewer, NMProblem prob, const char *tao_type)
+{
+  const NMParams *p;
+
+  PetscFunctionBeginUser;
+  PetscCall(NMProblemGetParams(prob, &p));
+  PetscCall(NMParamsWriteHDF5(viewer, p, NULL));
+  PetscCall(NMDiscretizationWriteHDF5(viewer, prob));
   PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "tao_type", tao_type));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "nemamorph/private/io.h"
+#include "nemamorph/private/problemimpl.h" /* NM_ORDER_MAX */
 
 /* The file formats whose groups hold states with the datasets r, phi, psi. */
 static const char *const stored_formats[] = {"nemamorph-solve-1", "nemamorph-solve-2", "nemamorph-stability-2", "nemamorph-sweep-2", NULL};
@@ -160,32 +161,43 @@ static void check_values(const NMStoredState *st, const char *fname, const char 
     }
 }
 
-/* Whether the file's /parameters say its states are of the arclength gauge. */
-static PetscBool stored_in_arclength_gauge(hid_t file)
+/* The element order of the file's states when its /parameters say they are of the
+   arclength gauge (its fe_order, 1 when it has none: a sweep's), else 0. */
+static PetscInt stored_arclength_order(hid_t file)
 {
   char      gauge[64] = "";
-  PetscBool arclength = PETSC_FALSE;
-  hid_t     group;
+  long long order     = 0;
+  hid_t     group, attr;
 
-  if (H5Lexists(file, "parameters", H5P_DEFAULT) <= 0 || (group = H5Gopen2(file, "parameters", H5P_DEFAULT)) < 0) return PETSC_FALSE;
-  if (read_string_attribute(group, "gauge", gauge, sizeof(gauge))) arclength = (PetscBool)!strcmp(gauge, NMPROBLEMARCLENGTH);
+  if (H5Lexists(file, "parameters", H5P_DEFAULT) <= 0 || (group = H5Gopen2(file, "parameters", H5P_DEFAULT)) < 0) return 0;
+  if (read_string_attribute(group, "gauge", gauge, sizeof(gauge)) && !strcmp(gauge, NMPROBLEMARCLENGTH)) {
+    order = 1;
+    if (H5Aexists(group, "fe_order") > 0 && (attr = H5Aopen(group, "fe_order", H5P_DEFAULT)) >= 0) {
+      if (H5Aread(attr, H5T_NATIVE_LLONG, &order) < 0) order = 1;
+      H5Aclose(attr);
+    }
+  }
   H5Gclose(group);
-  return arclength;
+  return (PetscInt)order;
 }
 
-/* An arclength state's nodes sit at x_i = i / n of its conformal coordinate, and its r
-   (the state's radii) may turn back: its nodes are given the radii r_0^(1 - x_i) of the
-   flat disc instead (the log grid, increasing), at which NMStoredStateFill copies it to
-   an arclength problem of the same n and interpolates it linearly in x otherwise. */
-static void conformal_node_radii(NMStoredState *st)
+/* An arclength state's nodes sit at x_i of its conformal coordinate (the GLL points of
+   elements of `order` cells; i / n for order 1), and its r (the state's radii) may turn
+   back: its nodes are given the radii r_0^(1 - x_i) of the flat disc instead (the log
+   grid, increasing), at which NMStoredStateFill copies it to an arclength problem of the
+   same n and order and interpolates it linearly in x otherwise. A stored order that does
+   not divide the cells is left to check_values (the radii it leaves do not increase). */
+static void conformal_node_radii(NMStoredState *st, PetscInt order)
 {
   const PetscReal core = st->r[0];
+  const PetscInt  n    = st->count - 1;
 
-  for (PetscInt i = 1; i < st->count - 1; i++) st->r[i] = NMArclengthNodeRadius(core, i, st->count - 1);
+  if (order < 1 || order > NM_ORDER_MAX || n % order) return;
+  for (PetscInt i = 1; i < n; i++) st->r[i] = NMArclengthNodeRadius(core, order, i, n);
 }
 
 /* The datasets r, phi, psi of the open group: equal lengths of at least 2 nodes, finite. */
-static PetscErrorCode read_state_group(hid_t group, const char *fname, const char *path, PetscBool conformal, NMStoredRead *rd)
+static PetscErrorCode read_state_group(hid_t group, const char *fname, const char *path, PetscInt arclength_order, NMStoredRead *rd)
 {
   const char *const names[] = {"r", "phi", "psi"};
   hssize_t          count[3];
@@ -202,7 +214,7 @@ static PetscErrorCode read_state_group(hid_t group, const char *fname, const cha
   read_dataset(group, fname, path, "r", rd->st.r, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) read_dataset(group, fname, path, "phi", rd->st.phi, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) read_dataset(group, fname, path, "psi", rd->st.psi, rd->msg, sizeof(rd->msg));
-  if (!rd->msg[0] && conformal) conformal_node_radii(&rd->st);
+  if (!rd->msg[0] && arclength_order) conformal_node_radii(&rd->st, arclength_order);
   if (!rd->msg[0]) check_values(&rd->st, fname, path, rd->msg, sizeof(rd->msg));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -230,7 +242,7 @@ static PetscErrorCode read_on_rank0(const char *spec, NMStoredRead *rd)
   if (is_hdf5 <= 0 || (file = H5Fopen(fname, H5F_ACC_RDONLY, H5P_DEFAULT)) < 0) PetscCall(PetscSNPrintf(rd->msg, sizeof(rd->msg), "%s is not an HDF5 file", fname));
   if (!rd->msg[0]) check_format(file, fname, rd->msg, sizeof(rd->msg));
   if (!rd->msg[0]) group = open_state_group(file, fname, path, rd->msg, sizeof(rd->msg));
-  if (!rd->msg[0]) PetscCall(read_state_group(group, fname, path, stored_in_arclength_gauge(file), rd));
+  if (!rd->msg[0]) PetscCall(read_state_group(group, fname, path, stored_arclength_order(file), rd));
   if (group >= 0) H5Oclose(group);
   if (file >= 0) H5Fclose(file);
   NM_H5(H5Eset_auto2(H5E_DEFAULT, old_func, old_data));

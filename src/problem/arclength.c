@@ -1,44 +1,67 @@
 /* The discretization NMPROBLEMARCLENGTH (-gauge arclength, docs/model.md "The arclength
    gauge"): the meridian parametrized by x = tau / T in [0, 1], tau the conformal
-   coordinate (dtau = ds / r), with the tangent angle phi and the phase psi as P1 fields
-   on a uniform grid in x (the flat disc's log grid). ln r is not an unknown: it is the
-   running integral rho(x) = ln(Delta) + T int_0^x cos(phi), taken with the energy's own
-   quadrature per cell and linear in each cell, and T = ln(1 / Delta) / int_0^1 cos(phi)
-   makes r = 1 at the edge exactly. The unknowns are then TAO's (phi_i, psi_i) with no
-   constraint and no reparametrization mode; the price is that the energy is non-local in
-   phi (through T and rho), so its exact Hessian is dense: it is applied as a MATSHELL
-   (an exact product in O(n), the linearization of the gradient's own code) and a
-   banded matrix of its local part preconditions it. Every value, gradient and product
+   coordinate (dtau = ds / r), with the tangent angle phi and the phase psi as Lagrange
+   fields of order k = -fe_order (the Monge gauge's elements, element.c: n / k elements of
+   equal width in x, nodes at their Gauss-Lobatto points; k = 1 is P1 on the flat disc's
+   log grid). ln r is not an unknown: it is the running integral rho(x) = ln(Delta) + T
+   int_0^x cos(phi) at the nodes, taken with the energy's own quadrature per element (to
+   an interior node: the same rule mapped onto the part of the element before it), and
+   the element's polynomial between them; T = ln(1 / Delta) / int_0^1
+   cos(phi) makes r = 1 at the edge exactly. The unknowns are then TAO's (phi_i, psi_i)
+   with no constraint and no reparametrization mode; the price is that the energy is
+   non-local in phi (through T and rho), so its exact Hessian is dense: it is applied as a
+   MATSHELL (an exact product in O(n), the linearization of the gradient's own code) and
+   a banded matrix of its local part preconditions it. Every value, gradient and product
    comes from nm_density_arclength(). */
 #include "nemamorph/private/problemimpl.h"
 #include "nemamorph/private/sysimpl.h"
 
-/* Per quadrature point of the cached state: the density's Hessian and the trigonometry
-   of phi there. */
+/* Per quadrature point of the cached state: the density's Hessian. */
 typedef struct {
   PetscReal hess[NM_ARC_NARG * NM_ARC_NARG];
-  PetscReal sin_phi, cos_phi;
 } NMArcPoint;
+
+/* The meridian rule of an element: the points at which cos(phi) is integrated to each of
+   its nodes j = 1 .. k, in the reference element: to its end the energy's rule (weights
+   w_q), to an interior node j that rule mapped onto [0, node_j] (points node_j xi_q,
+   weights node_j w_q), so that every partial integral has the rule's degree. For k = 1
+   it is the energy's rule. */
+#define NM_ARC_MPOINTS_MAX (NM_ORDER_MAX * NM_QUAD_MAX)
+typedef struct {
+  PetscInt  npoints;
+  PetscInt  node[NM_ARC_MPOINTS_MAX]; /* the node j whose integral b_j the point adds to */
+  PetscReal w[NM_ARC_MPOINTS_MAX];
+  PetscReal shape[NM_ARC_MPOINTS_MAX][NM_ELEM_NODES_MAX];
+} NMMeridianRule;
+
+/* The trigonometry of phi at a point of the meridian rule (with the Hessian only). */
+typedef struct {
+  PetscReal sin_phi, cos_phi;
+} NMArcTrig;
 
 /* The state's non-local quantities (one pass over the meridian, every rank the whole
    meridian): B_i = int_0^{x_i} cos(phi) (B_n = S), T = ln(1/Delta) / S, rho_i = ln(Delta)
    + T B_i, and the adjoint sums of the gradient: lambda_i = dF/drho_i at fixed phi, psi,
-   T (lambda_0 = lambda_n = 0: rho is fixed there), mu = dF/dT, nu = mu + sum lambda_i B_i
-   and coef_e = dF/db_e, b_e the cell integral of cos(phi). */
+   T (lambda_0 = lambda_n = 0: rho is fixed there), mu = dF/dT, nu = mu + sum lambda_i B_i,
+   suffix_i = sum_{m >= i} lambda_m and coef = dF/db of each element's partial integrals
+   b_j = B_{k e + j} - B_{k e} (j = 1 .. k). */
 typedef struct {
   PetscInt    n;
   PetscReal   S, T, mu, nu, energy;
-  PetscReal  *phi, *psi, *B, *rho, *lambda, *coef, *suffix; /* nodes (suffix: sum_{i > e} lambda_i) */
-  NMArcPoint *point;                                        /* n NM_QUAD_MAX: every rule NMProblemSetQuadrature may set (with the Hessian only) */
+  PetscReal  *phi, *psi, *B, *rho, *lambda, *suffix; /* nodes */
+  PetscReal  *coef;                                  /* (k + 1) per element, j = 1 .. k used */
+  NMArcPoint *point;                                 /* n NM_QUAD_MAX: every rule NMProblemSetQuadrature may set (with the Hessian only) */
+  NMArcTrig  *trig;                                  /* n NM_QUAD_MAX: the meridian rule's points, k per cell */
   PetscBool   in_domain;
 } NMArcPass;
 
 typedef struct {
-  NMElement  elem; /* P1 with the problem's quadrature */
-  VecScatter to_all;
-  Vec        all;
-  NMArcPass  pass, hessian_pass; /* scratch, and the state of the last Hessian (the shell's) */
-  PetscReal *dphi, *dpsi, *hphi, *hpsi, *dlambda, *dB, *drho;
+  NMElement      elem; /* order -fe_order with the problem's quadrature */
+  NMMeridianRule mrule;
+  VecScatter     to_all;
+  Vec            all;
+  NMArcPass      pass, hessian_pass; /* scratch, and the state of the last Hessian (the shell's) */
+  PetscReal     *dphi, *dpsi, *hphi, *hpsi, *dlambda, *dB, *drho;
 } NMProblem_Arclength;
 
 static NMProblem_Arclength *arc(NMProblem prob)
@@ -48,30 +71,60 @@ static NMProblem_Arclength *arc(NMProblem prob)
 
 /* ------------------------------------------------------------------ the one pass */
 
-/* phi, its x-derivative, psi, its x-derivative, rho at point q of cell e */
-static void point_arguments(const NMElement *elem, PetscReal h, const PetscReal *phi, const PetscReal *psi, const PetscReal *rho, PetscInt e, PetscInt q, PetscReal T, PetscReal u[NM_ARC_NARG])
+/* The element width in x (k cells of 1/n) and the number of elements. */
+static PetscReal element_width(const NMElement *elem, PetscInt n, PetscInt *elements)
 {
-  const PetscReal L0 = elem->shape[q][0], L1 = elem->shape[q][1];
+  if (elements) *elements = n / elem->order;
+  return (PetscReal)elem->order / (PetscReal)n;
+}
 
-  u[NM_ARC_PHI]  = L0 * phi[e] + L1 * phi[e + 1];
-  u[NM_ARC_DPHI] = (phi[e + 1] - phi[e]) / h;
-  u[NM_ARC_PSI]  = L0 * psi[e] + L1 * psi[e + 1];
-  u[NM_ARC_DPSI] = (psi[e + 1] - psi[e]) / h;
-  u[NM_ARC_RHO]  = L0 * rho[e] + L1 * rho[e + 1];
+/* phi, its x-derivative, psi, its x-derivative and rho of element e (nodes k e .. k e + k)
+   at the point of shape values L and derivatives dL, and T. */
+static void point_arguments(const NMElement *elem, PetscReal width, const PetscReal L[], const PetscReal dL[], const PetscReal *phi, const PetscReal *psi, const PetscReal *rho, PetscInt e, PetscReal T, PetscReal u[NM_ARC_NARG])
+{
+  const PetscInt first = elem->order * e;
+  PetscReal      f = 0.0, df = 0.0, p = 0.0, dp = 0.0, r = 0.0;
+
+  for (PetscInt j = 0; j <= elem->order; j++) {
+    f += L[j] * phi[first + j];
+    df += dL[j] * phi[first + j];
+    p += L[j] * psi[first + j];
+    dp += dL[j] * psi[first + j];
+    r += L[j] * rho[first + j];
+  }
+  u[NM_ARC_PHI]  = f;
+  u[NM_ARC_DPHI] = df / width;
+  u[NM_ARC_PSI]  = p;
+  u[NM_ARC_DPSI] = dp / width;
+  u[NM_ARC_RHO]  = r;
   u[NM_ARC_T]    = T;
 }
 
-/* B, S, T and rho of the pass's phi; in_domain false when int cos(phi) <= 0 (no T > 0). */
-static void meridian_integrals(const NMElement *elem, PetscReal core_radius, NMArcPass *ps)
+/* the element's polynomial of the nodal values v at the point of shape values L */
+static PetscReal point_value(const NMElement *elem, const PetscReal L[], const PetscReal *v, PetscInt e)
 {
-  const PetscInt  n = ps->n;
-  const PetscReal h = 1.0 / n, L0 = -PetscLogReal(core_radius);
+  PetscReal f = 0.0;
+
+  for (PetscInt j = 0; j <= elem->order; j++) f += L[j] * v[elem->order * e + j];
+  return f;
+}
+
+/* B, S, T and rho of the pass's phi; in_domain false when int cos(phi) <= 0 (no T > 0).
+   Within element e, B at its node j is B at its first node plus the meridian rule's
+   integral to node j. */
+static void meridian_integrals(const NMProblem_Arclength *ac, PetscReal core_radius, NMArcPass *ps)
+{
+  const NMElement      *elem = &ac->elem;
+  const NMMeridianRule *mr   = &ac->mrule;
+  const PetscInt        n = ps->n, k = elem->order;
+  PetscInt              elements;
+  const PetscReal       width = element_width(elem, n, &elements), L0 = -PetscLogReal(core_radius);
 
   ps->B[0] = 0.0;
-  for (PetscInt e = 0; e < n; e++) {
-    PetscReal b = 0.0;
-    for (PetscInt q = 0; q < elem->rule.npoints; q++) b += elem->rule.w[q] * PetscCosReal(elem->shape[q][0] * ps->phi[e] + elem->shape[q][1] * ps->phi[e + 1]);
-    ps->B[e + 1] = ps->B[e] + h * b;
+  for (PetscInt e = 0; e < elements; e++) {
+    PetscReal b[NM_ELEM_NODES_MAX] = {0};
+    for (PetscInt p = 0; p < mr->npoints; p++) b[mr->node[p]] += mr->w[p] * PetscCosReal(point_value(elem, mr->shape[p], ps->phi, e));
+    for (PetscInt j = 1; j <= k; j++) ps->B[k * e + j] = ps->B[k * e] + width * b[j];
   }
   ps->S         = ps->B[n];
   ps->in_domain = (PetscBool)(ps->S > 0.0);
@@ -81,62 +134,72 @@ static void meridian_integrals(const NMElement *elem, PetscReal core_radius, NMA
   ps->rho[n] = 0.0;
 }
 
+/* Add the weighted density derivatives g (or their tangent) at a point of element e to
+   the nodal sums: the fields' (f_phi, f_psi), lambda's (f_rho) and mu's. */
+static void scatter_point(const NMElement *elem, PetscReal width, const PetscReal L[], const PetscReal dL[], PetscInt e, PetscReal weight, const PetscReal g[NM_ARC_NARG], PetscReal *f_phi, PetscReal *f_psi, PetscReal *f_rho, PetscReal *f_T)
+{
+  const PetscInt  first = elem->order * e;
+  const PetscReal gdphi = g[NM_ARC_DPHI] / width, gdpsi = g[NM_ARC_DPSI] / width;
+
+  for (PetscInt j = 0; j <= elem->order; j++) {
+    f_phi[first + j] += weight * (L[j] * g[NM_ARC_PHI] + dL[j] * gdphi);
+    f_psi[first + j] += weight * (L[j] * g[NM_ARC_PSI] + dL[j] * gdpsi);
+    f_rho[first + j] += weight * L[j] * g[NM_ARC_RHO];
+  }
+  *f_T += weight * g[NM_ARC_T];
+}
+
 /* The energy of the pass's state, and with order >= 1 its gradient (gphi, gpsi, nodes)
    and the adjoint sums; with order 2 each point's density Hessian is kept. */
 static void energy_pass(NMProblem prob, NMArcPass *ps, int order, PetscReal *gphi, PetscReal *gpsi)
 {
-  const NMElement *elem   = &arc(prob)->elem;
-  const NMModuli  *mod    = &prob->params.moduli;
-  const PetscInt   n      = ps->n;
-  const PetscReal  h      = 1.0 / n;
-  PetscReal        energy = 0.0, d1;
+  const NMProblem_Arclength *ac   = arc(prob);
+  const NMElement           *elem = &ac->elem;
+  const NMMeridianRule      *mr   = &ac->mrule;
+  const NMModuli            *mod  = &prob->params.moduli;
+  const PetscInt             n = ps->n, k = elem->order, nq = elem->rule.npoints;
+  PetscInt                   elements;
+  const PetscReal            width  = element_width(elem, n, &elements);
+  PetscReal                  energy = 0.0, d1;
 
-  meridian_integrals(elem, prob->params.core_radius, ps);
+  meridian_integrals(ac, prob->params.core_radius, ps);
   ps->energy = PETSC_INFINITY;
   if (!ps->in_domain) return;
   if (order >= 1) {
     for (PetscInt i = 0; i <= n; i++) gphi[i] = gpsi[i] = ps->lambda[i] = 0.0;
     ps->mu = 0.0;
   }
-  for (PetscInt e = 0; e < n; e++)
-    for (PetscInt q = 0; q < elem->rule.npoints; q++) {
-      const PetscReal L0 = elem->shape[q][0], L1 = elem->shape[q][1], weight = 2.0 * PETSC_PI * h * elem->rule.w[q];
-      NMArcPoint     *pt = order >= 2 ? &ps->point[e * elem->rule.npoints + q] : NULL;
+  for (PetscInt e = 0; e < elements; e++)
+    for (PetscInt q = 0; q < nq; q++) {
+      const PetscReal weight = 2.0 * PETSC_PI * width * elem->rule.w[q];
+      NMArcPoint     *pt     = order >= 2 ? &ps->point[e * nq + q] : NULL;
       PetscReal       u[NM_ARC_NARG], grad[NM_ARC_NARG];
 
-      point_arguments(elem, h, ps->phi, ps->psi, ps->rho, e, q, ps->T, u);
+      point_arguments(elem, width, elem->shape[q], elem->dshape[q], ps->phi, ps->psi, ps->rho, e, ps->T, u);
       energy += weight * nm_density_arclength(mod, u, order, grad, pt ? pt->hess : NULL, NULL);
       if (order < 1) continue;
-      gphi[e] += weight * (L0 * grad[NM_ARC_PHI] - grad[NM_ARC_DPHI] / h);
-      gphi[e + 1] += weight * (L1 * grad[NM_ARC_PHI] + grad[NM_ARC_DPHI] / h);
-      gpsi[e] += weight * (L0 * grad[NM_ARC_PSI] - grad[NM_ARC_DPSI] / h);
-      gpsi[e + 1] += weight * (L1 * grad[NM_ARC_PSI] + grad[NM_ARC_DPSI] / h);
-      ps->lambda[e] += weight * L0 * grad[NM_ARC_RHO];
-      ps->lambda[e + 1] += weight * L1 * grad[NM_ARC_RHO];
-      ps->mu += weight * grad[NM_ARC_T];
-      if (pt) {
-        pt->sin_phi = PetscSinReal(u[NM_ARC_PHI]);
-        pt->cos_phi = PetscCosReal(u[NM_ARC_PHI]);
-      }
+      scatter_point(elem, width, elem->shape[q], elem->dshape[q], e, weight, grad, gphi, gpsi, ps->lambda, &ps->mu);
     }
   energy += nm_core_energy(mod, prob->params.core_radius, ps->phi[0], &d1, NULL);
   ps->energy = energy;
   if (order < 1) return;
   gphi[0] += d1;
-  /* the chain through rho_i = ln(Delta) + T B_i and T = ln(1/Delta) / S (rho_0, rho_n fixed):
-     dF = sum_e coef_e db_e, coef_e = T sum_{i > e} lambda_i - nu T / S */
+  /* the chain through rho_i = ln(Delta) + T B_i and T = ln(1/Delta) / S (rho_0, rho_n
+     fixed): dF = sum_e sum_j coef_j db_j with coef_j = T lambda_{k e + j} inside the
+     element and, for its end (which moves every later B and S), T suffix_{k e + k} - nu T / S */
   ps->lambda[0] = ps->lambda[n] = 0.0;
   ps->nu                        = ps->mu;
   for (PetscInt i = 0; i <= n; i++) ps->nu += ps->lambda[i] * ps->B[i];
-  ps->suffix[n] = 0.0;
-  for (PetscInt e = n - 1; e >= 0; e--) ps->suffix[e] = ps->suffix[e + 1] + ps->lambda[e + 1];
-  for (PetscInt e = 0; e < n; e++) {
-    ps->coef[e] = ps->T * ps->suffix[e] - ps->nu * ps->T / ps->S;
-    for (PetscInt q = 0; q < elem->rule.npoints; q++) {
-      const PetscReal L0 = elem->shape[q][0], L1 = elem->shape[q][1];
-      const PetscReal dbdphi = -h * elem->rule.w[q] * PetscSinReal(L0 * ps->phi[e] + L1 * ps->phi[e + 1]);
-      gphi[e] += ps->coef[e] * dbdphi * L0;
-      gphi[e + 1] += ps->coef[e] * dbdphi * L1;
+  ps->suffix[n] = ps->lambda[n];
+  for (PetscInt i = n - 1; i >= 0; i--) ps->suffix[i] = ps->suffix[i + 1] + ps->lambda[i];
+  for (PetscInt e = 0; e < elements; e++) {
+    PetscReal *coef = &ps->coef[(k + 1) * e];
+    for (PetscInt j = 1; j < k; j++) coef[j] = ps->T * ps->lambda[k * e + j];
+    coef[k] = ps->T * ps->suffix[k * e + k] - ps->nu * ps->T / ps->S;
+    for (PetscInt p = 0; p < mr->npoints; p++) {
+      const PetscReal phi = point_value(elem, mr->shape[p], ps->phi, e), s = -width * coef[mr->node[p]] * mr->w[p] * PetscSinReal(phi); /* dF/dphi at the point, through cos(phi) */
+      for (PetscInt j = 0; j <= k; j++) gphi[k * e + j] += s * mr->shape[p][j];
+      if (order >= 2) ps->trig[e * mr->npoints + p] = (NMArcTrig){PetscSinReal(phi), PetscCosReal(phi)};
     }
   }
 }
@@ -145,19 +208,21 @@ static void energy_pass(NMProblem prob, NMArcPass *ps, int order, PetscReal *gph
    linearization of every step of energy_pass along the direction. */
 static void hessian_product(NMProblem prob, const NMArcPass *ps, const PetscReal *vphi, const PetscReal *vpsi, PetscReal *hphi, PetscReal *hpsi)
 {
-  NMProblem_Arclength *ac   = arc(prob);
-  const NMElement     *elem = &ac->elem;
-  const PetscInt       n = ps->n, nq = elem->rule.npoints;
-  const PetscReal      h  = 1.0 / n;
-  PetscReal           *dB = ac->dB, *drho = ac->drho, *dlambda = ac->dlambda;
-  PetscReal            dS, dT, dmu = 0.0, dnu, dsuffix = 0.0, d2;
+  NMProblem_Arclength  *ac   = arc(prob);
+  const NMElement      *elem = &ac->elem;
+  const NMMeridianRule *mr   = &ac->mrule;
+  const PetscInt        n = ps->n, k = elem->order, nq = elem->rule.npoints, nm = mr->npoints;
+  PetscInt              elements;
+  const PetscReal       width = element_width(elem, n, &elements);
+  PetscReal            *dB = ac->dB, *drho = ac->drho, *dlambda = ac->dlambda;
+  PetscReal             dS, dT, dmu                             = 0.0, dnu, dsuffix, d2;
 
   /* tangents of B, S, T, rho */
   dB[0] = 0.0;
-  for (PetscInt e = 0; e < n; e++) {
-    PetscReal db = 0.0;
-    for (PetscInt q = 0; q < nq; q++) db -= elem->rule.w[q] * ps->point[e * nq + q].sin_phi * (elem->shape[q][0] * vphi[e] + elem->shape[q][1] * vphi[e + 1]);
-    dB[e + 1] = dB[e] + h * db;
+  for (PetscInt e = 0; e < elements; e++) {
+    PetscReal db[NM_ELEM_NODES_MAX] = {0};
+    for (PetscInt p = 0; p < nm; p++) db[mr->node[p]] -= mr->w[p] * ps->trig[e * nm + p].sin_phi * point_value(elem, mr->shape[p], vphi, e);
+    for (PetscInt j = 1; j <= k; j++) dB[k * e + j] = dB[k * e] + width * db[j];
   }
   dS = dB[n];
   dT = -ps->T / ps->S * dS;
@@ -165,42 +230,37 @@ static void hessian_product(NMProblem prob, const NMArcPass *ps, const PetscReal
   drho[0] = drho[n] = 0.0;
   for (PetscInt i = 0; i <= n; i++) hphi[i] = hpsi[i] = dlambda[i] = 0.0;
   /* the local part: the density's Hessian times the tangent of its arguments */
-  for (PetscInt e = 0; e < n; e++)
+  for (PetscInt e = 0; e < elements; e++)
     for (PetscInt q = 0; q < nq; q++) {
-      const PetscReal   L0 = elem->shape[q][0], L1 = elem->shape[q][1], weight = 2.0 * PETSC_PI * h * elem->rule.w[q];
-      const NMArcPoint *pt = &ps->point[e * nq + q];
+      const PetscReal   weight = 2.0 * PETSC_PI * width * elem->rule.w[q];
+      const NMArcPoint *pt     = &ps->point[e * nq + q];
       PetscReal         du[NM_ARC_NARG], dg[NM_ARC_NARG];
 
-      point_arguments(elem, h, vphi, vpsi, drho, e, q, dT, du);
+      point_arguments(elem, width, elem->shape[q], elem->dshape[q], vphi, vpsi, drho, e, dT, du);
       for (PetscInt a = 0; a < NM_ARC_NARG; a++) {
         dg[a] = 0.0;
         for (PetscInt b = 0; b < NM_ARC_NARG; b++) dg[a] += pt->hess[a * NM_ARC_NARG + b] * du[b];
       }
-      hphi[e] += weight * (L0 * dg[NM_ARC_PHI] - dg[NM_ARC_DPHI] / h);
-      hphi[e + 1] += weight * (L1 * dg[NM_ARC_PHI] + dg[NM_ARC_DPHI] / h);
-      hpsi[e] += weight * (L0 * dg[NM_ARC_PSI] - dg[NM_ARC_DPSI] / h);
-      hpsi[e + 1] += weight * (L1 * dg[NM_ARC_PSI] + dg[NM_ARC_DPSI] / h);
-      dlambda[e] += weight * L0 * dg[NM_ARC_RHO];
-      dlambda[e + 1] += weight * L1 * dg[NM_ARC_RHO];
-      dmu += weight * dg[NM_ARC_T];
+      scatter_point(elem, width, elem->shape[q], elem->dshape[q], e, weight, dg, hphi, hpsi, dlambda, &dmu);
     }
   nm_core_energy(&prob->params.moduli, prob->params.core_radius, ps->phi[0], NULL, &d2);
   hphi[0] += d2 * vphi[0];
-  /* the tangent of the chain: coef_e db_e/dphi */
+  /* the tangent of the chain: d(coef_j) db_j/dphi and coef_j d(db_j/dphi) */
   dlambda[0] = dlambda[n] = 0.0;
   dnu                     = dmu;
   for (PetscInt i = 0; i <= n; i++) dnu += dlambda[i] * ps->B[i] + ps->lambda[i] * dB[i];
-  for (PetscInt e = n - 1; e >= 0; e--) {
-    dsuffix += dlambda[e + 1];
-    const PetscReal dcoef = dT * ps->suffix[e] + ps->T * dsuffix - (dnu * ps->T / ps->S + ps->nu * dT / ps->S - ps->nu * ps->T * dS / (ps->S * ps->S));
-    for (PetscInt q = 0; q < nq; q++) {
-      const PetscReal   L0 = elem->shape[q][0], L1 = elem->shape[q][1], w = h * elem->rule.w[q];
-      const NMArcPoint *pt     = &ps->point[e * nq + q];
-      const PetscReal   dphi_q = L0 * vphi[e] + L1 * vphi[e + 1];
-      const PetscReal   s      = -w * (dcoef * pt->sin_phi + ps->coef[e] * pt->cos_phi * dphi_q);
-      hphi[e] += s * L0;
-      hphi[e + 1] += s * L1;
+  dsuffix = dlambda[n];
+  for (PetscInt e = elements - 1; e >= 0; e--) {
+    PetscReal dcoef[NM_ELEM_NODES_MAX] = {0};
+    for (PetscInt j = 1; j < k; j++) dcoef[j] = dT * ps->lambda[k * e + j] + ps->T * dlambda[k * e + j];
+    dcoef[k] = dT * ps->suffix[k * e + k] + ps->T * dsuffix - (dnu * ps->T / ps->S + ps->nu * dT / ps->S - ps->nu * ps->T * dS / (ps->S * ps->S));
+    for (PetscInt p = 0; p < nm; p++) {
+      const NMArcTrig *tr = &ps->trig[e * nm + p];
+      const PetscInt   j  = mr->node[p];
+      const PetscReal  s  = -width * mr->w[p] * (dcoef[j] * tr->sin_phi + ps->coef[(k + 1) * e + j] * tr->cos_phi * point_value(elem, mr->shape[p], vphi, e));
+      for (PetscInt m = 0; m <= k; m++) hphi[k * e + m] += s * mr->shape[p][m];
     }
+    for (PetscInt j = k - 1; j >= 0; j--) dsuffix += dlambda[k * e + j];
   }
 }
 
@@ -274,41 +334,43 @@ static PetscErrorCode shell_mult(Mat H, Vec V, Vec Y)
 }
 
 /* The banded preconditioner: the density's Hessian in the local arguments (phi, dphi,
-   psi, dpsi) at fixed rho and T, the core, and the diagonal of the chain's second
-   derivative of b_e; what it leaves out goes through T and rho (dense, low-rank in T). */
+   psi, dpsi) at fixed rho and T, the core, and the chain's second derivative of cos(phi)
+   at each point; what it leaves out goes through T and rho (dense, low-rank in T). */
 static PetscErrorCode assemble_local_part(NMProblem prob, const NMArcPass *ps, Mat P)
 {
-  const NMElement *elem = &arc(prob)->elem;
-  const PetscInt   n = ps->n, nq = elem->rule.npoints;
-  const PetscReal  h = 1.0 / n;
-  PetscInt         xs, xm;
+  const NMElement      *elem = &arc(prob)->elem;
+  const NMMeridianRule *mr   = &arc(prob)->mrule;
+  const PetscInt        n = ps->n, k = elem->order, nq = elem->rule.npoints, nu = 2 * (k + 1);
+  PetscInt              elements, xs, xm;
+  const PetscReal       width = element_width(elem, n, &elements);
 
   PetscFunctionBeginUser;
   PetscCall(MatZeroEntries(P));
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
-  for (PetscInt e = PetscMax(xs - 1, 0); e < PetscMin(xs + xm, n); e++) {
-    PetscReal  block[16] = {0};
-    MatStencil nodes[2];
+  for (PetscInt e = (xs + k - 1) / k; e < elements && k * e < xs + xm; e++) { /* the elements whose first node is this rank's */
+    PetscReal  block[4 * NM_ELEM_NODES_MAX * NM_ELEM_NODES_MAX] = {0};
+    MatStencil nodes[NM_ELEM_NODES_MAX];
 
-    if (e < xs) continue; /* the element of a node's left neighbour is added by that neighbour's rank */
     for (PetscInt q = 0; q < nq; q++) {
-      const PetscReal   weight = 2.0 * PETSC_PI * h * elem->rule.w[q], L[2] = {elem->shape[q][0], elem->shape[q][1]}, D[2] = {-1.0 / h, 1.0 / h};
+      const PetscReal   weight = 2.0 * PETSC_PI * width * elem->rule.w[q], *L = elem->shape[q], *dL = elem->dshape[q];
       const NMArcPoint *pt = &ps->point[e * nq + q];
-      for (PetscInt a = 0; a < 4; a++) /* element unknown a = (node a/2, field a%2) */
-        for (PetscInt b = 0; b < 4; b++) {
+      for (PetscInt a = 0; a < nu; a++) /* element unknown a = (node a/2, field a%2) */
+        for (PetscInt b = 0; b < nu; b++) {
           const PetscInt  fa = 2 * (a % 2), fb = 2 * (b % 2);
-          const PetscReal Aa[2] = {L[a / 2], D[a / 2]}, Ab[2] = {L[b / 2], D[b / 2]};
+          const PetscReal Aa[2] = {L[a / 2], dL[a / 2] / width}, Ab[2] = {L[b / 2], dL[b / 2] / width};
           PetscReal       s = 0.0;
-          for (int k = 0; k < 2; k++)
-            for (int l = 0; l < 2; l++) s += Aa[k] * pt->hess[(fa + k) * NM_ARC_NARG + fb + l] * Ab[l];
-          block[a * 4 + b] += weight * s;
+          for (int c = 0; c < 2; c++)
+            for (int d = 0; d < 2; d++) s += Aa[c] * pt->hess[(fa + c) * NM_ARC_NARG + fb + d] * Ab[d];
+          block[a * nu + b] += weight * s;
         }
-      for (PetscInt a = 0; a < 2; a++)
-        for (PetscInt b = 0; b < 2; b++) block[(2 * a) * 4 + 2 * b] -= ps->coef[e] * h * elem->rule.w[q] * pt->cos_phi * L[a] * L[b];
     }
-    nodes[0].i = e;
-    nodes[1].i = e + 1;
-    PetscCall(MatSetValuesBlockedStencil(P, 2, nodes, 2, nodes, block, ADD_VALUES));
+    for (PetscInt p = 0; p < mr->npoints; p++) { /* the chain's second derivative of cos(phi) */
+      const PetscReal c = ps->coef[(k + 1) * e + mr->node[p]] * mr->w[p] * width * ps->trig[e * mr->npoints + p].cos_phi, *L = mr->shape[p];
+      for (PetscInt a = 0; a <= k; a++)
+        for (PetscInt b = 0; b <= k; b++) block[(2 * a) * nu + 2 * b] -= c * L[a] * L[b];
+    }
+    for (PetscInt j = 0; j <= k; j++) nodes[j].i = k * e + j;
+    PetscCall(MatSetValuesBlockedStencil(P, k + 1, nodes, k + 1, nodes, block, ADD_VALUES));
   }
   if (xs == 0) {
     PetscReal  d2;
@@ -368,45 +430,44 @@ static PetscBool meridian_self_contact(const NMProfile *prof)
 
 static PetscErrorCode profile(NMProblem prob, Vec X, NMProfile *prof)
 {
-  NMProblem_Arclength *ac   = arc(prob);
-  NMArcPass           *ps   = &ac->pass;
-  const NMElement     *elem = &ac->elem;
-  const PetscInt       n    = prob->params.n;
-  const PetscReal      h    = 1.0 / n;
+  NMProblem_Arclength  *ac   = arc(prob);
+  NMArcPass            *ps   = &ac->pass;
+  const NMElement      *elem = &ac->elem;
+  const NMMeridianRule *mr   = &ac->mrule;
+  const PetscInt        n = prob->params.n, k = elem->order;
+  PetscInt              elements;
+  const PetscReal       width = element_width(elem, n, &elements);
 
   PetscFunctionBeginUser;
   prof->n = n;
   PetscCall(PetscMalloc4(n + 1, &prof->r, n + 1, &prof->phi, n + 1, &prof->psi, n + 1, &prof->zeta));
   PetscCall(PetscMalloc2(n, &prof->r_mid, n, &prof->terms));
   PetscCall(gather(prob, X, ps->phi, ps->psi));
-  meridian_integrals(elem, prob->params.core_radius, ps);
+  meridian_integrals(ac, prob->params.core_radius, ps);
   PetscCheck(ps->in_domain, prob->comm, PETSC_ERR_ARG_OUTOFRANGE, "The state's meridian does not reach r = 1 (int cos(phi) <= 0): no profile");
   prof->zeta[n]     = 0.0;
-  prof->max_abs_phi = PetscAbsReal(ps->phi[n]);
+  prof->max_abs_phi = 0.0;
   for (PetscInt i = 0; i <= n; i++) {
-    prof->phi[i] = ps->phi[i];
-    prof->psi[i] = ps->psi[i];
-    prof->r[i]   = PetscExpReal(ps->rho[i]);
+    prof->phi[i]      = ps->phi[i];
+    prof->psi[i]      = ps->psi[i];
+    prof->r[i]        = PetscExpReal(ps->rho[i]);
+    prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(ps->phi[i]));
   }
   prof->r[0] = prob->params.core_radius;
   prof->r[n] = 1.0;
-  for (PetscInt e = n - 1; e >= 0; e--) {
-    PetscReal u[NM_ARC_NARG], dz = 0.0;
-    for (PetscInt q = 0; q < elem->rule.npoints; q++) {
-      point_arguments(elem, h, ps->phi, ps->psi, ps->rho, e, q, ps->T, u);
-      dz += h * elem->rule.w[q] * ps->T * PetscExpReal(u[NM_ARC_RHO]) * PetscSinReal(u[NM_ARC_PHI]); /* dz/dx = T r sin(phi) */
+  for (PetscInt e = elements - 1; e >= 0; e--) {
+    PetscReal dz[NM_ELEM_NODES_MAX] = {0}, u[NM_ARC_NARG];
+    /* dz/dx = T r sin(phi) by the meridian rule (r from the element's polynomial of rho) */
+    for (PetscInt p = 0; p < mr->npoints; p++) dz[mr->node[p]] += mr->w[p] * ps->T * PetscExpReal(point_value(elem, mr->shape[p], ps->rho, e)) * PetscSinReal(point_value(elem, mr->shape[p], ps->phi, e));
+    prof->zeta[k * e] = prof->zeta[k * e + k] - width * dz[k];
+    for (PetscInt j = 1; j < k; j++) prof->zeta[k * e + j] = prof->zeta[k * e] + width * dz[j];
+    for (PetscInt j = 0; j < k; j++) { /* cell k e + j's fields at its midpoint */
+      PetscReal L[NM_ELEM_NODES_MAX], dL[NM_ELEM_NODES_MAX];
+      NMElementShape(elem, 0.5 * elem->node[j] + 0.5 * elem->node[j + 1], L, dL);
+      point_arguments(elem, width, L, dL, ps->phi, ps->psi, ps->rho, e, ps->T, u);
+      (void)nm_density_arclength(&prob->params.moduli, u, 0, NULL, NULL, &prof->terms[k * e + j]);
+      prof->r_mid[k * e + j] = PetscExpReal(u[NM_ARC_RHO]);
     }
-    prof->zeta[e] = prof->zeta[e + 1] - dz;
-    /* the cell's fields at its midpoint */
-    u[NM_ARC_PHI]  = 0.5 * (ps->phi[e] + ps->phi[e + 1]);
-    u[NM_ARC_DPHI] = (ps->phi[e + 1] - ps->phi[e]) / h;
-    u[NM_ARC_PSI]  = 0.5 * (ps->psi[e] + ps->psi[e + 1]);
-    u[NM_ARC_DPSI] = (ps->psi[e + 1] - ps->psi[e]) / h;
-    u[NM_ARC_RHO]  = 0.5 * (ps->rho[e] + ps->rho[e + 1]);
-    u[NM_ARC_T]    = ps->T;
-    (void)nm_density_arclength(&prob->params.moduli, u, 0, NULL, NULL, &prof->terms[e]);
-    prof->r_mid[e]    = PetscExpReal(u[NM_ARC_RHO]);
-    prof->max_abs_phi = PetscMax(prof->max_abs_phi, PetscAbsReal(ps->phi[e]));
   }
   prof->phi_core     = prof->phi[0];
   prof->psi_center   = prof->psi[0];
@@ -421,8 +482,10 @@ static PetscErrorCode profile(NMProblem prob, Vec X, NMProfile *prof)
 
 /* ------------------------------------------------------------------ set-up */
 
-/* Grid x_i = i / n; the radii of the flat disc (the log grid) for the starts. Bounds:
-   |phi| <= pi - gauge_margin (the core cap diverges at pi), psi as in the Monge gauge. */
+/* Nodes at x_i of elements of k cells (NMElementNodeCoordinate: the GLL points of each
+   element of width k / n; k = 1: x_i = i / n); the radii of the flat disc (the log grid)
+   for the starts. Bounds: |phi| <= pi - gauge_margin (the core cap diverges at pi), psi
+   as in the Monge gauge. */
 static PetscErrorCode setup(NMProblem prob)
 {
   NMProblem_Arclength *ac = arc(prob);
@@ -432,13 +495,12 @@ static PetscErrorCode setup(NMProblem prob)
   Vec                  global;
 
   PetscFunctionBeginUser;
-  PetscCheck(prob->fe_order == 1, prob->comm, PETSC_ERR_USER_INPUT, "Option -fe_order %" PetscInt_FMT ": the arclength gauge has P1 elements only (-fe_order 1)", prob->fe_order);
   prob->phi_bound = PETSC_PI - p->gauge_margin;
   PetscCheck(p->grid == NM_GRID_LOG, prob->comm, PETSC_ERR_USER_INPUT, "Option -grid uniform: the arclength gauge's grid is uniform in the conformal coordinate (the log grid of the flat disc); drop -grid");
   PetscCall(PetscMalloc2(n + 1, &prob->x, n + 1, &prob->r));
   for (PetscInt i = 0; i <= n; i++) {
-    prob->x[i] = (PetscReal)i / (PetscReal)n;
-    prob->r[i] = NMArclengthNodeRadius(p->core_radius, i, n);
+    prob->x[i] = NMElementNodeCoordinate(prob->fe_order, i, n);
+    prob->r[i] = NMArclengthNodeRadius(p->core_radius, prob->fe_order, i, n);
   }
   prob->r[0] = p->core_radius;
   prob->r[n] = 1.0;
@@ -451,8 +513,8 @@ static PetscErrorCode setup(NMProblem prob)
   for (int k = 0; k < 2; k++) {
     NMArcPass *ps = k ? &ac->hessian_pass : &ac->pass;
     ps->n         = n;
-    PetscCall(PetscMalloc7(n + 1, &ps->phi, n + 1, &ps->psi, n + 1, &ps->B, n + 1, &ps->rho, n + 1, &ps->lambda, n, &ps->coef, n + 1, &ps->suffix));
-    PetscCall(PetscMalloc1(n * NM_QUAD_MAX, &ps->point));
+    PetscCall(PetscMalloc7(n + 1, &ps->phi, n + 1, &ps->psi, n + 1, &ps->B, n + 1, &ps->rho, n + 1, &ps->lambda, 2 * n, &ps->coef, n + 1, &ps->suffix)); /* coef: k + 1 per element of k cells */
+    PetscCall(PetscMalloc2(n * NM_QUAD_MAX, &ps->point, n * NM_QUAD_MAX, &ps->trig));
   }
   PetscCall(PetscMalloc7(n + 1, &ac->dphi, n + 1, &ac->dpsi, n + 1, &ac->hphi, n + 1, &ac->hpsi, n + 1, &ac->dlambda, n + 1, &ac->dB, n + 1, &ac->drho));
   prob->hessian_pre = prob->hessian; /* the DMDA's banded matrix */
@@ -482,33 +544,58 @@ static PetscErrorCode destroy(NMProblem prob)
   for (int k = 0; k < 2; k++) {
     NMArcPass *ps = k ? &ac->hessian_pass : &ac->pass;
     PetscCall(PetscFree7(ps->phi, ps->psi, ps->B, ps->rho, ps->lambda, ps->coef, ps->suffix));
-    PetscCall(PetscFree(ps->point));
+    PetscCall(PetscFree2(ps->point, ps->trig));
   }
   PetscCall(PetscFree7(ac->dphi, ac->dpsi, ac->hphi, ac->hpsi, ac->dlambda, ac->dB, ac->drho));
   PetscCall(PetscFree(prob->data));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The element of the problem's order with the rule `type`, and its meridian rule. */
 static PetscErrorCode set_quadrature(NMProblem prob, NMQuadratureType type)
 {
+  NMProblem_Arclength *ac   = arc(prob);
+  const NMElement     *elem = &ac->elem;
+  NMMeridianRule      *mr   = &ac->mrule;
+
   PetscFunctionBeginUser;
-  PetscCall(NMElementSetUp(prob->comm, 1, type, &arc(prob)->elem));
+  PetscCall(NMElementSetUp(prob->comm, prob->fe_order, type, &ac->elem));
+  mr->npoints = 0;
+  for (PetscInt j = 1; j <= elem->order; j++)
+    for (PetscInt q = 0; q < elem->rule.npoints; q++) {
+      const PetscInt p = mr->npoints++;
+      mr->node[p]      = j;
+      if (j == elem->order) { /* the whole element: the energy's rule itself */
+        mr->w[p] = elem->rule.w[q];
+        PetscCall(PetscArraycpy(mr->shape[p], elem->shape[q], NM_ELEM_NODES_MAX));
+      } else {
+        mr->w[p] = elem->node[j] * elem->rule.w[q];
+        NMElementShape(elem, elem->node[j] * elem->rule.xi[q], mr->shape[p], NULL);
+      }
+    }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* The lumped mass of 2 pi dtau on the flat disc (tau = ln(1/Delta) x): the Monge gauge's
-   on its log grid, so that the flat spectra of the two gauges compare. */
+/* The lumped mass of 2 pi dtau on the flat disc (tau = ln(1/Delta) x): node j of an
+   element its GLL weight times the element's width in tau (k = 1: half a cell on each
+   side), the Monge gauge's on its log grid, so that the flat spectra of the two gauges
+   compare. */
 static PetscErrorCode lumped_mass(NMProblem prob, Vec m)
 {
-  const PetscInt  n     = prob->params.n;
-  const PetscReal width = -PetscLogReal(prob->params.core_radius) / n;
-  NMNode         *w;
-  PetscInt        xs, xm;
+  const NMElement *elem = &arc(prob)->elem;
+  const PetscInt   n = prob->params.n, k = elem->order;
+  const PetscReal  width = -PetscLogReal(prob->params.core_radius) * element_width(elem, n, NULL);
+  NMNode          *w;
+  PetscInt         xs, xm;
 
   PetscFunctionBeginUser;
   PetscCall(DMDAGetCorners(prob->da, &xs, NULL, NULL, &xm, NULL, NULL));
   PetscCall(DMDAVecGetArray(prob->da, m, &w));
-  for (PetscInt i = xs; i < xs + xm; i++) w[i].phi = w[i].psi = 2.0 * PETSC_PI * width * (i == 0 || i == n ? 0.5 : 1.0);
+  for (PetscInt i = xs; i < xs + xm; i++) {
+    const PetscInt  j      = i % k;
+    const PetscReal weight = j ? elem->node_weight[j] : (i > 0 ? elem->node_weight[k] : 0.0) + (i < n ? elem->node_weight[0] : 0.0);
+    w[i].phi = w[i].psi = 2.0 * PETSC_PI * width * weight;
+  }
   PetscCall(DMDAVecRestoreArray(prob->da, m, &w));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -520,9 +607,9 @@ static PetscErrorCode interpolation(NMProblem coarse, NMProblem fine, Mat *P)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt i, PetscInt n)
+PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt order, PetscInt i, PetscInt n)
 {
-  return PetscPowReal(core_radius, 1.0 - (PetscReal)i / (PetscReal)n);
+  return PetscPowReal(core_radius, 1.0 - NMElementNodeCoordinate(order, i, n));
 }
 
 /* NMProblemCreate_Arclength - fill the operations of the arclength type. */

@@ -234,6 +234,7 @@ PetscErrorCode NMProblemSetFEOrder(NMProblem prob, PetscInt order)
   PetscCheck(!prob->tao_space.setup && !prob->coarse, prob->comm, PETSC_ERR_ORDER, "NMProblemSetFEOrder: set the element order before the problem is solved or coarsened");
   PetscCall(DMDACreate1d(prob->comm, DM_BOUNDARY_NONE, prob->params.n + 1, 2, order, NULL, &da));
   PetscCall(DMSetUp(da));
+  PetscCall(reset_type(prob)); /* before the DMDA goes: a type may hold its matrix (the arclength gauge's preconditioner) */
   PetscCall(detach_da(prob));
   prob->fe_order = order;
   PetscCall(attach_da(prob, da));

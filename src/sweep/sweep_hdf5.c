@@ -258,7 +258,7 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMSweepGrid *gr
   PetscInt       count[2] = {0, 0};
   PetscReal     *sorted;
   char           attr[64];
-  NMProblemType  gauge;
+  NMProblem      prob;
 
   PetscFunctionBeginUser;
   PetscCall(PetscMalloc1(PetscMax(np, 1), &sorted));
@@ -281,8 +281,9 @@ static PetscErrorCode write_parameters(PetscViewer viewer, const NMSweepGrid *gr
   PetscCall(NMViewerHDF5WriteStringListAttribute(viewer, "/parameters", "varying", names[1], count[1]));
   PetscCall(NMViewerHDF5WriteStringListAttribute(viewer, "/parameters", "fixed", names[0], count[0]));
   PetscCall(NMParamsWriteHDF5(viewer, np > 0 ? &grid->params[0] : base, varying));
-  PetscCall(NMGaugeFromOptions(&gauge));
-  PetscCall(NMViewerHDF5WriteStringAttribute(viewer, "/parameters", "gauge", gauge));
+  PetscCall(NMProblemCreate(PETSC_COMM_SELF, np > 0 ? &grid->params[0] : base, &prob)); /* the discretization every point has */
+  PetscCall(NMDiscretizationWriteHDF5(viewer, prob));
+  PetscCall(NMProblemDestroy(&prob));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -25,7 +25,7 @@ static const NMOptionInfo options[] = {
     {"-quiet", NM_OPTION_FLAG, NM_OPTION_COMMAND, NM_CMD_SOLVE, PETSC_FALSE, "No progress on stderr (one line per start once the solve has run longer than a second)"},
     /* discretization (src/problem/problem.c) */
     {"-gauge", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE,
-     "Parametrization of the meridian: monge (phi(r), |phi| < pi/2) or arclength (phi along the meridian's conformal coordinate, |phi| < pi: overhangs and necks; P1 on the log grid, no -stability_modes)"},
+     "Parametrization of the meridian: monge (phi(r), |phi| < pi/2) or arclength (phi along the meridian's conformal coordinate, |phi| < pi: overhangs and necks; any -fe_order on the log grid, no -stability_modes)"},
     {"-quadrature", NM_OPTION_ENUM, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Quadrature of the element integrals: gauss (k + 1 Gauss-Legendre points for -fe_order k) or midpoint (one point; -fe_order 1 only)"},
     {"-fe_order", NM_OPTION_INT, NM_OPTION_COMMAND, NM_CMD_SOLVERS | NM_CMD_THRESHOLD, PETSC_FALSE, "Element order k = 1..4: Lagrange elements of k cells (k + 1 nodes at Gauss-Lobatto points); -n must be a multiple of k"},
     /* multi-start (src/solve) */

@@ -160,7 +160,7 @@ def main():
             ("n not a multiple of fe_order", [], ["-fe_order", "3", "-n", "100"], ["-fe_order", "-n"]),
             ("midpoint rule with fe_order 2", [], ["-fe_order", "2", "-quadrature", "midpoint"], ["-quadrature", "-fe_order"]),
             ("grid_sequence too deep for fe_order", [], ["-fe_order", "4", "-n", "40", "-grid_sequence", "2"], ["-grid_sequence"]),
-            ("arclength gauge with fe_order 2", [], ["-gauge", "arclength", "-fe_order", "2"], ["-fe_order"]),
+            ("arclength gauge, n not a multiple of fe_order", [], ["-gauge", "arclength", "-fe_order", "3", "-n", "100"], ["-fe_order", "-n"]),
             ("arclength gauge with grid uniform", [], ["-gauge", "arclength", "-grid", "uniform"], ["-grid"]),
             ("arclength gauge with stability_modes", [], ["-gauge", "arclength", "-stability_modes", "1"], ["-stability_modes"]),
             ("starts bogus", [], ["-starts", "bogus"], ["-starts"]),

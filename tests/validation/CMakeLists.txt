@@ -15,6 +15,10 @@ set_tests_properties(spectral_reference PROPERTIES LABELS "validation" TIMEOUT 1
 
 add_test(NAME fe_order COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fe_order.py ${NM_EXE})
 set_tests_properties(fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The same in the arclength gauge (issue 16: the new gauge supports issue 12's element
+# orders), with its read-back of order-2 states from solve and sweep files.
+add_test(NAME arclength_fe_order COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fe_order.py ${NM_EXE} arclength)
+set_tests_properties(arclength_fe_order PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Richardson extrapolation in the grid (-solve_richardson) against continuum values.
 add_test(NAME richardson COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/richardson.py ${NM_EXE})

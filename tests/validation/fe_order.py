@@ -1,7 +1,17 @@
 """fe_order: Lagrange elements of order k = 1..4 (-fe_order) converge at their order
 (docs/model.md "Element orders", docs/validation.md).
 
-Usage: fe_order.py NM_EXE
+Usage: fe_order.py NM_EXE [GAUGE]
+
+GAUGE (default monge) is passed as -gauge to every run: the test `fe_order` runs the
+Monge gauge, `arclength_fe_order` the arclength gauge (issue 16: the new gauge supports
+the element orders of issue 12; its meridian integral is taken with the energy's own
+points, to the element's interior nodes by the integrals of their Lagrange basis), with
+the same pairs, bands and references: the continuum values are the gauge's too. In the
+arclength gauge it also checks, 4., that a stored state of order k > 1 (its nodes at the
+elements' GLL points of the conformal coordinate, /parameters fe_order) is read back onto
+the same nodes: a solve from it takes 0 iterations, from a solve file and from a sweep's
+/fields/K (whose /parameters carry fe_order too).
 
 1. Energy at order 2k. Fig. 2c (conical aster, free slope and edge phase) and Fig. 3c
    (pointy aster, slope clamped to 0, edge phase fixed to 0): one start each, the
@@ -28,16 +38,26 @@ Usage: fe_order.py NM_EXE
 """
 import os
 import sys
+import tempfile
 
 sys.dont_write_bytecode = True
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
 from testlib import Checker  # noqa: E402
-from fe_order_study import DIRECTOR_EXACT, REF, order, solve_args, stability_args, summary  # noqa: E402
+from fe_order_study import DIRECTOR_EXACT, OPTS, REF, order, solve_args, stability_args, summary  # noqa: E402
 
 EXE = sys.argv[1]
+GAUGE = sys.argv[2] if len(sys.argv) > 2 else "monge"
+GAUGE_ARGS = ["-gauge", GAUGE]
 ENERGY_PAIRS = {1: (192, 384), 2: (96, 192), 3: (96, 192), 4: (48, 96)}
+# In the arclength gauge the pointy aster of Fig. 3c is asymptotic later at k = 4 (its
+# nodes are uniform in the conformal coordinate, the tip's curvature spread over fewer of
+# them): relative errors 1.1e-6, 1.0e-8, 6.9e-11, 2.7e-13 at n = 48, 96, 192, 384 (orders
+# 6.75, 7.24, 7.99; `solve -options_file options/fig3c.opts -gauge arclength -fe_order 4
+# -starts flat -start_phases 0`, docs/validation.md "The arclength gauge"), so its pair is
+# (192, 384) there and its 1e-10 is reached with 193 nodes, not 97.
+PAIR_OF_GAUGE = {("arclength", "fig3c", 4): (192, 384)}
 EIGEN_PAIRS = {1: (48, 96), 2: (24, 48), 3: (12, 24), 4: (8, 16)}
 
 
@@ -49,14 +69,15 @@ def run_summary(chk, args, what, ranks=1):
 
 
 def solve(chk, scene, k, n, extra=(), ranks=1):
-    d = run_summary(chk, solve_args(scene, k, n, extra), "%s k %d n %d" % (scene, k, n), ranks)
-    chk.check(d["converged"] and d["fe_order"] == k, "%s k %d n %d: converged, fe_order %d in the summary" % (scene, k, n, k))
+    d = run_summary(chk, solve_args(scene, k, n, list(extra) + GAUGE_ARGS), "%s %s k %d n %d" % (GAUGE, scene, k, n), ranks)
+    chk.check(d["converged"] and d["fe_order"] == k and d["gauge"] == GAUGE, "%s k %d n %d: converged, fe_order %d and gauge %s in the summary" % (scene, k, n, k, GAUGE))
     return d["energy"]
 
 
 def energy_orders(chk):
     for scene in ("fig2c", "fig3c"):
         for k, pair in ENERGY_PAIRS.items():
+            pair = PAIR_OF_GAUGE.get((GAUGE, scene, k), pair)
             err = [abs(solve(chk, scene, k, n) - REF[scene]) / REF[scene] for n in pair]
             p = order(err[0], err[1])
             print("%s k %d: relative error %.3e (n %d), %.3e (n %d), observed order %.2f" % (scene, k, err[0], pair[0], err[1], pair[1], p))
@@ -69,7 +90,7 @@ def eigen_orders(chk):
     for k, pair in EIGEN_PAIRS.items():
         err = []
         for n in pair:
-            d = run_summary(chk, stability_args(k, n), "stability k %d n %d" % (k, n))
+            d = run_summary(chk, stability_args(k, n) + GAUGE_ARGS, "%s stability k %d n %d" % (GAUGE, k, n))
             err.append(abs(d["lambda_min_director"] - DIRECTOR_EXACT))
         p = order(err[0], err[1])
         print("flat aster director eigenvalue k %d: error %.3e (n %d), %.3e (n %d), order %.2f (exact %.6f)" % (k, err[0], pair[0], err[1], pair[1], p, DIRECTOR_EXACT))
@@ -85,11 +106,32 @@ def parallel_and_sequencing(chk):
     chk.check(abs(direct - seq) <= 1e-12 * direct, "k 4 with -grid_sequence 2: %.15g vs %.15g" % (seq, direct))
 
 
+def restart(chk, tmp):
+    """An arclength state of order 2 read back from a solve file and a sweep's fields."""
+    solve_file, sweep_file = os.path.join(tmp, "k2.h5"), os.path.join(tmp, "sweep.h5")
+    args = ["-options_file", os.path.join(OPTS, "fig3d.opts"), "-fe_order", "2", "-n", "96"] + GAUGE_ARGS
+    first = run_summary(chk, ["solve"] + args + ["-output", solve_file], "fig3d k 2: the stored solve")
+    again = run_summary(chk, ["solve"] + args + ["-initial_state", solve_file], "fig3d k 2 from its own file")
+    chk.check(again["minima"][0]["iterations"] == 0 and abs(again["energy"] - first["energy"]) <= 1e-12 * first["energy"],
+              "k 2 from its file: 0 iterations (got %d), the same energy (%.15g, %.15g)" % (again["minima"][0]["iterations"], again["energy"], first["energy"]))
+    run_summary(chk, ["sweep"] + args + ["-sweep_space", "line", "-sweep_param", "k2", "-sweep_range", "0.3,0.4", "-sweep_points", "2", "-sweep_store_fields", "-sweep_output", sweep_file], "a sweep of k 2 storing its fields")
+    import h5py  # noqa: E402
+
+    with h5py.File(sweep_file, "r") as f:
+        stored = (f["parameters"].attrs.get("fe_order"), f["parameters"].attrs.get("gauge"))
+    chk.check(int(stored[0]) == 2 and str(stored[1]) == GAUGE, "the sweep's /parameters say fe_order 2, gauge %s (got %r)" % (GAUGE, stored))
+    point = run_summary(chk, ["solve"] + args + ["-k2", "0.3", "-initial_state", sweep_file + ":/fields/0"], "k 2 from the sweep's /fields/0")
+    chk.check(point["minima"][0]["iterations"] == 0, "k 2 from the sweep's /fields/0: 0 iterations (got %d)" % point["minima"][0]["iterations"])
+
+
 def main():
-    chk = Checker("fe_order")
+    chk = Checker("fe_order" if GAUGE == "monge" else GAUGE + "_fe_order")
     energy_orders(chk)
     eigen_orders(chk)
     parallel_and_sequencing(chk)
+    if GAUGE == "arclength":
+        with tempfile.TemporaryDirectory() as tmp:
+            restart(chk, tmp)
     chk.finish()
 
 

@@ -36,6 +36,7 @@ PETSC_EXTERN PetscErrorCode NMViewerHDF5WriteIntAttribute(PetscViewer, const cha
 /* The parameters as attributes of /parameters; varying (NULL: none) flags the stored
    parameters (NMParamName < NM_PARAM_NSTORED) a sweep varies, which are left out. */
 PETSC_EXTERN PetscErrorCode NMParamsWriteHDF5(PetscViewer, const NMParams *, const PetscBool *varying);
+PETSC_EXTERN PetscErrorCode NMDiscretizationWriteHDF5(PetscViewer, NMProblem);
 
 /* A state group (the nodal and cell fields, the summary as attributes): the solve
    file's /state, /minima/k, /saddles/k and a sweep file's /fields/K. */
