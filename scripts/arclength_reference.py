@@ -3,7 +3,7 @@
 (issue 16; docs/model.md "The arclength gauge (issue 16)", docs/validation.md "An
 arclength reference (issue 16)").
 
-    /usr/bin/python3 scripts/arclength_reference.py fig2c|fig3d|fig4e [--json] [--modes 16,24,...]
+    /usr/bin/python3 scripts/arclength_reference.py fig2c|fig3d|fig4c-text|fig4e [--json] [--modes 16,24,...]
     /usr/bin/python3 scripts/arclength_reference.py selftest [--json]
 
 Nothing here comes from nemamorph's C code. The generic tools (the second-order jets, the
@@ -228,6 +228,9 @@ SCENES = {
     "fig3d": dict(k1=0.6666666666666667, k2=0.3333333333333333, k3=0.0, slope=0.0, psi="field", edge_phase=0.0,
                   starts=["bulb", "dome"], modes="16,24,32,40,48",
                   what="domed aster-to-vortex mode, slope clamped to 0, edge phase fixed to 0"),
+    "fig4c-text": dict(k1=0.6666666666666667, k2=1.0, k3=0.0, slope=0.0, psi="field", edge_phase=0.0,
+                       starts=["bulb", "dome"], modes="16,24,32,40,48",
+                       what="Fig. 4c as the main text describes it: the domed mode at k2 = 1, slope clamped to 0, edge phase fixed to 0"),
     "fig4e": dict(k1=0.6666666666666667, k2=0.3333333333333333, k3=0.0, slope=1.0, psi="field", edge_phase=0.0,
                   starts=["inverted_bulb", "inverted_dome", "bulb_down", "dome_down"], modes="16,24,32,40,48",
                   what="inverted domed mode, slope clamped to 1, edge phase fixed to 0"),

@@ -4,8 +4,11 @@
 # --profile into docs/figures/<panel>.png (and, where the lowest state is not the
 # state the paper pictures, that state too, into docs/figures/<panel>-paper.png), and
 # write docs/gallery.md: the paper's description of each panel beside what nemamorph
-# found, with every distinct minimum of the JSON summary. The panels whose Monge answer
-# presses on the gauge's bound (ARCLENGTH: fig3d, fig4c, fig4e) are solved again with
+# found, with every distinct minimum of the JSON summary. Fig. 4b and 4c are drawn twice:
+# as the SI table gives them (options/fig4b.opts, fig4c.opts: the scenes of Fig. 3c, 3d)
+# and as the main text describes them (options/fig4b-text.opts, fig4c-text.opts; the
+# decision and its reasons are in those files). The panels whose Monge answer
+# presses on the gauge's bound (ARCLENGTH: fig3d, fig4c, fig4c-text, fig4e) are solved again with
 # -gauge arclength (the default solver: bnls fails starts there) and drawn into
 # docs/figures/<panel>-arclength.png (and <panel>-arclength-paper.png when the lowest
 # state is not the paper's), with the two gauges' answers side by side.
@@ -23,8 +26,8 @@ PY=${PYTHON:-/usr/bin/python3}
 N=${N:-400}
 SIZE=${SIZE:-1600x800}
 JOBS=${JOBS:-2}
-PANELS="fig1d fig1e fig2c fig2d fig3c fig3d fig3e fig4b fig4c fig4d fig4e fig4f"
-ARCLENGTH="fig3d fig4c fig4e"
+PANELS="fig1d fig1e fig2c fig2d fig3c fig3d fig3e fig4b fig4b-text fig4c fig4c-text fig4d fig4e fig4f"
+ARCLENGTH="fig3d fig4c fig4c-text fig4e"
 
 if [ ! -x "$EXE" ]; then
   echo "gallery.sh: $EXE is not an executable (build first, or set NEMAMORPH)" >&2
@@ -128,13 +131,29 @@ PAPER = {
     "fig4b": dict(title="Fig. 4b: the pointy aster mode (black curve of Fig. 4a)",
                   caption="The text: “when k2 is reduced to near zero, the director will locally distort to reduce "
                           "splay and introduce twist, Fig. 4b”. The SI table gives Fig. 4b the parameters of Fig. 3c "
-                          "(k2 = 1/3), which options/fig4b.opts follows: the same scene as Fig. 3c.",
+                          "(k2 = 1/3), which options/fig4b.opts follows: the same scene as Fig. 3c. The text's panel "
+                          "is [fig4b-text](#fig4b-text).",
                   want=r"^pointy aster$", up=True),
+    "fig4b-text": dict(title="Fig. 4b as the text describes it: the pointy aster mode at k2 near zero",
+                       caption="The text: “the conical aster deformation, Fig. 3c, … is approximately unaffected by "
+                               "increasing k2, black curve Fig. 4a. In fact, when k2 is reduced to near zero, the director "
+                               "will locally distort to reduce splay and introduce twist, Fig. 4b”. options/fig4b-text.opts: "
+                               "the SI row's k1, k3 and boundary conditions, k2 = 0.01 (the text gives no value; the first "
+                               "point after 0 of Fig. 4a's black curve); the decision and its reasons are in that file.",
+                       want=r"^pointy aster-to-spiral$", up=True),
     "fig4c": dict(title="Fig. 4c: the domed mode (cyan curve of Fig. 4a)",
                   caption="The text: “when k2 is increased the cylindrical area is reduced and the spiral is pushed "
                           "into the positive Gaussian curvature, Fig. 4a&c”. The SI table gives Fig. 4c the "
-                          "parameters of Fig. 3d (k2 = 1/3), which options/fig4c.opts follows: the same scene as Fig. 3d.",
+                          "parameters of Fig. 3d (k2 = 1/3), which options/fig4c.opts follows: the same scene as Fig. 3d. "
+                          "The text's panel is [fig4c-text](#fig4c-text).",
                   want=r"^domed", up=True),
+    "fig4c-text": dict(title="Fig. 4c as the text describes it: the domed mode at large k2",
+                       caption="The text: “when k2 is increased the cylindrical area is reduced and the spiral is pushed "
+                               "into the positive Gaussian curvature, Fig. 4a&c. This reduces the induced twist and the "
+                               "height of the deformation reduces asymptotically toward a finite value, cyan curve Fig. 4a”. "
+                               "options/fig4c-text.opts: the SI row's k1, k3 and boundary conditions, k2 = 1 (the text gives "
+                               "no value; the last point of Fig. 4a's cyan curve); the decision and its reasons are in that file.",
+                       want=r"^domed", up=True),
     "fig4d": dict(title="Fig. 4d: inverted pointy aster, ζ'(R) = 1",
                   caption="“(d-e) Examples of inverted versions for the three main deformation modes with ζ'(R)=1”: "
                           "the mode of Fig. 3c with the slope at the edge clamped to +1, so that ζ' changes sign.",
@@ -156,6 +175,7 @@ PAPER = {
 ARC_PAPER = {
     "fig3d": dict(want=r"^domed", up=True),
     "fig4c": dict(want=r"^domed", up=True),
+    "fig4c-text": dict(want=r"^domed", up=True),
     "fig4e": dict(want=r"^inverted", up=True, overhang=True),
 }
 
@@ -503,7 +523,7 @@ md += summary_rows + ["", "The last column is filled for the panels whose Monge 
                        f"({', '.join(ARCLENGTH)}): they are solved again with `-gauge arclength` (issue 16), drawn "
                        "beside the Monge picture in their sections; “-”: not solved in that gauge. The arclength "
                        "solves use the default solver (BLMVM), not bnls: with `-tao_type bnls` at n = 400 two "
-                       "ψ = 1.5 starts of each of these scenes stop with DIVERGED_LS_FAILURE, and one start of "
+                       "ψ = 1.5 starts of each of Fig. 3d, 4c and 4e stop with DIVERGED_LS_FAILURE, and one start of "
                        "Fig. 3d takes 4363 iterations (28 s); the default converges every start, to the same "
                        "lowest states.", ""] + sections
 with open(os.path.join(ROOT, "docs", "gallery.md"), "w") as f:

@@ -33,11 +33,11 @@ set_tests_properties(arclength_reference PROPERTIES LABELS "validation" TIMEOUT 
 # The arclength gauge (issue 16, docs/validation.md "The arclength gauge"): the closed
 # forms of overhanging spherical zones (scripts/arclength_closed_forms.py, also behind the
 # C test arclength_discrete), the interior scenes against the Monge gauge and model.md's
-# continuum values, the overhanging states of Fig. 3d, 4c and 4e, and the flat spectra and
-# thresholds of both gauges.
+# continuum values, the overhanging states of Fig. 3d, 4c and 4e, the flat spectra and
+# thresholds of both gauges, and Fig. 4b and 4c as the main text describes them.
 add_test(NAME arclength_closed_forms COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/arclength_closed_forms.py ${PROJECT_SOURCE_DIR}/scripts/arclength_closed_forms.py ${PROJECT_SOURCE_DIR}/scripts/arclength_reference.py)
 set_tests_properties(arclength_closed_forms PROPERTIES LABELS "validation" TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
-foreach(t arclength_monge arclength_overhang arclength_stability arclength_self_contact)
+foreach(t arclength_monge arclength_overhang arclength_stability arclength_self_contact paper_text_panels)
   add_test(NAME ${t} COMMAND ${NM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py ${NM_EXE} ${PROJECT_SOURCE_DIR}/options)
   set_tests_properties(${t} PROPERTIES LABELS "validation" TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endforeach()
