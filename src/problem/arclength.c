@@ -6,8 +6,8 @@
    log grid). ln r is not an unknown: it is the running integral rho(x) = ln(Delta) + T
    int_0^x cos(phi) at the nodes, taken with the energy's own quadrature per element (to
    an interior node: the same rule mapped onto the part of the element before it), and
-   the element's polynomial between them; T = ln(1 / Delta) / int_0^1
-   cos(phi) makes r = 1 at the edge exactly. The unknowns are then TAO's (phi_i, psi_i)
+   the element's polynomial between them; T = ln(1 / Delta) / int_0^1 cos(phi) makes
+   r = 1 at the edge exactly. The unknowns are then TAO's (phi_i, psi_i)
    with no constraint and no reparametrization mode; the price is that the energy is
    non-local in phi (through T and rho), so its exact Hessian is dense: it is applied as a
    MATSHELL (an exact product in O(n), the linearization of the gradient's own code) and
@@ -51,7 +51,7 @@ typedef struct {
   PetscReal  *phi, *psi, *B, *rho, *lambda, *suffix; /* nodes */
   PetscReal  *coef;                                  /* (k + 1) per element, j = 1 .. k used */
   NMArcPoint *point;                                 /* n NM_QUAD_MAX: every rule NMProblemSetQuadrature may set (with the Hessian only) */
-  NMArcTrig  *trig;                                  /* n NM_QUAD_MAX: the meridian rule's points, k per cell */
+  NMArcTrig  *trig;                                  /* n NM_QUAD_MAX: the meridian rule's points (k nq per element of k cells) */
   PetscBool   in_domain;
 } NMArcPass;
 
@@ -215,7 +215,7 @@ static void hessian_product(NMProblem prob, const NMArcPass *ps, const PetscReal
   PetscInt              elements;
   const PetscReal       width = element_width(elem, n, &elements);
   PetscReal            *dB = ac->dB, *drho = ac->drho, *dlambda = ac->dlambda;
-  PetscReal             dS, dT, dmu                             = 0.0, dnu, dsuffix, d2;
+  PetscReal             dS, dT, dmu, dnu, dsuffix, d2;
 
   /* tangents of B, S, T, rho */
   dB[0] = 0.0;
@@ -229,6 +229,7 @@ static void hessian_product(NMProblem prob, const NMArcPass *ps, const PetscReal
   for (PetscInt i = 0; i <= n; i++) drho[i] = dT * ps->B[i] + ps->T * dB[i];
   drho[0] = drho[n] = 0.0;
   for (PetscInt i = 0; i <= n; i++) hphi[i] = hpsi[i] = dlambda[i] = 0.0;
+  dmu = 0.0;
   /* the local part: the density's Hessian times the tangent of its arguments */
   for (PetscInt e = 0; e < elements; e++)
     for (PetscInt q = 0; q < nq; q++) {
