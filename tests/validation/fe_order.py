@@ -8,9 +8,10 @@ Monge gauge, `arclength_fe_order` the arclength gauge (issue 16: the new gauge s
 the element orders of issue 12; its meridian integral is taken with the energy's own
 points, to the element's interior nodes by the integrals of their Lagrange basis), with
 the same pairs, bands and references: the continuum values are the gauge's too. In the
-arclength gauge it also checks, 4., that a stored state of order k > 1 (its nodes at the
-elements' GLL points of the conformal coordinate, /parameters fe_order) is read back onto
-the same nodes: a solve from it takes 0 iterations, from a solve file and from a sweep's
+arclength gauge it also checks, 4., that a stored state of order 3 (its nodes at the
+elements' GLL points of the conformal coordinate, /parameters fe_order; order 3, not 2:
+the GLL points of order 2 are the cells' ends, x = i/n as for P1) is read back onto the
+same nodes: a solve from it takes 0 iterations, from a solve file and from a sweep's
 /fields/K (whose /parameters carry fe_order too).
 
 1. Energy at order 2k. Fig. 2c (conical aster, free slope and edge phase) and Fig. 3c
@@ -107,21 +108,21 @@ def parallel_and_sequencing(chk):
 
 
 def restart(chk, tmp):
-    """An arclength state of order 2 read back from a solve file and a sweep's fields."""
-    solve_file, sweep_file = os.path.join(tmp, "k2.h5"), os.path.join(tmp, "sweep.h5")
-    args = ["-options_file", os.path.join(OPTS, "fig3d.opts"), "-fe_order", "2", "-n", "96"] + GAUGE_ARGS
-    first = run_summary(chk, ["solve"] + args + ["-output", solve_file], "fig3d k 2: the stored solve")
-    again = run_summary(chk, ["solve"] + args + ["-initial_state", solve_file], "fig3d k 2 from its own file")
+    """An arclength state of order 3 read back from a solve file and a sweep's fields."""
+    solve_file, sweep_file = os.path.join(tmp, "k3.h5"), os.path.join(tmp, "sweep.h5")
+    args = ["-options_file", os.path.join(OPTS, "fig3d.opts"), "-fe_order", "3", "-n", "96"] + GAUGE_ARGS
+    first = run_summary(chk, ["solve"] + args + ["-output", solve_file], "fig3d k 3: the stored solve")
+    again = run_summary(chk, ["solve"] + args + ["-initial_state", solve_file], "fig3d k 3 from its own file")
     chk.check(again["minima"][0]["iterations"] == 0 and abs(again["energy"] - first["energy"]) <= 1e-12 * first["energy"],
-              "k 2 from its file: 0 iterations (got %d), the same energy (%.15g, %.15g)" % (again["minima"][0]["iterations"], again["energy"], first["energy"]))
-    run_summary(chk, ["sweep"] + args + ["-sweep_space", "line", "-sweep_param", "k2", "-sweep_range", "0.3,0.4", "-sweep_points", "2", "-sweep_store_fields", "-sweep_output", sweep_file], "a sweep of k 2 storing its fields")
+              "k 3 from its file: 0 iterations (got %d), the same energy (%.15g, %.15g)" % (again["minima"][0]["iterations"], again["energy"], first["energy"]))
+    run_summary(chk, ["sweep"] + args + ["-sweep_space", "line", "-sweep_param", "k2", "-sweep_range", "0.3,0.4", "-sweep_points", "2", "-sweep_store_fields", "-sweep_output", sweep_file], "a sweep of k 3 storing its fields")
     import h5py  # noqa: E402
 
     with h5py.File(sweep_file, "r") as f:
         stored = (f["parameters"].attrs.get("fe_order"), f["parameters"].attrs.get("gauge"))
-    chk.check(int(stored[0]) == 2 and str(stored[1]) == GAUGE, "the sweep's /parameters say fe_order 2, gauge %s (got %r)" % (GAUGE, stored))
-    point = run_summary(chk, ["solve"] + args + ["-k2", "0.3", "-initial_state", sweep_file + ":/fields/0"], "k 2 from the sweep's /fields/0")
-    chk.check(point["minima"][0]["iterations"] == 0, "k 2 from the sweep's /fields/0: 0 iterations (got %d)" % point["minima"][0]["iterations"])
+    chk.check(int(stored[0]) == 3 and str(stored[1]) == GAUGE, "the sweep's /parameters say fe_order 3, gauge %s (got %r)" % (GAUGE, stored))
+    point = run_summary(chk, ["solve"] + args + ["-k2", "0.3", "-initial_state", sweep_file + ":/fields/0"], "k 3 from the sweep's /fields/0")
+    chk.check(point["minima"][0]["iterations"] == 0, "k 3 from the sweep's /fields/0: 0 iterations (got %d)" % point["minima"][0]["iterations"])
 
 
 def main():
