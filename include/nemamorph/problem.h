@@ -75,9 +75,9 @@ typedef const char *NMProblemType;
 #define NMPROBLEMARCLENGTH "arclength"
 PETSC_EXTERN const char *const NMGaugeTypes[]; /* the names -gauge takes: NMPROBLEMMONGE, NMPROBLEMARCLENGTH */
 PETSC_EXTERN PetscErrorCode    NMGaugeFromOptions(NMProblemType *);
-/* The radius the arclength gauge gives node i of n cells in elements of `order` cells for
-   the starts (the flat disc's: Delta^(1 - x_i), x_i = i/n for order 1); a stored
-   arclength state is read back at the same radii. */
+/* The radius the arclength gauge gives node i of n cells in elements of `order` cells
+   (1 to 4, n a multiple of it) for the starts (the flat disc's: Delta^(1 - x_i), x_i = i/n
+   for order 1); a stored arclength state is read back at the same radii. */
 PETSC_EXTERN PetscReal NMArclengthNodeRadius(PetscReal core_radius, PetscInt order, PetscInt i, PetscInt n);
 
 /* The quadrature of the element integrals (-quadrature): the one-point midpoint rule

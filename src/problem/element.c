@@ -86,25 +86,16 @@ void NMElementShape(const NMElement *elem, PetscReal xi, PetscReal L[NM_ELEM_NOD
   }
 }
 
-/* NMQuadRuleLagrange - the Lagrange basis polynomial of the rule's point q (1 there, 0 at
-   its other points) at xi. */
-PetscReal NMQuadRuleLagrange(const NMQuadRule *rule, PetscInt q, PetscReal xi)
-{
-  PetscReal l = 1.0;
-
-  for (PetscInt p = 0; p < rule->npoints; p++)
-    if (p != q) l *= (xi - rule->xi[p]) / (rule->xi[q] - rule->xi[p]);
-  return l;
-}
-
 /* NMElementNodeCoordinate - the coordinate in [0, 1] of node i of n cells grouped into
    elements of `order` cells (k = order), nodes at the GLL points of each element: node k e
-   + j at (k e + k node_j) / n; for k = 1 i / n, the ends exactly 0 and 1. */
+   + j at (k e + k node_j) / n; for k = 1 i / n, the ends exactly 0 and 1. An order outside
+   1 .. NM_ORDER_MAX is taken as 1. */
 PetscReal NMElementNodeCoordinate(PetscInt order, PetscInt i, PetscInt n)
 {
   PetscReal node[NM_ELEM_NODES_MAX], weight[NM_ELEM_NODES_MAX];
 
   if (i >= n) return 1.0;
+  if (order < 1 || order > NM_ORDER_MAX) order = 1;
   gll_nodes(order, node, weight);
   return ((PetscReal)(order * (i / order)) + (PetscReal)order * node[i % order]) / (PetscReal)n;
 }

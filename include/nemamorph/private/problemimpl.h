@@ -45,7 +45,6 @@ typedef struct {
 PETSC_INTERN PetscErrorCode NMElementCheckRule(MPI_Comm, PetscInt, NMQuadratureType);
 PETSC_INTERN PetscErrorCode NMElementSetUp(MPI_Comm, PetscInt, NMQuadratureType, NMElement *);
 PETSC_INTERN void           NMElementShape(const NMElement *, PetscReal, PetscReal[NM_ELEM_NODES_MAX], PetscReal[NM_ELEM_NODES_MAX]);
-PETSC_INTERN PetscReal      NMQuadRuleLagrange(const NMQuadRule *, PetscInt, PetscReal);
 PETSC_INTERN PetscReal      NMElementNodeCoordinate(PetscInt, PetscInt, PetscInt);
 
 /* The data of the type monge: its element (order, nodes, quadrature). */
