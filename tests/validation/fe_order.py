@@ -45,6 +45,7 @@ sys.dont_write_bytecode = True
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "scripts"))
+import h5py  # noqa: E402
 from testlib import Checker  # noqa: E402
 from fe_order_study import DIRECTOR_EXACT, OPTS, REF, order, solve_args, stability_args, summary  # noqa: E402
 
@@ -116,8 +117,6 @@ def restart(chk, tmp):
     chk.check(again["minima"][0]["iterations"] == 0 and abs(again["energy"] - first["energy"]) <= 1e-12 * first["energy"],
               "k 3 from its file: 0 iterations (got %d), the same energy (%.15g, %.15g)" % (again["minima"][0]["iterations"], again["energy"], first["energy"]))
     run_summary(chk, ["sweep"] + args + ["-sweep_space", "line", "-sweep_param", "k2", "-sweep_range", "0.3,0.4", "-sweep_points", "2", "-sweep_store_fields", "-sweep_output", sweep_file], "a sweep of k 3 storing its fields")
-    import h5py  # noqa: E402
-
     with h5py.File(sweep_file, "r") as f:
         stored = (f["parameters"].attrs.get("fe_order"), f["parameters"].attrs.get("gauge"))
     chk.check(int(stored[0]) == 3 and str(stored[1]) == GAUGE, "the sweep's /parameters say fe_order 3, gauge %s (got %r)" % (GAUGE, stored))
