@@ -127,9 +127,8 @@ PetscErrorCode NMTaoSolverSetUpH0(NMSolver solver, NMTaoSolver *s)
 */
 PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
 {
-  H0Ctx    *ctx;
-  Mat       H, Hpre;
-  PetscBool shell;
+  H0Ctx *ctx;
+  Mat    H, Hpre;
 
   PetscFunctionBeginUser;
   if (!s->h0) PetscFunctionReturn(PETSC_SUCCESS);
@@ -137,11 +136,11 @@ PetscErrorCode NMTaoSolverRefreshH0(NMTaoSolver *s, Vec Xt)
   PetscCall(TaoGetHessian(s->tao, &H, &Hpre, NULL, NULL));
   PetscCall(TaoGetVariableBounds(s->tao, &ctx->lower, &ctx->upper));
   PetscCall(TaoComputeHessian(s->tao, Xt, H, Hpre));
-  PetscCall(PetscObjectTypeCompare((PetscObject)H, MATSHELL, &shell));
-  if (shell) H = Hpre; /* the arclength gauge: the banded local part of its exact MATSHELL Hessian */
+  /* Hpre is the assembled matrix of every TaoSetHessian of the problem: the Hessian itself
+     (Hpre = H), or the banded local part of the arclength gauge's MATSHELL Hessian */
   PetscCall(NMBandDestroy(&ctx->band));
-  PetscCall(NMBandCreate(H, NULL, 0.0, &ctx->band));
-  PetscCall(MatGetDiagonal(H, ctx->held)); /* work space until the next solve sets it */
+  PetscCall(NMBandCreate(Hpre, NULL, 0.0, &ctx->band));
+  PetscCall(MatGetDiagonal(Hpre, ctx->held)); /* work space until the next solve sets it */
   PetscCall(VecNorm(ctx->held, NORM_INFINITY, &ctx->scale));
   ctx->shift = 0.0;
   PetscFunctionReturn(PETSC_SUCCESS);
